@@ -1,0 +1,1 @@
+"""Shared library of the replication repository: no paper-specific constants live here."""

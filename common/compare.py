@@ -1,0 +1,150 @@
+"""Published vs reproduced, row by row, with one verdict rule for all papers (DESIGN.md "Published numbers").
+
+Each ``check`` row of ``published.yaml`` names where its reproduced value is read from:
+
+    reproduced: {table: tables/table2_closed_loop.csv, row: Koopman_1, column: rise_time_s}
+
+(the file is relative to the paper's results folder, ``row`` matches the table's first column). The
+value is never typed in. Verdict: relative deviation |ours - paper| / |paper| (or / ``scale`` where the
+row states one) <= 25 %: reproduced; <= 100 %: same order; otherwise deviates.
+"""
+
+from __future__ import annotations
+
+import ast
+import math
+import operator
+from pathlib import Path
+
+import yaml
+
+from common.tables import read_table, write_table
+
+REPRODUCED, SAME_ORDER, DEVIATES = "reproduced", "same order", "deviates"
+ROLES = ("check", "calibration", "setting")
+
+
+def verdict(published: float, reproduced: float, scale: float | None = None) -> tuple[float, str]:
+    """(relative deviation, verdict) by the fixed thresholds 0.25 and 1.0."""
+    if reproduced is None or not math.isfinite(reproduced):
+        return math.nan, DEVIATES
+    denom = abs(scale) if scale else abs(published)
+    if denom == 0:
+        raise ValueError("published value 0 needs a 'scale' to be judged")
+    dev = abs(reproduced - published) / denom
+    return dev, REPRODUCED if dev <= 0.25 else SAME_ORDER if dev <= 1.0 else DEVIATES
+
+
+def load_published(path: str | Path) -> dict:
+    data = yaml.safe_load(Path(path).read_text())
+    ids = set()
+    for row in data["numbers"]:
+        for key in ("id", "what", "source", "value", "role"):
+            if key not in row:
+                raise ValueError(f"{path}: row {row.get('id', row)} lacks '{key}'")
+        if row["role"] not in ROLES:
+            raise ValueError(f"{path}: row {row['id']} has role {row['role']!r}; allowed: {ROLES}")
+        if row["role"] == "check" and "reproduced" not in row:
+            raise ValueError(f"{path}: check row {row['id']} lacks 'reproduced' (where to read our value)")
+        if row["id"] in ids:
+            raise ValueError(f"{path}: duplicate id {row['id']}")
+        ids.add(row["id"])
+    return data
+
+
+def read_reproduced(results_dir: Path, where: dict) -> float:
+    """The value at (row, column) of a result table; the row is matched on the table's first column."""
+    rows = read_table(results_dir / where["table"])
+    key = next(iter(rows[0]))
+    for r in rows:
+        if r[key] == str(where["row"]):
+            return float(r[where["column"]])
+    raise KeyError(f"{where['table']}: no row {where['row']!r} in column {key!r}")
+
+
+_OPS = {
+    ast.Lt: operator.lt, ast.LtE: operator.le, ast.Gt: operator.gt, ast.GtE: operator.ge,
+    ast.Add: operator.add, ast.Sub: operator.sub, ast.Mult: operator.mul, ast.Div: operator.truediv,
+    ast.USub: operator.neg,
+}
+_FUNCS = {"abs": abs, "min": min, "max": max}
+
+
+def evaluate(expression: str, names: dict[str, float]):
+    """Evaluate a claim's ``holds_if``: comparisons, and/or/not, + - * /, abs/min/max, names, numbers."""
+
+    def ev(node):
+        match node:
+            case ast.Expression(body=b):
+                return ev(b)
+            case ast.Constant(value=v) if isinstance(v, int | float):
+                return v
+            case ast.Name(id=n):
+                if n not in names:
+                    raise KeyError(f"claim uses unknown name {n!r}; known: {sorted(names)}")
+                return names[n]
+            case ast.BoolOp(op=ast.And(), values=vs):
+                return all(ev(v) for v in vs)
+            case ast.BoolOp(op=ast.Or(), values=vs):
+                return any(ev(v) for v in vs)
+            case ast.UnaryOp(op=ast.Not(), operand=o):
+                return not ev(o)
+            case ast.UnaryOp(op=op, operand=o) if type(op) in _OPS:
+                return _OPS[type(op)](ev(o))
+            case ast.BinOp(left=a, op=op, right=b) if type(op) in _OPS:
+                return _OPS[type(op)](ev(a), ev(b))
+            case ast.Compare(left=a, ops=ops, comparators=cs):
+                left = ev(a)
+                for op, c in zip(ops, cs, strict=True):
+                    right = ev(c)
+                    if not _OPS[type(op)](left, right):
+                        return False
+                    left = right
+                return True
+            case ast.Call(func=ast.Name(id=f), args=args) if f in _FUNCS:
+                return _FUNCS[f](*(ev(a) for a in args))
+        raise ValueError(f"unsupported syntax in claim: {ast.dump(node)}")
+
+    return ev(ast.parse(expression, mode="eval"))
+
+
+def compare(published_path: str | Path, results_dir: str | Path) -> tuple[list[dict], list[dict]]:
+    """Comparison rows (every number) and claim rows (every claim) for one paper."""
+    results_dir = Path(results_dir)
+    data = load_published(published_path)
+    rows = []
+    for p in data["numbers"]:
+        ours, dev, v = math.nan, math.nan, ""
+        if p["role"] == "check":
+            ours = read_reproduced(results_dir, p["reproduced"])
+            dev, v = verdict(float(p["value"]), ours, p.get("scale"))
+        elif p["role"] == "calibration":
+            v = "calibration (not counted)"
+        else:
+            v = "setting (used as given)"
+        rows.append({
+            "id": p["id"], "what": p["what"], "source": p["source"], "unit": p.get("unit", ""),
+            "published": float(p["value"]), "reproduced": ours, "deviation": dev, "verdict": v,
+        })
+    claims = []
+    for c in data.get("claims", []):
+        names = {k: read_reproduced(results_dir, w) for k, w in c["uses"].items()}
+        holds = bool(evaluate(c["holds_if"], names))
+        claims.append({"id": c["id"], "text": c["text"], "holds_if": c["holds_if"], "holds": holds})
+    return rows, claims
+
+
+def write_comparison(published_path, results_dir, out_stem) -> None:
+    """Write comparison.csv/.md (numbers) and claims.csv/.md beside it."""
+    rows, claims = compare(published_path, results_dir)
+    write_table(rows, out_stem, title="Published vs reproduced")
+    if claims:
+        write_table(claims, Path(out_stem).with_name("claims"), title="Claims")
+
+
+def summary(rows: list[dict]) -> dict[str, int]:
+    counts = {REPRODUCED: 0, SAME_ORDER: 0, DEVIATES: 0}
+    for r in rows:
+        if r["verdict"] in counts:
+            counts[r["verdict"]] += 1
+    return counts

@@ -1,0 +1,55 @@
+"""Paper configs: load ``config.yaml``, merge command-line overrides, validate against the JSON schema.
+
+Called by the Snakefile before any rule runs, so a bad config stops the workflow with a message that
+names the key and what it allows.
+"""
+
+from __future__ import annotations
+
+import copy
+from pathlib import Path
+
+import jsonschema
+import yaml
+
+
+class ConfigError(ValueError):
+    pass
+
+
+def deep_merge(base: dict, override: dict) -> dict:
+    out = copy.deepcopy(base)
+    for k, v in (override or {}).items():
+        out[k] = deep_merge(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) else v
+    return out
+
+
+def _allowed(error: jsonschema.ValidationError) -> str:
+    s = error.schema
+    if error.validator == "additionalProperties":
+        return f"allowed keys: {sorted(s.get('properties', {}))}"
+    if error.validator == "enum":
+        return f"allowed values: {s['enum']}"
+    parts = [f"{k} {s[k]}" for k in ("type", "minimum", "exclusiveMinimum", "maximum", "exclusiveMaximum") if k in s]
+    return "expected " + ", ".join(parts) if parts else f"schema: {error.validator} {error.validator_value}"
+
+
+def validate(cfg: dict, schema: dict, name: str) -> None:
+    """Raise ConfigError listing every violation as ``name.key.path: message (allowed ...)``."""
+    validator = jsonschema.Draft202012Validator(schema)
+    errors = sorted(validator.iter_errors(cfg), key=lambda e: list(e.absolute_path))
+    if errors:
+        lines = []
+        for e in errors:
+            key = ".".join([name, *map(str, e.absolute_path)])
+            lines.append(f"  {key}: {e.message} ({_allowed(e)})")
+        raise ConfigError(f"invalid config for {name}:\n" + "\n".join(lines))
+
+
+def load_paper_config(paper_dir: str | Path, overrides: dict | None = None) -> dict:
+    """``paper_dir``/config.yaml merged with ``overrides`` and validated by ``config.schema.yaml``."""
+    paper_dir = Path(paper_dir)
+    cfg = deep_merge(yaml.safe_load((paper_dir / "config.yaml").read_text()), overrides or {})
+    schema = yaml.safe_load((paper_dir / "config.schema.yaml").read_text())
+    validate(cfg, schema, paper_dir.name)
+    return cfg

@@ -1,0 +1,235 @@
+"""Koopman lifting dictionaries and EDMD with input (DESIGN.md, "Interfaces"; p3 eqs. 3, 5, 6).
+
+Data convention: one sample per row. ``X`` is (m, n) states, ``U`` is (m, r) inputs, and ``Y`` is ``X``
+shifted one sample forward. Every dictionary starts with the state itself, so the output matrix is
+``C = [I 0]`` (p3 eq. 6, p1 "C = [I 0]") and the state is read straight out of the lifted vector.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+from numpy.polynomial import legendre as npleg
+
+
+class Term:
+    """One block of observables g_i(x). ``fit`` learns data-dependent constants (e.g. normalisation)."""
+
+    kind = ""
+
+    def fit(self, X: np.ndarray) -> Term:
+        return self
+
+    def __call__(self, X: np.ndarray) -> np.ndarray:
+        raise NotImplementedError
+
+    def params(self) -> dict:
+        return {}
+
+
+class Identity(Term):
+    """g(x) = x."""
+
+    kind = "identity"
+
+    def __call__(self, X):
+        return X
+
+
+class Monomial(Term):
+    """g(x) = x**p for each listed power p, per state component (p3 Table I: x^2, x^3)."""
+
+    kind = "monomial"
+
+    def __init__(self, powers):
+        self.powers = [int(p) for p in powers]
+
+    def __call__(self, X):
+        return np.hstack([X**p for p in self.powers])
+
+    def params(self):
+        return {"powers": self.powers}
+
+
+class Trigonometric(Term):
+    """g(x) = sin(w x), cos(w x) per state component, x in its own units (p3 Table I: sin x, cos x)."""
+
+    kind = "trigonometric"
+
+    def __init__(self, frequency: float = 1.0):
+        self.frequency = float(frequency)
+
+    def __call__(self, X):
+        return np.hstack([np.sin(self.frequency * X), np.cos(self.frequency * X)])
+
+    def params(self):
+        return {"frequency": self.frequency}
+
+
+class Legendre(Term):
+    """Legendre polynomials P_1..P_order of the state min-max normalised to [-1, 1] on the fit data.
+
+    The normalisation is what keeps a high-order lift (order 28 in p1) full rank: see DESIGN.md, "EDMD".
+    """
+
+    kind = "legendre"
+
+    def __init__(self, order: int, lo=None, hi=None):
+        if order < 1:
+            raise ValueError(f"Legendre order must be >= 1, got {order}")
+        self.order = int(order)
+        self.lo = None if lo is None else np.asarray(lo, float)
+        self.hi = None if hi is None else np.asarray(hi, float)
+
+    def fit(self, X):
+        self.lo, self.hi = X.min(axis=0), X.max(axis=0)
+        if np.any(self.hi <= self.lo):
+            raise ValueError("Legendre lift: a state component is constant on the fit data")
+        return self
+
+    def normalise(self, X):
+        return 2.0 * (X - self.lo) / (self.hi - self.lo) - 1.0
+
+    def __call__(self, X):
+        if self.lo is None:
+            raise RuntimeError("Legendre lift used before fit()")
+        xi = self.normalise(X)
+        return np.hstack([npleg.legvander(xi[:, j], self.order)[:, 1:] for j in range(X.shape[1])])
+
+    def params(self):
+        lo = None if self.lo is None else self.lo.tolist()
+        hi = None if self.hi is None else self.hi.tolist()
+        return {"order": self.order, "lo": lo, "hi": hi}
+
+
+class UserDefined(Term):
+    """g(x) = fn(x) for a user function mapping (m, n) to (m, k). Not serialisable by name."""
+
+    kind = "user"
+
+    def __init__(self, fn):
+        self.fn = fn
+
+    def __call__(self, X):
+        return np.atleast_2d(self.fn(X).T).T
+
+
+TERMS = {cls.kind: cls for cls in (Identity, Monomial, Trigonometric, Legendre)}
+
+
+class Dictionary:
+    """The lifted function g(x) = [x, g_1(x), ..., g_k(x)]: the identity first, then the given terms."""
+
+    def __init__(self, terms: list[Term]):
+        self.terms = [Identity(), *[t for t in terms if not isinstance(t, Identity)]]
+
+    @classmethod
+    def from_spec(cls, spec: list[dict]) -> Dictionary:
+        """Build from config, e.g. ``[{"kind": "monomial", "powers": [2, 3]}]``."""
+        terms = []
+        for item in spec:
+            item = dict(item)
+            kind = item.pop("kind")
+            if kind not in TERMS:
+                raise ValueError(f"unknown lifting term {kind!r}; allowed: {sorted(TERMS)}")
+            terms.append(TERMS[kind](**item))
+        return cls(terms)
+
+    def spec(self) -> list[dict]:
+        return [{"kind": t.kind, **t.params()} for t in self.terms[1:]]
+
+    def fit(self, X: np.ndarray) -> Dictionary:
+        for t in self.terms:
+            t.fit(X)
+        return self
+
+    def __call__(self, X: np.ndarray) -> np.ndarray:
+        X = np.atleast_2d(np.asarray(X, float))
+        return np.hstack([t(X) for t in self.terms])
+
+
+@dataclass
+class KoopmanPredictor:
+    """Linear predictor z+ = A z + B u, x = C z on the lifted state z = g(x)."""
+
+    A: np.ndarray
+    B: np.ndarray
+    C: np.ndarray
+    lift: Dictionary
+
+    @property
+    def eigenvalues(self) -> np.ndarray:
+        return np.linalg.eigvals(self.A)
+
+    def lift_state(self, x) -> np.ndarray:
+        """z = g(x) for one state vector."""
+        return self.lift(np.atleast_1d(np.asarray(x, float))[None, :])[0]
+
+    def one_step(self, X: np.ndarray, U: np.ndarray) -> np.ndarray:
+        """x_hat(k+1) = C (A g(x(k)) + B u(k)) for every row of X, U."""
+        Z = self.lift(X)
+        return (Z @ self.A.T + np.atleast_2d(U.T).T @ self.B.T) @ self.C.T
+
+    def simulate(self, x0, U: np.ndarray) -> np.ndarray:
+        """Free-run (multi-step) prediction from z0 = g(x0): returns len(U) + 1 states, x0 first."""
+        U = np.atleast_2d(np.asarray(U, float).T).T
+        z = self.lift_state(x0)
+        out = [self.C @ z]
+        for u in U:
+            z = self.A @ z + self.B @ u
+            out.append(self.C @ z)
+        return np.array(out)
+
+    def save(self, path: str | Path) -> None:
+        path = Path(path)
+        np.savez(path, A=self.A, B=self.B, C=self.C)
+        path.with_suffix(".json").write_text(json.dumps({"lift": self.lift.spec()}, indent=2))
+
+    @classmethod
+    def load(cls, path: str | Path) -> KoopmanPredictor:
+        path = Path(path)
+        with np.load(path) as f:
+            A, B, C = f["A"], f["B"], f["C"]
+        spec = json.loads(path.with_suffix(".json").read_text())["lift"]
+        return cls(A, B, C, Dictionary.from_spec(spec))
+
+
+def edmd_with_input(X: np.ndarray, Y: np.ndarray, U: np.ndarray, lift: Dictionary) -> KoopmanPredictor:
+    """EDMD with input: min ||Z_Y - A Z_X - B U||_F (p3 eq. 3), solved by SVD least squares.
+
+    Mathematically K = [A B] = M G^+ of p3 eq. (5) / p1 eq. (18); solved here by ``numpy.linalg.lstsq``
+    on the data matrix itself, not on the normal equations M, G, whose condition number is the square of
+    the data's. ``lift`` is fitted on X first (normalisation constants for the Legendre lift).
+    """
+    X, Y = np.atleast_2d(X.T).T.astype(float), np.atleast_2d(Y.T).T.astype(float)
+    U = np.atleast_2d(np.asarray(U, float).T).T
+    if not (len(X) == len(Y) == len(U)):
+        raise ValueError(f"X, Y, U must have the same number of samples, got {len(X)}, {len(Y)}, {len(U)}")
+    lift.fit(X)
+    Zx, Zy = lift(X), lift(Y)
+    regressors = np.hstack([Zx, U])
+    K_T, *_ = np.linalg.lstsq(regressors, Zy, rcond=None)
+    K = K_T.T
+    p = Zx.shape[1]
+    n = X.shape[1]
+    C = np.hstack([np.eye(n), np.zeros((n, p - n))])
+    return KoopmanPredictor(A=K[:, :p], B=K[:, p:], C=C, lift=lift)
+
+
+class LiftedState:
+    """The MPC's initial state from the measurement, z0 = g(y) (p1 eq. 28; Korda and Mezic's KMPC)."""
+
+    def __init__(self, lift: Dictionary):
+        self.lift = lift
+
+    def reset(self) -> None:
+        pass
+
+    def __call__(self, y) -> np.ndarray:
+        return self.lift(np.atleast_1d(np.asarray(y, float))[None, :])[0]
+
+    def applied(self, u) -> None:
+        pass

@@ -1,0 +1,43 @@
+"""One matplotlib style for all papers, and figure saving (PNG + PDF, reproducible bytes)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+STYLE = {
+    "figure.figsize": (6.4, 4.0),
+    "figure.dpi": 110,
+    "savefig.dpi": 150,
+    "axes.grid": True,
+    "grid.alpha": 0.3,
+    "axes.spines.top": False,
+    "axes.spines.right": False,
+    "legend.frameon": False,
+    "font.size": 9,
+    "axes.titlesize": 10,
+    "lines.linewidth": 1.4,
+    "svg.hashsalt": "replication",
+}
+
+
+def apply_style() -> None:
+    plt.rcParams.update(STYLE)
+
+
+def new_figure(nrows: int = 1, ncols: int = 1, **kw):
+    apply_style()
+    return plt.subplots(nrows, ncols, constrained_layout=True, **kw)
+
+
+def save_figure(fig, png_path: str | Path) -> None:
+    """Save as PNG and PDF beside it, without time stamps, so reruns give the same bytes."""
+    png_path = Path(png_path)
+    png_path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(png_path, metadata={"Software": None})
+    fig.savefig(png_path.with_suffix(".pdf"), metadata={"CreationDate": None, "Producer": None})
+    plt.close(fig)

@@ -1,0 +1,61 @@
+"""Rerun recordings of runs (DESIGN.md "Rerun recordings"; rerun-sdk pinned to 0.41.0).
+
+Entity paths are ``/<experiment>/<controller>/<signal>``; every series is on the timelines ``step``
+(sample index) and ``time`` (seconds as a duration). Open a file with ``rerun path/to/file.rrd``.
+"""
+
+from __future__ import annotations
+
+import uuid
+from pathlib import Path
+
+import numpy as np
+import rerun as rr
+import rerun.blueprint as rrb
+
+
+def open_recording(path: str | Path, app_id: str) -> rr.RecordingStream:
+    """A recording stream saving to ``path``; its id is derived from the path, so reruns match."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    rec_id = str(uuid.uuid5(uuid.NAMESPACE_URL, f"{app_id}/{path.name}"))
+    rec = rr.RecordingStream(app_id, recording_id=rec_id)
+    rec.save(path)
+    return rec
+
+
+def log_series(rec: rr.RecordingStream, entity: str, t: np.ndarray, values: np.ndarray, label: str) -> None:
+    """One scalar signal over the run, sent as columns (one call, not one per sample)."""
+    values = np.asarray(values, float).reshape(len(t), -1)
+    rec.log(entity, rr.SeriesLines(names=[label] if values.shape[1] == 1 else None), static=True)
+    rec.send_columns(
+        entity,
+        indexes=[rr.TimeColumn("step", sequence=np.arange(len(t))), rr.TimeColumn("time", duration=t)],
+        columns=rr.Scalars.columns(scalars=values[:, 0] if values.shape[1] == 1 else values),
+    )
+
+
+def send_time_series_blueprint(rec: rr.RecordingStream, views: dict[str, list[str]]) -> None:
+    """A blueprint with one time-series view per name, each showing the listed entity paths."""
+    rec.send_blueprint(
+        rrb.Blueprint(
+            rrb.Vertical(*[rrb.TimeSeriesView(name=name, contents=paths) for name, paths in views.items()]),
+            collapse_panels=False,
+        )
+    )
+
+
+def read_scalars(path: str | Path) -> dict[str, np.ndarray]:
+    """Read a recording back: {entity path: scalars ordered by step}, for tests and notebooks."""
+    from rerun.chunk import RrdReader
+
+    out: dict[str, list[tuple[int, float]]] = {}
+    for chunk in RrdReader(path).stream():
+        if "step" not in chunk.timeline_names:
+            continue
+        batch = chunk.to_record_batch().to_pydict()
+        if "Scalars:scalars" not in batch:
+            continue
+        pairs = out.setdefault(chunk.entity_path, [])
+        pairs += [(s, v[0]) for s, v in zip(batch["step"], batch["Scalars:scalars"], strict=True)]
+    return {k: np.array([v for _, v in sorted(p)]) for k, p in out.items()}

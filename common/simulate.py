@@ -1,0 +1,99 @@
+"""One closed-loop simulator for any plant and any controller (DESIGN.md, "Interfaces")."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from common.interfaces import Controller, Plant
+
+
+@dataclass
+class Trajectory:
+    """A run, sample by sample: ``y[k]`` is measured at ``t[k]``, then ``u[k]`` is applied until ``t[k+1]``.
+
+    ``extras`` holds the plant's true state and anything else a paper wants to plot, one array per name,
+    sampled like ``y``.
+    """
+
+    t: np.ndarray
+    r: np.ndarray
+    y: np.ndarray
+    u: np.ndarray
+    extras: dict[str, np.ndarray] = field(default_factory=dict)
+
+    def save(self, path: str | Path) -> None:
+        """Write the run as one ``.npz`` (extras prefixed ``x_``)."""
+        arrays = {"t": self.t, "r": self.r, "y": self.y, "u": self.u}
+        arrays.update({f"x_{k}": v for k, v in self.extras.items()})
+        np.savez(path, **arrays)
+
+    @classmethod
+    def load(cls, path: str | Path) -> Trajectory:
+        with np.load(path) as f:
+            extras = {k[2:]: f[k] for k in f.files if k.startswith("x_")}
+            return cls(t=f["t"], r=f["r"], y=f["y"], u=f["u"], extras=extras)
+
+
+def _as_vector(a) -> np.ndarray:
+    return np.atleast_1d(np.asarray(a, dtype=float))
+
+
+def run_closed_loop(
+    plant: Plant,
+    controller: Controller,
+    reference: Callable[[int], np.ndarray] | np.ndarray | None,
+    n_steps: int,
+    rng: np.random.Generator,
+) -> Trajectory:
+    """Run ``n_steps`` control periods and return ``n_steps + 1`` measured samples.
+
+    At step k the controller sees y[k] and r[k] and returns u[k]; the plant then advances one ``dt``.
+    The last sample y[n_steps] is measured but no input follows it (``u`` is padded with NaN there).
+    ``reference`` is an array of shape (n_steps + 1, p), a function of the step index, or None for an
+    open-loop run (the controller then receives an empty reference).
+    """
+    if n_steps <= 0:
+        raise ValueError(f"n_steps must be positive, got {n_steps}")
+    if reference is None:
+        ref = lambda k: np.empty(0)  # noqa: E731
+    elif callable(reference):
+        ref = reference
+    else:
+        ref = lambda k, a=np.asarray(reference, float): a[k]  # noqa: E731
+    controller.reset()
+    y = _as_vector(plant.reset(rng))
+    ys, us, rs, states = [], [], [], []
+    for k in range(n_steps + 1):
+        r = _as_vector(ref(k))
+        ys.append(y)
+        rs.append(r)
+        states.append(dict(plant.true_state))
+        if k == n_steps:
+            break
+        u = _as_vector(controller.step(y, r))
+        us.append(u)
+        y = _as_vector(plant.step(u))
+    us.append(np.full_like(us[-1], np.nan))
+    extras = {name: np.array([s[name] for s in states]) for name in states[0]}
+    return Trajectory(
+        t=np.arange(n_steps + 1) * plant.dt, r=np.array(rs), y=np.array(ys), u=np.array(us), extras=extras
+    )
+
+
+def run_open_loop(plant: Plant, inputs: np.ndarray, rng: np.random.Generator) -> Trajectory:
+    """Apply a given input sequence (shape (n, m)) and return the n + 1 measured samples."""
+    inputs = np.atleast_2d(np.asarray(inputs, float).T).T
+    sequence = iter(inputs)
+
+    class _Replay:
+        def reset(self) -> None:
+            pass
+
+        def step(self, y, r):
+            return next(sequence)
+
+    return run_closed_loop(plant, _Replay(), None, len(inputs), rng)
