@@ -63,8 +63,14 @@ def read_reproduced(results_dir: Path, where: dict) -> float:
 
 
 _OPS = {
-    ast.Lt: operator.lt, ast.LtE: operator.le, ast.Gt: operator.gt, ast.GtE: operator.ge,
-    ast.Add: operator.add, ast.Sub: operator.sub, ast.Mult: operator.mul, ast.Div: operator.truediv,
+    ast.Lt: operator.lt,
+    ast.LtE: operator.le,
+    ast.Gt: operator.gt,
+    ast.GtE: operator.ge,
+    ast.Add: operator.add,
+    ast.Sub: operator.sub,
+    ast.Mult: operator.mul,
+    ast.Div: operator.truediv,
     ast.USub: operator.neg,
 }
 _FUNCS = {"abs": abs, "min": min, "max": max}
@@ -114,7 +120,7 @@ def compare(published_path: str | Path, results_dir: str | Path) -> tuple[list[d
     data = load_published(published_path)
     rows = []
     for p in data["numbers"]:
-        ours, dev, v = math.nan, math.nan, ""
+        ours, dev, v = "", "", ""
         if p["role"] == "check":
             ours = read_reproduced(results_dir, p["reproduced"])
             dev, v = verdict(float(p["value"]), ours, p.get("scale"))
@@ -122,10 +128,18 @@ def compare(published_path: str | Path, results_dir: str | Path) -> tuple[list[d
             v = "calibration (not counted)"
         else:
             v = "setting (used as given)"
-        rows.append({
-            "id": p["id"], "what": p["what"], "source": p["source"], "unit": p.get("unit", ""),
-            "published": float(p["value"]), "reproduced": ours, "deviation": dev, "verdict": v,
-        })
+        rows.append(
+            {
+                "id": p["id"],
+                "what": p["what"],
+                "source": p["source"],
+                "unit": p.get("unit", ""),
+                "published": float(p["value"]),
+                "reproduced": ours,
+                "deviation": dev,
+                "verdict": v,
+            }
+        )
     claims = []
     for c in data.get("claims", []):
         names = {k: read_reproduced(results_dir, w) for k, w in c["uses"].items()}

@@ -30,7 +30,11 @@ def _allowed(error: jsonschema.ValidationError) -> str:
         return f"allowed keys: {sorted(s.get('properties', {}))}"
     if error.validator == "enum":
         return f"allowed values: {s['enum']}"
-    parts = [f"{k} {s[k]}" for k in ("type", "minimum", "exclusiveMinimum", "maximum", "exclusiveMaximum") if k in s]
+    parts = [
+        f"{k} {s[k]}"
+        for k in ("type", "minimum", "exclusiveMinimum", "maximum", "exclusiveMaximum")
+        if k in s
+    ]
     return "expected " + ", ".join(parts) if parts else f"schema: {error.validator} {error.validator_value}"
 
 

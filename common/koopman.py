@@ -183,18 +183,27 @@ class KoopmanPredictor:
             out.append(self.C @ z)
         return np.array(out)
 
+    def to_dict(self) -> dict:
+        """A JSON-ready dict; floats survive the round trip exactly (``repr`` precision)."""
+        return {
+            "kind": "koopman",
+            "A": self.A.tolist(),
+            "B": self.B.tolist(),
+            "C": self.C.tolist(),
+            "lift": self.lift.spec(),
+        }
+
+    @classmethod
+    def from_dict(cls, d: dict) -> KoopmanPredictor:
+        A, B, C = (np.array(d[k], float) for k in "ABC")
+        return cls(A, B, C, Dictionary.from_spec(d["lift"]))
+
     def save(self, path: str | Path) -> None:
-        path = Path(path)
-        np.savez(path, A=self.A, B=self.B, C=self.C)
-        path.with_suffix(".json").write_text(json.dumps({"lift": self.lift.spec()}, indent=2))
+        Path(path).write_text(json.dumps(self.to_dict(), indent=1))
 
     @classmethod
     def load(cls, path: str | Path) -> KoopmanPredictor:
-        path = Path(path)
-        with np.load(path) as f:
-            A, B, C = f["A"], f["B"], f["C"]
-        spec = json.loads(path.with_suffix(".json").read_text())["lift"]
-        return cls(A, B, C, Dictionary.from_spec(spec))
+        return cls.from_dict(json.loads(Path(path).read_text()))
 
 
 def edmd_with_input(X: np.ndarray, Y: np.ndarray, U: np.ndarray, lift: Dictionary) -> KoopmanPredictor:

@@ -2,7 +2,8 @@
 
 The problem (p3 eq. 4, p1 eq. 28), over a horizon of N steps from the current lifted state z0:
 
-    min_{u_0..u_{N-1}, eps}  sum_{i=1..N} ||y_i - r_i||_Q^2 + sum_{i=0..N-1} ||u_i||_R^2 + rho eps^2 + rho1 eps
+    min_{u_0..u_{N-1}, eps}  sum_{i=1..N} ||y_i - r_i||_Q^2 + sum_{i=0..N-1} ||u_i||_R^2
+                             + rho eps^2 + rho1 eps
     s.t.  z_{i+1} = A z_i + B u_i,  y_i = C z_i + d,
           u_min <= u_i <= u_max,
           y_min - eps <= y_i <= y_max + eps,  eps >= 0.
@@ -134,9 +135,10 @@ class LinearMPC:
         """The optimal input sequence, shape (N, m)."""
         q, lo, hi = self.qp_vectors(z0, r, d)
         self._solver.update(q=q, l=lo, u=hi)
-        res = self._solver.solve()
+        res = self._solver.solve(raise_error=False)
         self.last_status = res.info.status
-        if res.info.status_val not in (osqp.SolverStatus.OSQP_SOLVED, osqp.SolverStatus.OSQP_SOLVED_INACCURATE):
+        solved = (osqp.SolverStatus.OSQP_SOLVED, osqp.SolverStatus.OSQP_SOLVED_INACCURATE)
+        if res.info.status_val not in solved:
             raise RuntimeError(f"OSQP failed: {res.info.status}")
         self.last_solution = res.x
         return res.x[: self._nu].reshape(self.N, self.m)

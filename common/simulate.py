@@ -63,7 +63,8 @@ def run_closed_loop(
     elif callable(reference):
         ref = reference
     else:
-        ref = lambda k, a=np.asarray(reference, float): a[k]  # noqa: E731
+        table = np.asarray(reference, float)
+        ref = table.__getitem__
     controller.reset()
     y = _as_vector(plant.reset(rng))
     ys, us, rs, states = [], [], [], []

@@ -46,9 +46,8 @@ class TFPredictor:
         return self.tf.simulate(np.append(u, 0.0), self.dt)
 
     def save(self, path: str | Path) -> None:
-        Path(path).write_text(
-            json.dumps({"num": self.tf.num.tolist(), "den": self.tf.den.tolist(), "dt": self.dt}, indent=2)
-        )
+        d = {"kind": "tf", "num": self.tf.num.tolist(), "den": self.tf.den.tolist(), "dt": self.dt}
+        Path(path).write_text(json.dumps(d, indent=1))
 
     @classmethod
     def load(cls, path: str | Path) -> TFPredictor:
@@ -66,8 +65,7 @@ def fit_tf(y, u, dt: float) -> TFPredictor:
 
 def load_predictor(path: str | Path):
     """(A, B, C, state builder, open-loop simulator) of a saved predictor, whichever kind it is."""
-    path = Path(path)
-    if path.suffix == ".json":
+    if json.loads(Path(path).read_text())["kind"] == "tf":
         tfp = TFPredictor.load(path)
         A, B, C = tfp.matrices
         return A, B, C, ArxState(order=tfp.tf.den.size - 1), lambda y0, u: tfp.simulate(u)

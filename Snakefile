@@ -1,0 +1,48 @@
+# The replication workflow: `snakemake all` regenerates every paper's figures, tables, comparison,
+# recordings and results/REPORT.md. Each paper's rules live in papers/<paper>/workflow.smk.
+# Change a parameter: edit papers/<paper>/config.yaml, or `snakemake all --config p3_dc_motor='{seed: 4}'`.
+
+from common.config import ConfigError, load_paper_config
+from common.workflow import pin_threads
+
+pin_threads()  # inherited by every job: one BLAS thread each (DESIGN.md, "Speed")
+
+PAPERS = {
+    "p3_dc_motor": "Koopman models and MPC for speed control of an encoder DC motor",
+}
+
+_unknown = sorted(set(config) - set(PAPERS))
+if _unknown:
+    raise ConfigError(f"unknown top-level config key(s) {_unknown}; allowed: {sorted(PAPERS)}")
+CFG = {name: load_paper_config(f"papers/{name}", config.get(name)) for name in PAPERS}
+
+
+include: "papers/p3_dc_motor/workflow.smk"
+
+
+rule all:
+    default_target: True
+    input:
+        rules.p3_all.input,
+        "results/REPORT.md",
+
+
+rule report:
+    input:
+        expand("results/{paper}/comparison.csv", paper=PAPERS),
+        expand("results/{paper}/claims.csv", paper=PAPERS),
+    output:
+        report="results/REPORT.md",
+    params:
+        papers=[
+            {"name": p, "title": t, "results_dir": f"results/{p}", "readme": f"../papers/{p}/README.md"}
+            for p, t in PAPERS.items()
+        ],
+    log:
+        "results/logs/report.log",
+    benchmark:
+        "results/benchmarks/report.tsv"
+    conda:
+        "environment.yml"
+    script:
+        "scripts/report.py"

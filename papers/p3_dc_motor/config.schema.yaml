@@ -1,0 +1,86 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+title: p3_dc_motor config
+type: object
+additionalProperties: false
+required: [seed, plant, collect, predictors, validation, mpc, stepinfo]
+$defs:
+  pos: {type: number, exclusiveMinimum: 0}
+  nonneg: {type: number, minimum: 0}
+  lift_term:
+    type: object
+    required: [kind]
+    properties:
+      kind: {enum: [monomial, trigonometric, legendre]}
+      powers: {type: array, items: {type: integer, minimum: 2}, minItems: 1}
+      frequency: {type: number}
+      order: {type: integer, minimum: 1}
+    additionalProperties: false
+properties:
+  seed: {type: integer, minimum: 0}
+  plant:
+    type: object
+    additionalProperties: false
+    required: [sample_time_s, count_window_samples, lowpass_time_constant_s]
+    properties:
+      sample_time_s: {$ref: "#/$defs/pos"}
+      count_window_samples: {type: integer, minimum: 1}
+      lowpass_time_constant_s: {$ref: "#/$defs/nonneg"}
+      rated_voltage_v: {$ref: "#/$defs/pos"}
+      rated_speed_rpm: {$ref: "#/$defs/pos"}
+      gear_ratio: {$ref: "#/$defs/pos"}
+      pulses_per_motor_rev: {type: integer, minimum: 1}
+      full_duty_voltage_v: {$ref: "#/$defs/pos"}
+      pwm_levels: {type: integer, minimum: 1}
+      resistance_ohm: {$ref: "#/$defs/pos"}
+      inductance_h: {$ref: "#/$defs/pos"}
+      no_load_current_a: {$ref: "#/$defs/nonneg"}
+      coulomb_share: {type: number, minimum: 0, maximum: 1}
+      mechanical_time_constant_s: {$ref: "#/$defs/pos"}
+      substep_s: {$ref: "#/$defs/pos"}
+  collect:
+    type: object
+    additionalProperties: false
+    required: [duration_s, pwm_duty]
+    properties:
+      duration_s: {$ref: "#/$defs/pos"}
+      pwm_duty: {type: integer, minimum: 1, maximum: 255}
+  predictors:
+    type: object
+    additionalProperties: false
+    required: [Koopman_1, Koopman_2, Koopman_3]
+    properties:
+      Koopman_1: {type: array, items: {$ref: "#/$defs/lift_term"}}
+      Koopman_2: {type: array, items: {$ref: "#/$defs/lift_term"}}
+      Koopman_3: {type: array, items: {$ref: "#/$defs/lift_term"}}
+  validation:
+    type: object
+    additionalProperties: false
+    required: [transient_end_s, steady_start_s]
+    properties:
+      transient_end_s: {$ref: "#/$defs/pos"}
+      steady_start_s: {$ref: "#/$defs/pos"}
+  mpc:
+    type: object
+    additionalProperties: false
+    required: [reference_rpm, duration_s, horizon, Q, R, u_min_v, u_max_v, x_min_rpm, x_max_rpm,
+               soft_penalty, offset_free, solver_eps]
+    properties:
+      reference_rpm: {type: number, exclusiveMinimum: 0, maximum: 260}
+      duration_s: {$ref: "#/$defs/pos"}
+      horizon: {type: integer, minimum: 1, maximum: 200}
+      Q: {$ref: "#/$defs/pos"}
+      R: {$ref: "#/$defs/nonneg"}
+      u_min_v: {type: number, minimum: 0}
+      u_max_v: {type: number, exclusiveMinimum: 0}
+      x_min_rpm: {type: number}
+      x_max_rpm: {type: number}
+      soft_penalty: {$ref: "#/$defs/pos"}
+      offset_free: {type: boolean}
+      solver_eps: {type: number, exclusiveMinimum: 0, maximum: 0.01}
+  stepinfo:
+    type: object
+    additionalProperties: false
+    required: [settling_threshold, yfinal]
+    properties:
+      settling_threshold: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+      yfinal: {enum: [reference, last]}

@@ -1,0 +1,285 @@
+# Every number p3 reports, with its source; check rows are read from our result tables.
+numbers:
+- id: motor.rated_voltage
+  what: Motor rated voltage
+  source: Sec. II-E
+  value: 12
+  unit: V
+  role: setting
+- id: motor.rated_speed
+  what: Motor rated speed (output shaft)
+  source: Sec. II-E
+  value: 260
+  unit: RPM
+  role: setting
+- id: motor.gear_ratio
+  what: Gear ratio
+  source: Sec. II-E
+  value: 160
+  unit: "1"
+  role: setting
+- id: encoder.pulses_per_output_rev
+  what: Rising edges per output-shaft revolution
+  source: Sec. II-E
+  value: 480
+  unit: counts
+  role: setting
+- id: encoder.pulses_per_disc_rev
+  what: Rising edges per encoder-disc revolution
+  source: Sec. II-E
+  value: 3
+  unit: counts
+  role: setting
+- id: driver.full_duty_voltage
+  what: Motor voltage at full PWM duty
+  source: Sec. III-A
+  value: 11.84
+  unit: V
+  role: setting
+- id: driver.pwm_levels
+  what: PWM range 0..255
+  source: Sec. III-A
+  value: 255
+  unit: "1"
+  role: setting
+- id: collect.duration
+  what: Step-response experiment length
+  source: Sec. III-A
+  value: 10
+  unit: s
+  role: setting
+- id: collect.sample_time
+  what: Sampling time
+  source: Sec. III-A
+  value: 0.1
+  unit: s
+  role: setting
+- id: collect.samples
+  what: Samples in X, Y, U
+  source: Sec. III-A
+  value: 100
+  unit: "1"
+  role: setting
+- id: collect.step_voltage
+  what: Step input voltage
+  source: Sec. III-A
+  value: 12
+  unit: V
+  role: setting
+- id: mpc.u_min
+  what: Input lower bound
+  source: Sec. III-D
+  value: 0
+  unit: V
+  role: setting
+- id: mpc.u_max
+  what: Input upper bound
+  source: Sec. III-D
+  value: 12
+  unit: V
+  role: setting
+- id: mpc.x_min
+  what: Output lower bound
+  source: Sec. III-D
+  value: 0
+  unit: RPM
+  role: setting
+- id: mpc.x_max
+  what: Output upper bound
+  source: Sec. III-D
+  value: 260
+  unit: RPM
+  role: setting
+- id: mpc.reference
+  what: Speed reference of the tracking runs
+  source: Sec. IV, Fig. 10
+  value: 50
+  unit: RPM
+  role: setting
+- id: open_loop.koopman_1.rmse
+  what: Open-loop RMSE, Koopman_1
+  source: Sec. IV (text), Figs. 8-9
+  value: 9.085
+  unit: RPM
+  role: check
+  reproduced: {table: tables/open_loop_rmse.csv, row: Koopman_1, column: rmse_rpm}
+- id: open_loop.koopman_2.rmse
+  what: Open-loop RMSE, Koopman_2
+  source: Sec. IV (text), Figs. 8-9
+  value: 10.44
+  unit: RPM
+  role: check
+  reproduced: {table: tables/open_loop_rmse.csv, row: Koopman_2, column: rmse_rpm}
+- id: open_loop.koopman_3.rmse
+  what: Open-loop RMSE, Koopman_3
+  source: Sec. IV (text), Figs. 8-9
+  value: 9.93
+  unit: RPM
+  role: check
+  reproduced: {table: tables/open_loop_rmse.csv, row: Koopman_3, column: rmse_rpm}
+- id: open_loop.tf.rmse
+  what: Open-loop RMSE, TF
+  source: Sec. IV (text), Figs. 8-9
+  value: 9.42
+  unit: RPM
+  role: check
+  reproduced: {table: tables/open_loop_rmse.csv, row: TF, column: rmse_rpm}
+- id: table2.koopman_1.rise_time
+  what: Closed-loop rise time, Koopman_1
+  source: Table II
+  value: 0.1303
+  unit: s
+  role: check
+  reproduced: {table: tables/table2_closed_loop.csv, row: Koopman_1, column: rise_time_s}
+- id: table2.koopman_1.settling_time
+  what: Closed-loop settling time (2 %), Koopman_1
+  source: Table II
+  value: 1.2062
+  unit: s
+  role: check
+  reproduced: {table: tables/table2_closed_loop.csv, row: Koopman_1, column: settling_time_s}
+- id: table2.koopman_1.overshoot
+  what: Closed-loop overshoot, Koopman_1
+  source: Table II
+  value: 27.29
+  unit: "%"
+  role: check
+  reproduced: {table: tables/table2_closed_loop.csv, row: Koopman_1, column: overshoot_pct}
+- id: table2.koopman_1.rmse
+  what: Closed-loop RMSE, Koopman_1
+  source: Table II
+  value: 3.88
+  unit: RPM
+  role: check
+  reproduced: {table: tables/table2_closed_loop.csv, row: Koopman_1, column: rmse_rpm}
+- id: table2.koopman_2.rise_time
+  what: Closed-loop rise time, Koopman_2
+  source: Table II
+  value: 0.1309
+  unit: s
+  role: check
+  reproduced: {table: tables/table2_closed_loop.csv, row: Koopman_2, column: rise_time_s}
+- id: table2.koopman_2.settling_time
+  what: Closed-loop settling time (2 %), Koopman_2
+  source: Table II
+  value: 1.2323
+  unit: s
+  role: check
+  reproduced: {table: tables/table2_closed_loop.csv, row: Koopman_2, column: settling_time_s}
+- id: table2.koopman_2.overshoot
+  what: Closed-loop overshoot, Koopman_2
+  source: Table II
+  value: 30.26
+  unit: "%"
+  role: check
+  reproduced: {table: tables/table2_closed_loop.csv, row: Koopman_2, column: overshoot_pct}
+- id: table2.koopman_2.rmse
+  what: Closed-loop RMSE, Koopman_2
+  source: Table II
+  value: 4.52
+  unit: RPM
+  role: check
+  reproduced: {table: tables/table2_closed_loop.csv, row: Koopman_2, column: rmse_rpm}
+- id: table2.koopman_3.rise_time
+  what: Closed-loop rise time, Koopman_3
+  source: Table II
+  value: 0.1464
+  unit: s
+  role: check
+  reproduced: {table: tables/table2_closed_loop.csv, row: Koopman_3, column: rise_time_s}
+- id: table2.koopman_3.settling_time
+  what: Closed-loop settling time (2 %), Koopman_3
+  source: Table II
+  value: 0.8068
+  unit: s
+  role: check
+  reproduced: {table: tables/table2_closed_loop.csv, row: Koopman_3, column: settling_time_s}
+- id: table2.koopman_3.overshoot
+  what: Closed-loop overshoot, Koopman_3
+  source: Table II
+  value: 15.44
+  unit: "%"
+  role: check
+  reproduced: {table: tables/table2_closed_loop.csv, row: Koopman_3, column: overshoot_pct}
+- id: table2.koopman_3.rmse
+  what: Closed-loop RMSE, Koopman_3
+  source: Table II
+  value: 4.2
+  unit: RPM
+  role: check
+  reproduced: {table: tables/table2_closed_loop.csv, row: Koopman_3, column: rmse_rpm}
+- id: table2.tf.rise_time
+  what: Closed-loop rise time, TF
+  source: Table II
+  value: 0.1366
+  unit: s
+  role: check
+  reproduced: {table: tables/table2_closed_loop.csv, row: TF, column: rise_time_s}
+- id: table2.tf.settling_time
+  what: Closed-loop settling time (2 %), TF
+  source: Table II
+  value: 0.8238
+  unit: s
+  role: check
+  reproduced: {table: tables/table2_closed_loop.csv, row: TF, column: settling_time_s}
+- id: table2.tf.overshoot
+  what: Closed-loop overshoot, TF
+  source: Table II
+  value: 15.11
+  unit: "%"
+  role: check
+  reproduced: {table: tables/table2_closed_loop.csv, row: TF, column: overshoot_pct}
+- id: table2.tf.rmse
+  what: Closed-loop RMSE, TF
+  source: Table II
+  value: 4.14
+  unit: RPM
+  role: check
+  reproduced: {table: tables/table2_closed_loop.csv, row: TF, column: rmse_rpm}
+claims:
+  - id: tf_transient_better
+    text: '"the transient response characteristics are better captured by the TF model" (Sec. IV)'
+    uses:
+      koopman_1: {table: tables/open_loop_rmse.csv, row: Koopman_1, column: transient_rmse_rpm}
+      koopman_2: {table: tables/open_loop_rmse.csv, row: Koopman_2, column: transient_rmse_rpm}
+      koopman_3: {table: tables/open_loop_rmse.csv, row: Koopman_3, column: transient_rmse_rpm}
+      tf: {table: tables/open_loop_rmse.csv, row: TF, column: transient_rmse_rpm}
+    holds_if: "tf < min(koopman_1, koopman_2, koopman_3)"
+  - id: koopman_steady_better
+    text: '"the steady-state response is better captured by Koopman-based models" (Sec. IV)'
+    uses:
+      koopman_1: {table: tables/open_loop_rmse.csv, row: Koopman_1, column: steady_mean_abs_error_rpm}
+      koopman_2: {table: tables/open_loop_rmse.csv, row: Koopman_2, column: steady_mean_abs_error_rpm}
+      koopman_3: {table: tables/open_loop_rmse.csv, row: Koopman_3, column: steady_mean_abs_error_rpm}
+      tf: {table: tables/open_loop_rmse.csv, row: TF, column: steady_mean_abs_error_rpm}
+    holds_if: "max(koopman_1, koopman_2, koopman_3) < tf"
+  - id: k12_higher_overshoot
+    text: '"the Koopman_1, Koopman_2 models are having a higher overshoot" (Sec. IV, Table II)'
+    uses:
+      koopman_1: {table: tables/table2_closed_loop.csv, row: Koopman_1, column: overshoot_pct}
+      koopman_2: {table: tables/table2_closed_loop.csv, row: Koopman_2, column: overshoot_pct}
+      koopman_3: {table: tables/table2_closed_loop.csv, row: Koopman_3, column: overshoot_pct}
+      tf: {table: tables/table2_closed_loop.csv, row: TF, column: overshoot_pct}
+    holds_if: "min(koopman_1, koopman_2) > max(koopman_3, tf)"
+  - id: k12_faster_rise
+    text: '"... with a faster rise time" (Sec. IV, Table II)'
+    uses:
+      koopman_1: {table: tables/table2_closed_loop.csv, row: Koopman_1, column: rise_time_s}
+      koopman_2: {table: tables/table2_closed_loop.csv, row: Koopman_2, column: rise_time_s}
+      koopman_3: {table: tables/table2_closed_loop.csv, row: Koopman_3, column: rise_time_s}
+      tf: {table: tables/table2_closed_loop.csv, row: TF, column: rise_time_s}
+    holds_if: "max(koopman_1, koopman_2) < min(koopman_3, tf)"
+  - id: k3_tf_similar
+    text: '"the Koopman_3 and TF models have lower overshoot and approximately similar closed-loop characteristics" (Sec. IV); similar read as overshoot within 25 % of each other'
+    uses:
+      k3: {table: tables/table2_closed_loop.csv, row: Koopman_3, column: overshoot_pct}
+      tf: {table: tables/table2_closed_loop.csv, row: TF, column: overshoot_pct}
+    holds_if: "abs(k3 - tf) <= 0.25 * max(k3, tf)"
+  - id: koopman1_best_steady_rmse
+    text: '"the steady-state results using Koopman models are better than those of the transfer function model" (Sec. V); Table II has Koopman_1 the lowest closed-loop RMSE'
+    uses:
+      koopman_1: {table: tables/table2_closed_loop.csv, row: Koopman_1, column: rmse_rpm}
+      koopman_2: {table: tables/table2_closed_loop.csv, row: Koopman_2, column: rmse_rpm}
+      koopman_3: {table: tables/table2_closed_loop.csv, row: Koopman_3, column: rmse_rpm}
+      tf: {table: tables/table2_closed_loop.csv, row: TF, column: rmse_rpm}
+    holds_if: "koopman_1 < tf"

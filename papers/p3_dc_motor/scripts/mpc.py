@@ -1,0 +1,44 @@
+"""Rule p3_mpc: MPC tracking of the reference with one predictor (Sec. III-D, Figs. 10, 11)."""
+
+import time
+
+from common.recording import log_series, open_recording, send_time_series_blueprint
+from common.workflow import rule_logger, stage
+from papers.p3_dc_motor.experiments import run_mpc
+
+
+def main(smk):
+    log = rule_logger(smk)
+    name = smk.wildcards.predictor
+    with stage(log, f"MPC with {name}"):
+        t0 = time.perf_counter()
+        traj, controller = run_mpc(smk.params.cfg, name, smk.input.model)
+        elapsed = time.perf_counter() - t0
+    log.info(
+        "%d steps, %.1f ms per step (plant included); inaccurate QP solves: %d; final speed %.2f RPM",
+        len(traj.t) - 1, 1e3 * elapsed / (len(traj.t) - 1), controller.inaccurate_solves, traj.y[-1, 0],
+    )  # fmt: skip
+    traj.save(smk.output.run)
+    rec = open_recording(smk.output.rrd, "p3_dc_motor")
+    base = f"/mpc/{name}"
+    log_series(rec, f"{base}/speed_rpm", traj.t, traj.y, "measured speed [RPM]")
+    log_series(rec, f"{base}/reference_rpm", traj.t, traj.r, "reference [RPM]")
+    log_series(rec, f"{base}/true_speed_rpm", traj.t, traj.extras["output_speed_rpm"], "true speed [RPM]")
+    log_series(rec, f"{base}/input_v", traj.t[:-1], traj.u[:-1], "MPC input [V]")
+    log_series(rec, f"{base}/motor_voltage_v", traj.t, traj.extras["motor_voltage_v"], "PWM voltage [V]")
+    send_time_series_blueprint(
+        rec,
+        {
+            f"Fig. 10: speed, {name} [RPM]": [
+                f"{base}/speed_rpm",
+                f"{base}/reference_rpm",
+                f"{base}/true_speed_rpm",
+            ],
+            f"Fig. 11: input, {name} [V]": [f"{base}/input_v", f"{base}/motor_voltage_v"],
+        },
+    )
+    rec.flush()
+
+
+if "snakemake" in globals():
+    main(snakemake)  # noqa: F821

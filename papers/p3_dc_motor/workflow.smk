@@ -1,0 +1,158 @@
+# Paper 3 (DC motor, Koopman MPC): collect -> identify -> open loop / MPC runs -> figures, tables -> compare.
+
+P3 = CFG["p3_dc_motor"]
+P3R = "results/p3_dc_motor"
+P3_PREDICTORS = ["Koopman_1", "Koopman_2", "Koopman_3", "TF"]
+P3_FIGURES = [
+    "fig07_step_response_data",
+    "fig08_open_loop_prediction",
+    "fig09_open_loop_error",
+    "fig10_mpc_tracking",
+    "fig11_mpc_input",
+]
+
+
+wildcard_constraints:
+    predictor="|".join(P3_PREDICTORS),
+
+
+rule p3_all:
+    input:
+        expand(f"{P3R}/figures/{{fig}}.{{ext}}", fig=P3_FIGURES, ext=["png", "pdf"]),
+        expand(f"{P3R}/tables/{{t}}.{{ext}}", t=["table1_observables", "tf_model", "open_loop_rmse", "table2_closed_loop"], ext=["csv", "md"]),
+        expand(f"{P3R}/recordings/mpc_{{p}}.rrd", p=P3_PREDICTORS),
+        f"{P3R}/recordings/step_response.rrd",
+        f"{P3R}/recordings/open_loop.rrd",
+        f"{P3R}/comparison.csv",
+        f"{P3R}/comparison.md",
+
+
+rule p3_collect:
+    output:
+        data=f"{P3R}/data/step_response.npz",
+        rrd=f"{P3R}/recordings/step_response.rrd",
+    params:
+        cfg={k: P3[k] for k in ("seed", "plant", "collect")},
+    log:
+        f"{P3R}/logs/collect.log",
+    benchmark:
+        f"{P3R}/benchmarks/collect.tsv"
+    conda:
+        "../../environment.yml"
+    script:
+        "scripts/collect.py"
+
+
+rule p3_identify:
+    input:
+        data=rules.p3_collect.output.data,
+    output:
+        models=expand(f"{P3R}/models/{{p}}.json", p=P3_PREDICTORS),
+        table1=f"{P3R}/tables/table1_observables.csv",
+        table1_md=f"{P3R}/tables/table1_observables.md",
+        tf_table=f"{P3R}/tables/tf_model.csv",
+        tf_table_md=f"{P3R}/tables/tf_model.md",
+    params:
+        cfg={k: P3[k] for k in ("plant", "predictors")},
+    log:
+        f"{P3R}/logs/identify.log",
+    benchmark:
+        f"{P3R}/benchmarks/identify.tsv"
+    conda:
+        "../../environment.yml"
+    script:
+        "scripts/identify.py"
+
+
+rule p3_open_loop:
+    input:
+        data=rules.p3_collect.output.data,
+        models=rules.p3_identify.output.models,
+    output:
+        run=f"{P3R}/runs/open_loop.npz",
+        table=f"{P3R}/tables/open_loop_rmse.csv",
+        table_md=f"{P3R}/tables/open_loop_rmse.md",
+        rrd=f"{P3R}/recordings/open_loop.rrd",
+    params:
+        cfg={"validation": P3["validation"]},
+    log:
+        f"{P3R}/logs/open_loop.log",
+    benchmark:
+        f"{P3R}/benchmarks/open_loop.tsv"
+    conda:
+        "../../environment.yml"
+    script:
+        "scripts/open_loop.py"
+
+
+rule p3_mpc:
+    input:
+        model=f"{P3R}/models/{{predictor}}.json",
+    output:
+        run=f"{P3R}/runs/mpc_{{predictor}}.npz",
+        rrd=f"{P3R}/recordings/mpc_{{predictor}}.rrd",
+    params:
+        cfg={k: P3[k] for k in ("seed", "plant", "mpc")},
+    log:
+        f"{P3R}/logs/mpc_{{predictor}}.log",
+    benchmark:
+        f"{P3R}/benchmarks/mpc_{{predictor}}.tsv"
+    conda:
+        "../../environment.yml"
+    script:
+        "scripts/mpc.py"
+
+
+rule p3_table2:
+    input:
+        runs=expand(f"{P3R}/runs/mpc_{{p}}.npz", p=P3_PREDICTORS),
+    output:
+        table=f"{P3R}/tables/table2_closed_loop.csv",
+        table_md=f"{P3R}/tables/table2_closed_loop.md",
+    params:
+        cfg={"stepinfo": P3["stepinfo"]},
+    log:
+        f"{P3R}/logs/table2.log",
+    benchmark:
+        f"{P3R}/benchmarks/table2.tsv"
+    conda:
+        "../../environment.yml"
+    script:
+        "scripts/table2.py"
+
+
+rule p3_figures:
+    input:
+        data=rules.p3_collect.output.data,
+        open_loop=rules.p3_open_loop.output.run,
+        runs=expand(f"{P3R}/runs/mpc_{{p}}.npz", p=P3_PREDICTORS),
+    output:
+        expand(f"{P3R}/figures/{{fig}}.png", fig=P3_FIGURES),
+        expand(f"{P3R}/figures/{{fig}}.pdf", fig=P3_FIGURES),
+    log:
+        f"{P3R}/logs/figures.log",
+    benchmark:
+        f"{P3R}/benchmarks/figures.tsv"
+    conda:
+        "../../environment.yml"
+    script:
+        "scripts/figures.py"
+
+
+rule p3_compare:
+    input:
+        published="papers/p3_dc_motor/published.yaml",
+        tables=[rules.p3_open_loop.output.table, rules.p3_table2.output.table],
+    output:
+        comparison=f"{P3R}/comparison.csv",
+        comparison_md=f"{P3R}/comparison.md",
+        claims=f"{P3R}/claims.csv",
+        claims_md=f"{P3R}/claims.md",
+    log:
+        f"{P3R}/logs/compare.log",
+    benchmark:
+        f"{P3R}/benchmarks/compare.tsv"
+    conda:
+        "../../environment.yml"
+    script:
+        "../../scripts/compare.py"

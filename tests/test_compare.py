@@ -1,0 +1,61 @@
+import math
+
+import pytest
+import yaml
+
+from common.compare import DEVIATES, REPRODUCED, SAME_ORDER, compare, evaluate, verdict
+
+
+def test_verdict_thresholds_are_fixed_at_25_and_100_percent():
+    assert verdict(10.0, 12.5) == (0.25, REPRODUCED)
+    assert verdict(10.0, 12.6)[1] == SAME_ORDER
+    assert verdict(10.0, 20.0)[1] == SAME_ORDER
+    assert verdict(10.0, 20.1)[1] == DEVIATES
+    assert verdict(10.0, math.nan)[1] == DEVIATES
+
+
+def test_a_signed_mean_near_zero_is_judged_on_its_scale():
+    assert verdict(0.001, 0.02, scale=0.1)[1] == REPRODUCED
+    with pytest.raises(ValueError, match="scale"):
+        verdict(0.0, 0.1)
+
+
+def test_claim_expressions():
+    names = {"a": 1.0, "b": 2.0, "c": 3.0}
+    assert evaluate("a < b < c", names) is True
+    assert evaluate("max(a, b) < c and not a > b", names) is True
+    assert evaluate("abs(a - c) <= 0.5 * b", names) is False
+    with pytest.raises(KeyError, match="unknown name"):
+        evaluate("d < a", names)
+    with pytest.raises(ValueError, match="unsupported"):
+        evaluate("__import__('os')", names)
+
+
+def test_compare_reads_reproduced_values_from_the_result_tables(tmp_path):
+    (tmp_path / "tables").mkdir()
+    (tmp_path / "tables" / "t.csv").write_text("name,err\nA,1.1\nB,5.0\n")
+    published = {
+        "numbers": [
+            {"id": "a", "what": "x", "source": "T1", "value": 1.0, "role": "check",
+             "reproduced": {"table": "tables/t.csv", "row": "A", "column": "err"}},
+            {"id": "b", "what": "y", "source": "T1", "value": 1.0, "role": "calibration"},
+        ],
+        "claims": [{"id": "c", "text": "A beats B", "holds_if": "a < b",
+                    "uses": {"a": {"table": "tables/t.csv", "row": "A", "column": "err"},
+                             "b": {"table": "tables/t.csv", "row": "B", "column": "err"}}}],
+    }  # fmt: skip
+    path = tmp_path / "published.yaml"
+    path.write_text(yaml.safe_dump(published))
+    rows, claims = compare(path, tmp_path)
+    assert rows[0]["reproduced"] == 1.1 and rows[0]["verdict"] == REPRODUCED
+    assert rows[1]["verdict"].startswith("calibration")
+    assert claims[0]["holds"] is True
+
+
+def test_a_check_row_without_a_source_table_is_refused(tmp_path):
+    path = tmp_path / "published.yaml"
+    path.write_text(
+        yaml.safe_dump({"numbers": [{"id": "a", "what": "x", "source": "s", "value": 1, "role": "check"}]})
+    )
+    with pytest.raises(ValueError, match="reproduced"):
+        compare(path, tmp_path)
