@@ -22,6 +22,8 @@ import numpy as np
 import osqp
 import scipy.sparse as sp
 
+_SOLVED = (osqp.SolverStatus.OSQP_SOLVED, osqp.SolverStatus.OSQP_SOLVED_INACCURATE)
+
 
 def prediction_matrices(A, B, C, horizon: int):
     """Phi (N p x n) and Gamma (N p x N m) with [y_1; ...; y_N] = Phi z0 + Gamma [u_0; ...; u_{N-1}]."""
@@ -109,39 +111,51 @@ class LinearMPC:
             max_iter=max_iter,
             verbose=False,
         )
-        self._lu_u = (np.tile(self.u_min, horizon), np.tile(self.u_max, horizon))
+        # The per-step vectors, preallocated; l and u hold [u bounds; y upper rows; y lower rows; eps >= 0].
+        big = osqp.constant("OSQP_INFTY")  # OSQP's infinity: bounds beyond it are clipped here, once
+        ny = horizon * p
+        self._q = np.zeros(nv)
+        self._q[nu:] = self._q_tail
+        self._l = np.full(Acon.shape[0], -big)
+        self._u = np.full(Acon.shape[0], big)
+        self._l[:nu], self._u[:nu] = np.tile(self.u_min, horizon), np.tile(self.u_max, horizon)
+        if self.soft:
+            self._l[-1] = 0.0
+        self._y_hi = np.minimum(np.tile(self.y_max, horizon), big)
+        self._y_lo = np.maximum(np.tile(self.y_min, horizon), -big)
+        self._rows_hi = slice(nu, nu + ny)
+        self._rows_lo = slice(nu + ny, nu + 2 * ny)
+        # The extension object under osqp.OSQP: its public solve() rebuilds a namespace of every info
+        # field on each call, which costs more than the QP itself here (osqp pinned in requirements.lock).
+        self._ext = self._solver._solver
         self.last_solution: np.ndarray | None = None
         self.last_status = ""
 
-    def _stack(self, v, length):
-        v = np.asarray(v, float)
-        return np.tile(np.broadcast_to(v, (length,)), self.N) if v.ndim <= 1 else v.reshape(-1)
-
     def qp_vectors(self, z0, r, d=0.0):
-        """q, l, u of the QP for this step (r: one reference for the horizon, or one per step (N, p))."""
-        z0 = np.asarray(z0, float)
-        free = self.Phi @ z0 + self._stack(d, self.p)  # y with U = 0
-        q = np.concatenate([self._G @ (free - self._stack(r, self.p)), self._q_tail])
-        lo, hi = self._lu_u
+        """q, l, u of the QP for this step; r and d are scalars, p-vectors, or one per step (N, p).
+
+        Written for speed (this is the per-step hot path): reshapes and broadcasting, no tiling.
+        """
+        free = (self.Phi @ z0).reshape(self.N, self.p) + d  # outputs with U = 0: Phi z0 + d
+        self._q[: self._nu] = self._G @ (free - r).reshape(-1)
         if self.soft:
-            y_hi = np.tile(self.y_max, self.N) - free
-            y_lo = np.tile(self.y_min, self.N) - free
-            inf = np.full_like(y_hi, np.inf)
-            lo = np.concatenate([lo, -inf, y_lo, [0.0]])
-            hi = np.concatenate([hi, y_hi, inf, [np.inf]])
-        return q, lo, hi
+            free = free.reshape(-1)
+            np.subtract(self._y_hi, free, out=self._u[self._rows_hi])
+            np.subtract(self._y_lo, free, out=self._l[self._rows_lo])
+        return self._q, self._l, self._u
 
     def solve_sequence(self, z0, r, d=0.0) -> np.ndarray:
-        """The optimal input sequence, shape (N, m)."""
+        """The optimal input sequence, shape (N, m), warm-started from the previous solution."""
         q, lo, hi = self.qp_vectors(z0, r, d)
-        self._solver.update(q=q, l=lo, u=hi)
-        res = self._solver.solve(raise_error=False)
-        self.last_status = res.info.status
-        solved = (osqp.SolverStatus.OSQP_SOLVED, osqp.SolverStatus.OSQP_SOLVED_INACCURATE)
-        if res.info.status_val not in solved:
-            raise RuntimeError(f"OSQP failed: {res.info.status}")
-        self.last_solution = res.x
-        return res.x[: self._nu].reshape(self.N, self.m)
+        self._ext.update_data_vec(q=q, l=lo, u=hi)
+        self._ext.solve()
+        info = self._ext.info
+        self.last_status = info.status
+        if info.status_val not in _SOLVED:
+            raise RuntimeError(f"OSQP failed: {info.status}")
+        x = self._ext.solution.x
+        self.last_solution = x
+        return x[: self._nu].reshape(self.N, self.m)
 
     def solve(self, z0, r, d=0.0) -> np.ndarray:
         """First input u_0 of the optimal sequence (receding horizon)."""

@@ -44,7 +44,7 @@ mpc:                           # Sec. III-D: the same MPC for all four predictor
   x_max_rpm: 260.0             # Sec. III-D
   soft_penalty: 10000.0        # weight of the output-bound slack (linear and quadratic)
   offset_free: true            # output-disturbance estimate, as MATLAB's MPC block adds by default
-  solver_eps: 1.0e-8           # OSQP absolute and relative tolerance
+  solver_eps: 1.0e-6           # OSQP abs. and rel. tolerance; polishing then gives the exact active-set solution
 
 stepinfo:                      # Table II as MATLAB stepinfo defines it
   settling_threshold: 0.02

@@ -1,0 +1,111 @@
+# ---
+# jupyter:
+#   jupytext:
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#   kernelspec:
+#     display_name: Python 3
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# # Paper 3: Koopman models and MPC for an encoder DC motor, re-run on a simulated motor
+#
+# This notebook walks through what `snakemake p3_all` produced: the step data, the four predictors
+# (Koopman_1, _2, _3 of Table I and the `tfest` TF), their open-loop validation (Figs. 8, 9), the MPC
+# runs (Figs. 10, 11, Table II) and the published-vs-reproduced comparison. It reads `results/` only;
+# run the workflow first (`bash run.sh reproduce p3_all`).
+
+# %%
+import json
+from pathlib import Path
+
+import matplotlib.pyplot as plt
+import numpy as np
+from IPython.display import Image, Markdown, display
+
+from common.recording import read_scalars
+from common.simulate import Trajectory
+from common.tables import read_table
+
+ROOT = next(p for p in [Path.cwd(), *Path.cwd().parents] if (p / "Snakefile").exists())
+RES = ROOT / "results" / "p3_dc_motor"
+
+
+def show_table(name):
+    display(Markdown((RES / "tables" / f"{name}.md").read_text()))
+
+
+# %% [markdown]
+# ## The plant and its measured speed (Fig. 7)
+# The motor is simulated from its electrical and mechanical equations (see `plant.py`); the measured
+# speed comes from counting encoder edges over one 0.1 s sample and low-pass filtering. Its roughness is
+# the count's quantisation, 60 / (480 x 0.1) = 1.25 RPM per edge, not added noise.
+
+# %%
+data = Trajectory.load(RES / "data" / "step_response.npz")
+display(Image(filename=str(RES / "figures" / "fig07_step_response_data.png")))
+unfiltered = data.extras["unfiltered_rpm"]
+print("distinct unfiltered speeds in the last 5 s [RPM]:", np.unique(unfiltered[data.t >= 5]))
+
+# %% [markdown]
+# ## The four predictors (Table I and the TF)
+
+# %%
+show_table("table1_observables")
+show_table("tf_model")
+for name in ("Koopman_1", "Koopman_2", "Koopman_3"):
+    model = json.loads((RES / "models" / f"{name}.json").read_text())
+    print(name, "A =", np.round(np.array(model["A"]), 4).tolist())
+
+# %% [markdown]
+# ## Open-loop validation (Figs. 8, 9)
+
+# %%
+display(Image(filename=str(RES / "figures" / "fig08_open_loop_prediction.png")))
+display(Image(filename=str(RES / "figures" / "fig09_open_loop_error.png")))
+show_table("open_loop_rmse")
+
+# %% [markdown]
+# ## MPC tracking of 50 RPM (Figs. 10, 11, Table II)
+
+# %%
+display(Image(filename=str(RES / "figures" / "fig10_mpc_tracking.png")))
+display(Image(filename=str(RES / "figures" / "fig11_mpc_input.png")))
+show_table("table2_closed_loop")
+
+# %% [markdown]
+# The 2 % settling band around 50 RPM is +-1 RPM, narrower than one encoder count (1.25 RPM) at this
+# window: the measured speed can only settle in the band where the low-pass filter averages the count's
+# jitter. The true shaft speed (recorded beside it) is much smoother:
+
+# %%
+run = Trajectory.load(RES / "runs" / "mpc_TF.npz")
+fig, ax = plt.subplots(figsize=(6.4, 3.2))
+ax.plot(run.t, run.y[:, 0], label="measured (TF predictor)")
+ax.plot(run.t, run.extras["output_speed_rpm"], "--", label="true shaft speed")
+ax.axhspan(49, 51, color="0.9", label="2 % band")
+ax.set(xlabel="time [s]", ylabel="speed [RPM]", ylim=(40, 60))
+ax.legend()
+plt.show()
+
+# %% [markdown]
+# ## Published vs reproduced
+
+# %%
+display(Markdown((RES / "comparison.md").read_text()))
+display(Markdown((RES / "claims.md").read_text()))
+
+# %% [markdown]
+# ## The recordings
+# Every run is in `results/p3_dc_motor/recordings/` (`rerun results/p3_dc_motor/recordings/mpc_TF.rrd`).
+# Read back here, the recorded speed equals the run's saved trajectory:
+
+# %%
+scalars = read_scalars(RES / "recordings" / "mpc_TF.rrd")
+print(sorted(scalars))
+assert np.allclose(scalars["/mpc/TF/speed_rpm"], run.y[:, 0])
+print("verdicts:", {v: sum(r["verdict"] == v for r in read_table(RES / "comparison.csv"))
+                    for v in ("reproduced", "same order", "deviates")})  # fmt: skip

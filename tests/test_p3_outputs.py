@@ -1,0 +1,99 @@
+"""Tests that read the workflow's outputs for paper 3 (run `snakemake all` or `bash run.sh test` first)."""
+
+import json
+
+import numpy as np
+import pytest
+import yaml
+
+from common.compare import DEVIATES, REPRODUCED, SAME_ORDER
+from common.recording import read_scalars
+from common.simulate import Trajectory
+from common.tables import read_table
+from papers.p3_dc_motor.experiments import PREDICTORS, closed_loop_metrics, open_loop_errors
+
+
+@pytest.fixture
+def results(repo):
+    path = repo / "results" / "p3_dc_motor"
+    if not (path / "comparison.csv").exists():
+        pytest.fail("results/p3_dc_motor is missing: run `snakemake all` first")
+    return path
+
+
+@pytest.fixture
+def cfg(repo):
+    from common.config import load_paper_config
+
+    return load_paper_config(repo / "papers" / "p3_dc_motor")
+
+
+def test_every_check_row_is_read_from_the_results_and_judged(repo, results):
+    published = yaml.safe_load((repo / "papers" / "p3_dc_motor" / "published.yaml").read_text())
+    checks = {p["id"]: p for p in published["numbers"] if p["role"] == "check"}
+    rows = {r["id"]: r for r in read_table(results / "comparison.csv")}
+    assert set(checks) <= set(rows)
+    for pid, p in checks.items():
+        where = p["reproduced"]
+        table = {r[next(iter(r))]: r for r in read_table(results / where["table"])}
+        ours = float(table[where["row"]][where["column"]])
+        assert float(rows[pid]["reproduced"]) == pytest.approx(ours, rel=1e-3, nan_ok=True)
+        assert rows[pid]["verdict"] in (REPRODUCED, SAME_ORDER, DEVIATES)
+
+
+def test_table2_is_what_the_closed_loop_runs_give(results, cfg):
+    table = {r["predictor"]: r for r in read_table(results / "tables" / "table2_closed_loop.csv")}
+    for name in PREDICTORS:
+        metrics = closed_loop_metrics(Trajectory.load(results / "runs" / f"mpc_{name}.npz"), cfg["stepinfo"])
+        for key, value in metrics.items():
+            assert float(table[name][key]) == pytest.approx(value, rel=1e-3, nan_ok=True)
+
+
+def test_open_loop_rmse_is_what_the_open_loop_run_gives(results, cfg):
+    table = {r["predictor"]: r for r in read_table(results / "tables" / "open_loop_rmse.csv")}
+    with np.load(results / "runs" / "open_loop.npz") as run:
+        for name in PREDICTORS:
+            errors = open_loop_errors(run["t"], run["y"], run[name], **cfg["validation"])
+            assert float(table[name]["rmse_rpm"]) == pytest.approx(errors["rmse_rpm"], rel=1e-3)
+
+
+def test_mpc_runs_respect_the_input_bounds_and_reach_the_reference(results, cfg):
+    for name in PREDICTORS:
+        traj = Trajectory.load(results / "runs" / f"mpc_{name}.npz")
+        u = traj.u[:-1, 0]
+        assert u.min() >= cfg["mpc"]["u_min_v"] - 1e-6 and u.max() <= cfg["mpc"]["u_max_v"] + 1e-6
+        late = traj.y[traj.t >= 5.0, 0]
+        assert abs(late.mean() - cfg["mpc"]["reference_rpm"]) < 2.0, name  # offset-free on average
+
+
+def test_koopman_models_read_the_state_out_of_the_lift(results):
+    for name in ("Koopman_1", "Koopman_2", "Koopman_3"):
+        model = json.loads((results / "models" / f"{name}.json").read_text())
+        C = np.array(model["C"])
+        assert C[0, 0] == 1.0 and np.all(C[0, 1:] == 0.0)
+    assert np.array(json.loads((results / "models" / "Koopman_2.json").read_text())["A"]).shape == (3, 3)
+
+
+def test_recordings_hold_the_runs(results):
+    for name in PREDICTORS:
+        scalars = read_scalars(results / "recordings" / f"mpc_{name}.rrd")
+        traj = Trajectory.load(results / "runs" / f"mpc_{name}.npz")
+        np.testing.assert_allclose(scalars[f"/mpc/{name}/speed_rpm"], traj.y[:, 0])
+        np.testing.assert_allclose(scalars[f"/mpc/{name}/input_v"], traj.u[:-1, 0])
+        assert f"/mpc/{name}/true_speed_rpm" in scalars
+    open_loop = read_scalars(results / "recordings" / "open_loop.rrd")
+    assert {f"/open_loop/{n}/speed_rpm" for n in PREDICTORS} <= set(open_loop)
+
+
+def test_every_figure_exists_as_png_and_pdf(results):
+    for stem in ("fig07_step_response_data", "fig08_open_loop_prediction", "fig09_open_loop_error",
+                 "fig10_mpc_tracking", "fig11_mpc_input"):  # fmt: skip
+        for ext in ("png", "pdf"):
+            assert (results / "figures" / f"{stem}.{ext}").stat().st_size > 5000
+
+
+def test_report_summarises_paper_3(repo, results):
+    report = (repo / "results" / "REPORT.md").read_text()
+    assert "p3_dc_motor" in report and "reproduced" in report
+    n_checks = sum(1 for r in read_table(results / "comparison.csv") if r["verdict"] in (REPRODUCED, SAME_ORDER, DEVIATES))
+    assert f"{n_checks} published numbers checked" in report
