@@ -64,8 +64,15 @@ def cvxpy_problem(mpc, mcfg):
     U, eps = cp.Variable(mpc.N), cp.Variable(nonneg=True)
     y = mpc.Phi @ z0 + mpc.Gamma @ U + d
     rho = mcfg["soft_penalty"]
-    cost = mcfg["Q"] * cp.sum_squares(y - r) + mcfg["R"] * cp.sum_squares(U) + rho * cp.square(eps) + rho * eps
-    cons = [U >= mcfg["u_min_v"], U <= mcfg["u_max_v"], y <= mcfg["x_max_rpm"] + eps, y >= mcfg["x_min_rpm"] - eps]
+    cost = (
+        mcfg["Q"] * cp.sum_squares(y - r) + mcfg["R"] * cp.sum_squares(U) + rho * cp.square(eps) + rho * eps
+    )
+    cons = [
+        U >= mcfg["u_min_v"],
+        U <= mcfg["u_max_v"],
+        y <= mcfg["x_max_rpm"] + eps,
+        y >= mcfg["x_min_rpm"] - eps,
+    ]
     return cp.Problem(cp.Minimize(cost), cons), (z0, r, d), U, y
 
 
@@ -113,11 +120,13 @@ def main():
     n = len(rec.problems)
     fast = min(replay)
     slow = np.median(cv_times)
-    print(f"p3 MPC with {args.predictor}: lifted dimension {rec.c.mpc.A.shape[0]}, horizon {rec.c.mpc.N}, {n} steps")
+    mpc = rec.c.mpc
+    print(f"p3 MPC with {args.predictor}: lifted dimension {mpc.A.shape[0]}, horizon {mpc.N}, {n} steps")
     print(f"input bound active at {100 * u_active.mean():.0f} % of steps; output bound ({Y_MAX_RPM:g} RPM) "
           f"reached in the prediction at {100 * y_active / n:.0f} %")  # fmt: skip
     print(f"OSQP fast path, in the loop:   median {1e6 * np.median(rec.times):6.1f} us per step")
-    print(f"OSQP fast path, replayed (x5): median {1e6 * fast:6.1f} us per step (medians {np.round(np.array(replay) * 1e6, 1)})")
+    medians = np.round(np.array(replay) * 1e6, 1)
+    print(f"OSQP fast path, replayed (x5): median {1e6 * fast:6.1f} us per step (medians {medians})")
     print(f"cvxpy + OSQP (parametrised):   median {1e6 * slow:6.1f} us per step")
     print(f"speed-up {slow / fast:.0f}x; largest first-input difference {max(diffs):.1e} V")
 

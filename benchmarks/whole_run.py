@@ -20,7 +20,9 @@ def main(targets: list[str]) -> None:
     for paper in chosen:
         shutil.rmtree(results / paper, ignore_errors=True)
     t0 = time.perf_counter()
-    subprocess.run([sys.executable, "-m", "snakemake", *(targets or ["all"]), "--quiet"], cwd=ROOT, check=True)
+    subprocess.run(
+        [sys.executable, "-m", "snakemake", *(targets or ["all"]), "--quiet"], cwd=ROOT, check=True
+    )
     wall = time.perf_counter() - t0
     print(f"snakemake {' '.join(targets or ['all'])} from a clean results/: {wall:.1f} s wall")
     for paper in chosen:

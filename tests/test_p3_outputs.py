@@ -95,5 +95,9 @@ def test_every_figure_exists_as_png_and_pdf(results):
 def test_report_summarises_paper_3(repo, results):
     report = (repo / "results" / "REPORT.md").read_text()
     assert "p3_dc_motor" in report and "reproduced" in report
-    n_checks = sum(1 for r in read_table(results / "comparison.csv") if r["verdict"] in (REPRODUCED, SAME_ORDER, DEVIATES))
+    n_checks = sum(
+        1
+        for r in read_table(results / "comparison.csv")
+        if r["verdict"] in (REPRODUCED, SAME_ORDER, DEVIATES)
+    )
     assert f"{n_checks} published numbers checked" in report
