@@ -15,6 +15,7 @@ _unknown = sorted(set(config) - set(PAPERS))
 if _unknown:
     raise ConfigError(f"unknown top-level config key(s) {_unknown}; allowed: {sorted(PAPERS)}")
 CFG = {name: load_paper_config(f"papers/{name}", config.get(name)) for name in PAPERS}
+FIGURES = {}  # paper -> its figure PNGs; each workflow.smk fills in its own, the report links them
 
 
 include: "papers/p3_dc_motor/workflow.smk"
@@ -31,11 +32,18 @@ rule report:
     input:
         expand("results/{paper}/comparison.csv", paper=PAPERS),
         expand("results/{paper}/claims.csv", paper=PAPERS),
+        [png for pngs in FIGURES.values() for png in pngs],
     output:
         report="results/REPORT.md",
     params:
         papers=[
-            {"name": p, "title": t, "results_dir": f"results/{p}", "readme": f"../papers/{p}/README.md"}
+            {
+                "name": p,
+                "title": t,
+                "results_dir": f"results/{p}",
+                "readme": f"../papers/{p}/README.md",
+                "figures": FIGURES[p],
+            }
             for p, t in PAPERS.items()
         ],
     log:

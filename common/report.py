@@ -8,7 +8,7 @@ from common.compare import summary
 from common.tables import markdown_table, read_table
 
 
-def paper_section(name: str, title: str, results_dir: Path, readme: str) -> str:
+def paper_section(name: str, title: str, results_dir: Path, readme: str, figures: list[str]) -> str:
     rows = read_table(results_dir / "comparison.csv")
     counts = summary(rows)
     checks = sum(counts.values())
@@ -29,17 +29,14 @@ def paper_section(name: str, title: str, results_dir: Path, readme: str) -> str:
         )
     cols = ["id", "published", "reproduced", "unit", "deviation", "verdict"]
     lines.append(markdown_table(cols, [[r[c] for c in cols] for r in rows]))
-    figures = sorted((results_dir / "figures").glob("*.png"))
     if figures:
-        lines.append(
-            "Figures: " + ", ".join(f"[{f.stem}]({f.relative_to(results_dir.parent)})" for f in figures)
-        )
-        lines.append("")
+        links = [f"[{Path(f).stem}]({Path(f).relative_to(results_dir.parent)})" for f in figures]
+        lines += ["Figures: " + ", ".join(links), ""]
     return "\n".join(lines)
 
 
 def write_report(papers: list[dict], out: str | Path) -> None:
-    """``papers``: dicts with name, title, results_dir, readme (path relative to results/)."""
+    """``papers``: dicts with name, title, results_dir, readme (relative to results/), figures (PNG paths)."""
     parts = [
         "# Replication report",
         "",
@@ -48,5 +45,6 @@ def write_report(papers: list[dict], out: str | Path) -> None:
         'deviates (DESIGN.md, "Published numbers").',
         "",
     ]
-    parts += [paper_section(p["name"], p["title"], Path(p["results_dir"]), p["readme"]) for p in papers]
+    for p in papers:
+        parts.append(paper_section(p["name"], p["title"], Path(p["results_dir"]), p["readme"], p["figures"]))
     Path(out).write_text("\n".join(parts))

@@ -11,6 +11,8 @@ P3_FIGURES = [
     "fig11_mpc_input",
 ]
 
+FIGURES["p3_dc_motor"] = [f"{P3R}/figures/{fig}.png" for fig in P3_FIGURES]
+
 
 wildcard_constraints:
     predictor="|".join(P3_PREDICTORS),

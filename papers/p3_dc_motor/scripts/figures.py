@@ -14,7 +14,10 @@ STYLE = {"Koopman_1": "C0", "Koopman_2": "C1", "Koopman_3": "C2", "TF": "C3"}
 
 def fig07(data: Trajectory, out: Path) -> None:
     fig, (ax_u, ax_y) = new_figure(2, 1, sharex=True, figsize=(6.4, 4.6))
-    ax_u.step(data.t[:-1], data.u[:-1, 0], where="post", color="k")
+    t_u = np.concatenate([[-0.5, 0.0], data.t[1:-1]])  # 0 V before the step at t = 0
+    u = np.concatenate([[0.0], data.u[:-1, 0]])
+    ax_u.step(t_u, u, where="post", color="k")
+    ax_u.set_ylim(-0.5, 13.0)
     ax_u.set_ylabel("input voltage u [V]")
     ax_u.set_title("Fig. 7: input-output data of the step response (100 samples, 0.1 s)")
     ax_y.plot(data.t, data.y[:, 0], "k.-", ms=3, label="measured (edge count + low-pass)")
@@ -27,12 +30,14 @@ def fig07(data: Trajectory, out: Path) -> None:
 
 def fig08_09(run, out08: Path, out09: Path) -> None:
     t, y = run["t"], run["y"]
-    fig, ax = new_figure()
-    ax.plot(t, y, "k", lw=2.2, label="true (motor)")
-    for name in PREDICTORS:
-        ax.plot(t, run[name], color=STYLE[name], label=name)
-    ax.set(xlabel="time [s]", ylabel="angular velocity [RPM]",
-           title="Fig. 8: open-loop predicted responses vs the true response")  # fmt: skip
+    fig, (ax, zoom) = new_figure(1, 2, figsize=(8.0, 3.8), gridspec_kw={"width_ratios": [3, 2]})
+    for a in (ax, zoom):
+        a.plot(t, y, "k.-", lw=2.2, ms=4, label="true (motor, measured)")
+        for name in PREDICTORS:
+            a.plot(t, run[name], color=STYLE[name], label=name)
+        a.set(xlabel="time [s]", ylabel="angular velocity [RPM]")
+    zoom.set(xlim=(0, 1.5), title="first 1.5 s")
+    ax.set_title("Fig. 8: open-loop predicted responses vs the true response")
     ax.legend(loc="lower right")
     save_figure(fig, out08)
     fig, ax = new_figure()
