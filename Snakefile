@@ -8,6 +8,7 @@ from common.workflow import pin_threads
 pin_threads()  # inherited by every job: one BLAS thread each (DESIGN.md, "Speed")
 
 PAPERS = {
+    "p1_kmpc": "Koopman MPC with Legendre lifting and a selective scheme for a slack-wire continuum manipulator",
     "p3_dc_motor": "Koopman models and MPC for speed control of an encoder DC motor",
 }
 
@@ -18,12 +19,14 @@ CFG = {name: load_paper_config(f"papers/{name}", config.get(name)) for name in P
 FIGURES = {}  # paper -> its figure PNGs; each workflow.smk fills in its own, the report links them
 
 
+include: "papers/p1_kmpc/workflow.smk"
 include: "papers/p3_dc_motor/workflow.smk"
 
 
 rule all:
     default_target: True
     input:
+        rules.p1_all.input,
         rules.p3_all.input,
         "results/REPORT.md",
 

@@ -1,13 +1,14 @@
-"""MPC step time on p3's problem: the OSQP fast path beside cvxpy (parametrised, OSQP) in the same run.
+"""MPC step time: the OSQP fast path beside cvxpy (parametrised, OSQP) on the same QPs, in the same run.
 
-    python benchmarks/mpc_step.py [--predictor TF] [--horizon 10]
+    python benchmarks/mpc_step.py --paper p3 [--predictor TF]   # lifted dimension 3, horizon 10
+    python benchmarks/mpc_step.py --paper p1                    # Legendre lift, dimension 29, horizon 20
 
-Fits the predictor on fresh step data (as the workflow does), runs the closed loop on the simulated
-motor with a reference schedule that makes the input bounds (0 and 12 V) and the output bound active
-part of the time, and records every QP. At p3's own output bound of 260 RPM nothing binds (the motor
-tops out near 256 RPM), so the benchmark lowers it to 240 RPM and steps the reference to 250 RPM.
-It then replays the recorded QPs through a fresh fast path (5 repeats; the best median is reported,
-as this machine's timing noise is of the order of the solve) and through cvxpy, and compares first inputs.
+Each paper's closed loop runs on its simulated plant with every QP recorded; the recorded QPs are then
+replayed through a fresh fast path (5 repeats; the best median is reported, as this machine's timing
+noise is of the order of one solve) and through cvxpy, and the first inputs are compared.
+p3: at its own output bound of 260 RPM nothing binds (the motor tops out near 256 RPM), so the
+benchmark lowers the bound to 240 RPM and steps the reference to 250 RPM, so that the input bounds and
+the output bound are both active part of the time. p1: the cosine run of Fig. 10 with K-MPC.
 """
 
 from __future__ import annotations
@@ -26,109 +27,130 @@ import numpy as np  # noqa: E402
 from common.config import load_paper_config  # noqa: E402
 from common.simulate import run_closed_loop  # noqa: E402
 from common.workflow import rng_for  # noqa: E402
-from papers.p3_dc_motor.experiments import build_controller, collect_step  # noqa: E402
-from papers.p3_dc_motor.plant import make_plant  # noqa: E402
-from papers.p3_dc_motor.predictors import fit_koopman, fit_tf  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
-Y_MAX_RPM = 240.0
-SCHEDULE_RPM = [50.0, 250.0, 0.0, 150.0, 250.0, 20.0]
 
 
-class Recorder:
-    """Wraps a controller's ``mpc.solve`` to time it in the loop and keep each QP's data."""
+def record_solves(mpc) -> list:
+    """Wrap ``mpc.solve`` so that every QP's (z0, r, d, u0) and its in-loop time are kept."""
+    problems, solve = [], mpc.solve
 
-    def __init__(self, controller):
-        self.c, self.times, self.problems = controller, [], []
-        solve = controller.mpc.solve
+    def recorded(z0, r, d=0.0):
+        t0 = time.perf_counter()
+        u = solve(z0, r, d)
+        problems.append(
+            (np.array(z0), np.array(r, float), np.array(d, float), float(u[0]), time.perf_counter() - t0)
+        )
+        return u
 
-        def timed(z0, r, d):
-            t0 = time.perf_counter()
-            u = solve(z0, r, d)
-            self.times.append(time.perf_counter() - t0)
-            self.problems.append((np.array(z0), np.array(r, float), np.array(d, float), float(u[0])))
-            return u
-
-        controller.mpc.solve = timed
-
-    def reset(self):
-        self.c.reset()
-
-    def step(self, y, r):
-        return self.c.step(y, r)
+    mpc.solve = recorded
+    return problems
 
 
-def cvxpy_problem(mpc, mcfg):
-    """The same condensed, softened QP stated in cvxpy with parameters (DPP), solved by OSQP."""
-    z0, r, d = cp.Parameter(mpc.A.shape[0]), cp.Parameter(), cp.Parameter()
-    U, eps = cp.Variable(mpc.N), cp.Variable(nonneg=True)
-    y = mpc.Phi @ z0 + mpc.Gamma @ U + d
-    rho = mcfg["soft_penalty"]
-    cost = (
-        mcfg["Q"] * cp.sum_squares(y - r) + mcfg["R"] * cp.sum_squares(U) + rho * cp.square(eps) + rho * eps
+def p3_problems(predictor: str):
+    from papers.p3_dc_motor.experiments import build_controller, collect_step
+    from papers.p3_dc_motor.plant import make_plant
+    from papers.p3_dc_motor.predictors import fit_koopman, fit_tf
+
+    cfg = load_paper_config(ROOT / "papers" / "p3_dc_motor", {"mpc": {"x_max_rpm": 240.0}})
+    data = collect_step(cfg)
+    y, u = data.y[:, 0], data.u[:-1, 0]
+    model = Path("/tmp") / f"p3_bench_{predictor}.json"
+    fit = (
+        fit_tf(y, u, cfg["plant"]["sample_time_s"])
+        if predictor == "TF"
+        else fit_koopman(y, u, cfg["predictors"][predictor])
     )
-    cons = [
-        U >= mcfg["u_min_v"],
-        U <= mcfg["u_max_v"],
-        y <= mcfg["x_max_rpm"] + eps,
-        y >= mcfg["x_min_rpm"] - eps,
-    ]
+    fit.save(model)
+    controller = build_controller(cfg["mpc"], model)
+    problems = record_solves(controller.mpc)
+    schedule = np.repeat([50.0, 250.0, 0.0, 150.0, 250.0, 20.0], 50)[:, None]
+    run_closed_loop(
+        make_plant(cfg["plant"]), controller, schedule, len(schedule) - 1, rng_for(cfg["seed"], "bench")
+    )
+    return controller.mpc, problems, lambda: build_controller(cfg["mpc"], model).mpc
+
+
+def p1_problems():
+    from papers.p1_kmpc import experiments as ex
+    from papers.p1_kmpc.plant import make_plant
+
+    cfg = load_paper_config(ROOT / "papers" / "p1_kmpc")
+    model = ex.fit_model(cfg, ex.collect_sweep(cfg, "slack"))
+    controller = ex.kmpc(cfg, model)
+    problems = record_solves(controller.mpc)
+    ref = ex.cosine_reference(cfg)
+    run_closed_loop(
+        make_plant(cfg["plant"], "slack"), controller, ref, len(ref) - 1, rng_for(cfg["seed"], "bench")
+    )
+    return controller.mpc, problems, lambda: ex.kmpc(cfg, model).mpc
+
+
+def cvxpy_problem(mpc):
+    """The same condensed, softened QP stated in cvxpy with parameters (DPP)."""
+    z0, r, d = cp.Parameter(mpc.A.shape[0]), cp.Parameter(), cp.Parameter()
+    U = cp.Variable(mpc.N)
+    y = mpc.Phi @ z0 + mpc.Gamma @ U + d
+    Q, R = float(np.ravel(mpc.Q)[0]), float(np.ravel(mpc.R)[0])
+    cost = Q * cp.sum_squares(y - r) + R * cp.sum_squares(U)
+    cons = [U >= mpc.u_min[0], U <= mpc.u_max[0]]
+    if mpc.soft:
+        eps = cp.Variable(nonneg=True)
+        cost += mpc.soft_quadratic * cp.square(eps) + mpc.soft_linear * eps
+        cons += [y <= mpc.y_max[0] + eps, y >= mpc.y_min[0] - eps]
     return cp.Problem(cp.Minimize(cost), cons), (z0, r, d), U, y
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--predictor", default="TF", choices=["Koopman_1", "Koopman_2", "Koopman_3", "TF"])
-    ap.add_argument("--horizon", type=int, default=None, help="override the config's horizon")
+    ap.add_argument("--paper", default="p3", choices=["p1", "p3"])
+    ap.add_argument(
+        "--predictor", default="TF", choices=["Koopman_1", "Koopman_2", "Koopman_3", "TF"], help="p3 only"
+    )
     args = ap.parse_args()
-    override = {"mpc": {"x_max_rpm": Y_MAX_RPM, **({"horizon": args.horizon} if args.horizon else {})}}
-    cfg = load_paper_config(ROOT / "papers" / "p3_dc_motor", override)
-    mcfg = cfg["mpc"]
-    data = collect_step(cfg)
-    y, u = data.y[:, 0], data.u[:-1, 0]
-    model = Path("/tmp") / f"p3_bench_{args.predictor}.json"
-    if args.predictor == "TF":
-        fit_tf(y, u, cfg["plant"]["sample_time_s"]).save(model)
-    else:
-        fit_koopman(y, u, cfg["predictors"][args.predictor]).save(model)
-
-    rec = Recorder(build_controller(mcfg, model))
-    schedule = np.repeat(SCHEDULE_RPM, 50)[:, None]
-    run_closed_loop(make_plant(cfg["plant"]), rec, schedule, len(schedule) - 1, rng_for(cfg["seed"], "bench"))
-    first = np.array([p[3] for p in rec.problems])
-    u_active = np.isclose(first, mcfg["u_min_v"], atol=1e-6) | np.isclose(first, mcfg["u_max_v"], atol=1e-6)
+    mpc, problems, fresh = p3_problems(args.predictor) if args.paper == "p3" else p1_problems()
+    first = np.array([p[3] for p in problems])
+    u_active = np.isclose(first, mpc.u_min[0], atol=1e-6) | np.isclose(first, mpc.u_max[0], atol=1e-6)
 
     replay = []
     for _ in range(5):
-        mpc = build_controller(mcfg, model).mpc
+        fast = fresh()
         times = []
-        for z0, r, d, _ in rec.problems:
+        for z0, r, d, *_ in problems:
             t0 = time.perf_counter()
-            mpc.solve(z0, r, d)
+            fast.solve(z0, r, d)
             times.append(time.perf_counter() - t0)
         replay.append(np.median(times))
 
-    prob, (z0, r, d), U, y_expr = cvxpy_problem(rec.c.mpc, mcfg)
+    prob, (z0, r, d), U, y_expr = cvxpy_problem(mpc)
     cv_times, diffs, y_active = [], [], 0
-    for z, rr, dd, u0 in rec.problems:
+    for z, rr, dd, u0, _ in problems:
         z0.value, r.value, d.value = z, float(rr.reshape(-1)[0]), float(dd.reshape(-1)[0])
         t0 = time.perf_counter()
-        prob.solve(solver=cp.OSQP, eps_abs=1e-8, eps_rel=1e-8, polish=True, warm_start=True, max_iter=20000)
+        prob.solve(
+            solver=cp.OSQP, eps_abs=1e-8, eps_rel=1e-8, polish=mpc.soft, warm_start=True, max_iter=20000
+        )
         cv_times.append(time.perf_counter() - t0)
         diffs.append(abs(U.value[0] - u0))
-        y_active += bool(y_expr.value.max() >= mcfg["x_max_rpm"] - 1e-3)
-    n = len(rec.problems)
-    fast = min(replay)
-    slow = np.median(cv_times)
-    mpc = rec.c.mpc
-    print(f"p3 MPC with {args.predictor}: lifted dimension {mpc.A.shape[0]}, horizon {mpc.N}, {n} steps")
-    print(f"input bound active at {100 * u_active.mean():.0f} % of steps; output bound ({Y_MAX_RPM:g} RPM) "
-          f"reached in the prediction at {100 * y_active / n:.0f} %")  # fmt: skip
-    print(f"OSQP fast path, in the loop:   median {1e6 * np.median(rec.times):6.1f} us per step")
+        y_active += bool(
+            mpc.soft
+            and (y_expr.value.max() >= mpc.y_max[0] - 1e-6 or y_expr.value.min() <= mpc.y_min[0] + 1e-6)
+        )
+    n, best, slow = len(problems), min(replay), np.median(cv_times)
+    print(f"{args.paper} MPC: lifted dimension {mpc.A.shape[0]}, horizon {mpc.N}, {n} QPs")
+    bounds = (
+        f"output bound reached in the prediction at {100 * y_active / n:.0f} %"
+        if mpc.soft
+        else "no output bound"
+    )
+    print(f"input bound active at {100 * u_active.mean():.0f} % of the QPs; {bounds}")
+    print(
+        f"OSQP fast path, in the loop:   median {1e6 * np.median([p[4] for p in problems]):6.1f} us per step"
+    )
     medians = np.round(np.array(replay) * 1e6, 1)
-    print(f"OSQP fast path, replayed (x5): median {1e6 * fast:6.1f} us per step (medians {medians})")
+    print(f"OSQP fast path, replayed (x5): median {1e6 * best:6.1f} us per step (medians {medians})")
     print(f"cvxpy + OSQP (parametrised):   median {1e6 * slow:6.1f} us per step")
-    print(f"speed-up {slow / fast:.0f}x; largest first-input difference {max(diffs):.1e} V")
+    print(f"speed-up {slow / best:.0f}x; largest first-input difference {max(diffs):.1e}")
 
 
 if __name__ == "__main__":

@@ -73,11 +73,14 @@ class Legendre(Term):
     """Legendre polynomials P_1..P_order of the state min-max normalised to [-1, 1] on the fit data.
 
     The normalisation is what keeps a high-order lift (order 28 in p1) full rank: see DESIGN.md, "EDMD".
+    The basis only describes the data's interval: outside it P_28 grows like 10^k, so with ``clip`` the
+    normalised argument is held to [-1, 1] (a state beyond the identified range is lifted as its edge).
     """
 
     kind = "legendre"
 
-    def __init__(self, order: int, lo=None, hi=None):
+    def __init__(self, order: int, lo=None, hi=None, clip: bool = True):
+        self.clip = bool(clip)
         if order < 1:
             raise ValueError(f"Legendre order must be >= 1, got {order}")
         self.order = int(order)
@@ -97,12 +100,14 @@ class Legendre(Term):
         if self.lo is None:
             raise RuntimeError("Legendre lift used before fit()")
         xi = self.normalise(X)
+        if self.clip:
+            xi = np.clip(xi, -1.0, 1.0)
         return np.hstack([npleg.legvander(xi[:, j], self.order)[:, 1:] for j in range(X.shape[1])])
 
     def params(self):
         lo = None if self.lo is None else self.lo.tolist()
         hi = None if self.hi is None else self.hi.tolist()
-        return {"order": self.order, "lo": lo, "hi": hi}
+        return {"order": self.order, "lo": lo, "hi": hi, "clip": self.clip}
 
 
 class UserDefined(Term):
@@ -206,12 +211,16 @@ class KoopmanPredictor:
         return cls.from_dict(json.loads(Path(path).read_text()))
 
 
-def edmd_with_input(X: np.ndarray, Y: np.ndarray, U: np.ndarray, lift: Dictionary) -> KoopmanPredictor:
+def edmd_with_input(
+    X: np.ndarray, Y: np.ndarray, U: np.ndarray, lift: Dictionary, ridge: float = 0.0
+) -> KoopmanPredictor:
     """EDMD with input: min ||Z_Y - A Z_X - B U||_F (p3 eq. 3), solved by SVD least squares.
 
     Mathematically K = [A B] = M G^+ of p3 eq. (5) / p1 eq. (18); solved here by ``numpy.linalg.lstsq``
     on the data matrix itself, not on the normal equations M, G, whose condition number is the square of
     the data's. ``lift`` is fitted on X first (normalisation constants for the Legendre lift).
+    ``ridge`` > 0 adds ridge * ||[A B]||_F^2 (Tikhonov regularisation, p1 Sec. III-B: "regularization may
+    need to be carried out to obtain the unique solution"), by stacking sqrt(ridge) I under the data.
     """
     X, Y = np.atleast_2d(X.T).T.astype(float), np.atleast_2d(Y.T).T.astype(float)
     U = np.atleast_2d(np.asarray(U, float).T).T
@@ -220,6 +229,10 @@ def edmd_with_input(X: np.ndarray, Y: np.ndarray, U: np.ndarray, lift: Dictionar
     lift.fit(X)
     Zx, Zy = lift(X), lift(Y)
     regressors = np.hstack([Zx, U])
+    if ridge > 0:
+        k = regressors.shape[1]
+        regressors = np.vstack([regressors, np.sqrt(ridge) * np.eye(k)])
+        Zy = np.vstack([Zy, np.zeros((k, Zy.shape[1]))])
     K_T, *_ = np.linalg.lstsq(regressors, Zy, rcond=None)
     K = K_T.T
     p = Zx.shape[1]

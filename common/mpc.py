@@ -14,6 +14,9 @@ so the QP stays feasible when the model cannot keep y in bounds; the input bound
 
 Condensed: the states are eliminated, y = Phi z0 + Gamma U + d, so the QP has only N m + 1 variables.
 P and the constraint matrix are built once; per step only q, l, u change, and OSQP warm-starts.
+Polishing (on by default) makes an active-set solution exact; osqp 1.x prints a line on every solve
+that ends with no active bound, whatever ``verbose`` says (osqp issue #785), so a problem whose bounds
+are rarely active is better solved with ``polish=False`` and a tight ``eps``.
 """
 
 from __future__ import annotations
@@ -62,6 +65,7 @@ class LinearMPC:
         soft_linear: float = 1e4,
         eps: float = 1e-8,
         max_iter: int = 20000,
+        polish: bool = True,
     ):
         if horizon < 1:
             raise ValueError(f"horizon must be >= 1, got {horizon}")
@@ -75,6 +79,7 @@ class LinearMPC:
         self.u_max = np.broadcast_to(np.asarray(u_max, float), (m,))
         if np.any(self.u_min > self.u_max):
             raise ValueError("u_min must not exceed u_max")
+        self.Q, self.R, self.soft_quadratic, self.soft_linear = Q, R, soft_quadratic, soft_linear
         self.soft = y_min is not None or y_max is not None
         self.y_min = np.broadcast_to(np.asarray(-np.inf if y_min is None else y_min, float), (p,))
         self.y_max = np.broadcast_to(np.asarray(np.inf if y_max is None else y_max, float), (p,))
@@ -106,7 +111,7 @@ class LinearMPC:
             u=np.full(Acon.shape[0], np.inf),
             eps_abs=eps,
             eps_rel=eps,
-            polishing=True,
+            polishing=polish,
             warm_starting=True,
             max_iter=max_iter,
             verbose=False,

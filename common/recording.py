@@ -59,3 +59,20 @@ def read_scalars(path: str | Path) -> dict[str, np.ndarray]:
         pairs = out.setdefault(chunk.entity_path, [])
         pairs += [(s, v[0]) for s, v in zip(batch["step"], batch["Scalars:scalars"], strict=True)]
     return {k: np.array([v for _, v in sorted(p)]) for k, p in out.items()}
+
+
+def log_backbones(rec: rr.RecordingStream, entity: str, t: np.ndarray, backbones: np.ndarray) -> None:
+    """A robot's backbone per sample as a 3-D line strip (``entity``/backbone) and its tip as a point
+    (``entity``/tip); ``backbones`` is (samples, points, 3) in mm."""
+    for k, pts in enumerate(np.asarray(backbones, float)):
+        rec.set_time("step", sequence=k)
+        rec.set_time("time", duration=float(t[k]))
+        rec.log(f"{entity}/backbone", rr.LineStrips3D([pts], radii=0.4))
+        rec.log(f"{entity}/tip", rr.Points3D([pts[-1]], radii=0.8))
+
+
+def send_blueprint(rec: rr.RecordingStream, series: dict[str, list[str]], spatial: dict[str, str]) -> None:
+    """Time-series views (name -> entity paths) beside 3-D views (name -> origin)."""
+    ts = [rrb.TimeSeriesView(name=name, contents=paths) for name, paths in series.items()]
+    views = [rrb.Spatial3DView(name=name, origin=origin) for name, origin in spatial.items()]
+    rec.send_blueprint(rrb.Blueprint(rrb.Horizontal(rrb.Vertical(*ts), *views), collapse_panels=False))

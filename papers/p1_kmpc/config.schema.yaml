@@ -1,0 +1,108 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+title: p1_kmpc config
+type: object
+additionalProperties: false
+required: [seed, plant, identification, validation_tight, nn, mpc, verification, cosine, targets, selective]
+$defs:
+  pos: {type: number, exclusiveMinimum: 0}
+  nonneg: {type: number, minimum: 0}
+  wire_state:
+    type: object
+    additionalProperties: false
+    oneOf: [{required: [slack_mm]}, {required: [slack_from_pair]}]
+    properties:
+      slack_mm: {type: number, minimum: 0}
+      slack_from_pair:
+        type: object
+        additionalProperties: false
+        required: [motor_angle_rad, deformation_rad]
+        properties:
+          motor_angle_rad: {type: number}
+          deformation_rad: {type: number}
+properties:
+  seed: {type: integer, minimum: 0}
+  plant:
+    type: object
+    additionalProperties: false
+    required: [length_mm, wire_offset_mm, reel_radius_mm, wire_stiffness_n_per_mm, bending_stiffness_nmm_per_rad,
+               friction_torque_nmm, bend_limit_rad, camera_noise_mm, wire_states]
+    properties:
+      length_mm: {$ref: "#/$defs/pos"}
+      wire_offset_mm: {$ref: "#/$defs/pos"}
+      reel_radius_mm: {$ref: "#/$defs/pos"}
+      wire_stiffness_n_per_mm: {$ref: "#/$defs/pos"}
+      bending_stiffness_nmm_per_rad: {$ref: "#/$defs/pos"}
+      friction_torque_nmm: {$ref: "#/$defs/nonneg"}
+      bend_limit_rad: {type: number, exclusiveMinimum: 0, maximum: 1.6}
+      camera_noise_mm: {$ref: "#/$defs/nonneg"}
+      wire_states:
+        type: object
+        additionalProperties: false
+        required: [tight, slack]
+        properties:
+          tight: {$ref: "#/$defs/wire_state"}
+          slack: {$ref: "#/$defs/wire_state"}
+  identification:
+    type: object
+    additionalProperties: false
+    required: [pulses_per_rad, repetitions, legendre_order, ridge_grid]
+    properties:
+      pulses_per_rad: {$ref: "#/$defs/pos"}
+      repetitions: {type: integer, minimum: 1}
+      legendre_order: {type: integer, minimum: 1, maximum: 60}
+      ridge_grid: {type: array, items: {$ref: "#/$defs/nonneg"}, minItems: 1}
+  validation_tight:
+    type: object
+    additionalProperties: false
+    required: [motor_min_rad, motor_max_rad, motor_step_rad]
+    properties:
+      motor_min_rad: {type: number}
+      motor_max_rad: {type: number}
+      motor_step_rad: {$ref: "#/$defs/pos"}
+  nn:
+    type: object
+    additionalProperties: false
+    required: [hidden, max_epochs, val_fraction, test_fraction]
+    properties:
+      hidden: {type: integer, minimum: 1}
+      max_epochs: {type: integer, minimum: 1}
+      val_fraction: {type: number, minimum: 0, maximum: 0.5}
+      test_fraction: {type: number, minimum: 0, maximum: 0.5}
+  mpc:
+    type: object
+    additionalProperties: false
+    required: [Q, R, horizon, u_max_rad, solver_eps]
+    properties:
+      Q: {$ref: "#/$defs/pos"}
+      R: {$ref: "#/$defs/nonneg"}
+      horizon: {type: integer, minimum: 1, maximum: 200}
+      u_max_rad: {$ref: "#/$defs/pos"}
+      solver_eps: {type: number, exclusiveMinimum: 0, maximum: 0.01}
+  verification:
+    type: object
+    additionalProperties: false
+    required: [initial_rad, target_rad, receding_steps]
+    properties:
+      initial_rad: {type: number, minimum: -0.5236, maximum: 0.5236}
+      target_rad: {type: number, minimum: -0.5236, maximum: 0.5236}
+      receding_steps: {type: integer, minimum: 1}
+  cosine:
+    type: object
+    additionalProperties: false
+    required: [amplitude_deg, steps]
+    properties:
+      amplitude_deg: {type: number, exclusiveMinimum: 0, maximum: 30}
+      steps: {type: integer, minimum: 2}
+  targets:
+    type: object
+    additionalProperties: false
+    required: [count, max_abs_angle_rad]
+    properties:
+      count: {type: integer, minimum: 1}
+      max_abs_angle_rad: {type: number, exclusiveMinimum: 0, maximum: 0.5236}
+  selective:
+    type: object
+    additionalProperties: false
+    required: [slack_tolerance]
+    properties:
+      slack_tolerance: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}

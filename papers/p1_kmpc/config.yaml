@@ -1,0 +1,57 @@
+# Paper 1: Koopman MPC with Legendre lifting and a selective scheme, slack-wire continuum manipulator.
+# Units are in the key names. `snakemake p1_all --config p1_kmpc='{seed: 4}'` reruns with another seed.
+seed: 1  # camera noise, NN initialisation and data division, the 21 random targets
+
+plant:                             # see plant.py for the equations and README.md for every source
+  length_mm: 41.0                  # inferred from Fig. 6 / Fig. 11 (position error / angle error)
+  wire_offset_mm: 4.0              # r, inside the 8.8 mm bore (Sec. II)
+  reel_radius_mm: 6.0              # R1: +-pi/9 motor -> +-pi/6 bending limit when tight
+  wire_stiffness_n_per_mm: 100.0   # 0.45 mm steel rope over ~150 mm
+  bending_stiffness_nmm_per_rad: 40.0
+  friction_torque_nmm: 10.0        # 0.25 rad of springback: Fig. 7's loop wide near zero, narrow at the ends
+  bend_limit_rad: 0.5236           # pi/6, Sec. IV-C
+  camera_noise_mm: 0.05
+  wire_states:                     # one plant, two settings of its slack length
+    tight: {slack_mm: 0.0}
+    slack:                         # calibrated: the loading branch passes Fig. 9's data pair (role: calibration)
+      slack_from_pair: {motor_angle_rad: 0.3142, deformation_rad: -0.3975}
+
+identification:                    # Sec. IV-C, eq. 29
+  pulses_per_rad: 57295.78         # 1000 pulses per degree: the +-20000-pulse sweep is the +-pi/9 of Sec. IV-B
+  repetitions: 9                   # "carried out nine times, and the average values are used"
+  legendre_order: 28
+  ridge_grid: [0.0, 1.0e-6, 1.0e-4, 1.0e-2, 1.0e-1, 1.0, 10.0]  # smallest giving a stable A (see README)
+
+validation_tight:                  # Sec. IV-B, Fig. 6
+  motor_min_rad: -0.3490659        # -pi/9
+  motor_max_rad: 0.3490659         # pi/9
+  motor_step_rad: 0.01745329       # pi/180
+
+nn:                                # Sec. IV-D: MATLAB fitting net, 10 hidden neurons, trainlm
+  hidden: 10
+  max_epochs: 1000
+  val_fraction: 0.15
+  test_fraction: 0.15
+
+mpc:                               # eq. 28, Sec. IV-C
+  Q: 5.0
+  R: 0.1
+  horizon: 20
+  u_max_rad: 0.3490659             # motor-angle bound: the identified range, +-pi/9
+  solver_eps: 1.0e-8            # OSQP tolerance: with no active bound there is no polishing, so it sets the accuracy
+
+verification:                      # Fig. 9: receding steps on the identified model itself
+  initial_rad: -0.0085
+  target_rad: -0.3975
+  receding_steps: 20
+
+cosine:                            # eq. 30: Def_angle = -(210/11) deg cos(pi i / 18)
+  amplitude_deg: 19.0909           # 210 / 11
+  steps: 72                        # two periods; the paper's Fig. 10 runs past step 50
+
+targets:                           # Sec. IV-E, Fig. 11
+  count: 21
+  max_abs_angle_rad: 0.45          # drawn uniformly inside the +-pi/6 workspace, 0.07 rad clear of the stops
+
+selective:                         # Fig. 4
+  slack_tolerance: 0.1             # slack when |phi(u_max)| < 0.9 |Method 1's phi(u_max)|

@@ -1,0 +1,206 @@
+"""p1's experiments as functions of the config (Secs. IV-B to IV-E); rule scripts only do I/O around them.
+
+Run convention: in a closed-loop run the command u[k] aims at the reference r[k], the plant settles, and
+the camera's y[k+1] is compared with r[k] (``tracking_errors``).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from common.kinematics import planar_arc_angle, planar_arc_tip
+from common.koopman import KoopmanPredictor
+from common.metrics import mean_abs_error, std_abs_error
+from common.nn import train_lm
+from common.simulate import Trajectory, run_closed_loop, run_open_loop
+from common.workflow import rng_for
+from papers.p1_kmpc.methods import (
+    Method1,
+    NNInverse,
+    SelectiveController,
+    fit_kmpc_model,
+    kmpc_controller,
+    sweep_signal,
+)
+from papers.p1_kmpc.plant import make_plant
+
+COSINE_METHODS = ("method1", "nn", "kmpc")
+TARGET_METHODS = ("method1", "kmpc")
+
+
+def method1(cfg: dict) -> Method1:
+    """Method 1 with the design geometry (the same r and R1 the plant is built with)."""
+    return Method1(cfg["plant"]["wire_offset_mm"], cfg["plant"]["reel_radius_mm"])
+
+
+def sweep_rad(cfg: dict) -> np.ndarray:
+    return sweep_signal() / cfg["identification"]["pulses_per_rad"]
+
+
+def collect_sweep(cfg: dict, wire_state: str) -> dict[str, np.ndarray]:
+    """Sec. IV-C: the eq. (29) sweep, ``repetitions`` times back to back; the averaged angles are the data."""
+    u = sweep_rad(cfg)
+    reps = cfg["identification"]["repetitions"]
+    traj = run_open_loop(
+        make_plant(cfg["plant"], wire_state), np.tile(u, reps), rng_for(cfg["seed"], f"sweep_{wire_state}")
+    )
+    measured = traj.y[1:, 0].reshape(reps, len(u))  # the angle after each command
+    true = traj.extras["phi_rad"][1:].reshape(reps, len(u))
+    return {"u": u, "measured": measured, "mean": measured.mean(axis=0), "true": true}
+
+
+def identification_pairs(sweep: dict) -> tuple[np.ndarray, np.ndarray]:
+    """x[k] (angle after command k) and the command u[k+1] that moves it to x[k+1]: 80 snapshot pairs."""
+    return sweep["mean"], sweep["u"][1:]
+
+
+def fit_nn(cfg: dict, sweep: dict):
+    """Sec. IV-D: 80 samples, angle in, motor angle out, 10 hidden neurons, Levenberg-Marquardt."""
+    c = cfg["nn"]
+    x, u = sweep["mean"][1:], sweep["u"][1:]
+    return train_lm(
+        x[:, None],
+        u[:, None],
+        c["hidden"],
+        rng_for(cfg["seed"], "nn"),
+        max_epochs=c["max_epochs"],
+        val_fraction=c["val_fraction"],
+        test_fraction=c["test_fraction"],
+    )
+
+
+def one_step_prediction(model: KoopmanPredictor, sweep: dict) -> dict[str, np.ndarray]:
+    """Fig. 8: x_hat[k+1] = C (A Y(x[k]) + B u[k]) on the identification data."""
+    x, u = identification_pairs(sweep)
+    pred = model.one_step(x[:-1, None], u[:, None])[:, 0]
+    return {"measured": x[1:], "predicted": pred, "error": pred - x[1:]}
+
+
+def kmpc(cfg: dict, model: KoopmanPredictor):
+    return kmpc_controller(model, cfg["mpc"], cfg["verification"]["receding_steps"])
+
+
+def fit_model(cfg: dict, sweep: dict) -> KoopmanPredictor:
+    """The K-MPC predictor from the averaged slack sweep (eqs. 18, 26, 27)."""
+    c = cfg["identification"]
+    return fit_kmpc_model(*identification_pairs(sweep), c["legendre_order"], c["ridge_grid"])
+
+
+def verify_mpc(model: KoopmanPredictor, cfg: dict) -> dict[str, np.ndarray]:
+    """Fig. 9: receding-horizon MPC on the identified model itself, from the initial to the target angle."""
+    v = cfg["verification"]
+    states, inputs = kmpc(cfg, model).plan(v["initial_rad"], v["target_rad"])
+    return {"state": states, "input": inputs}
+
+
+def tracking_errors(traj: Trajectory) -> np.ndarray:
+    """y[k+1] - r[k]: the settled angle after each command against the reference that command aimed at."""
+    return traj.y[1:, 0] - traj.r[:-1, 0]
+
+
+def validate_tight(cfg: dict) -> Trajectory:
+    """Sec. IV-B / Fig. 6: motor angles -pi/9..pi/9 in pi/180 steps on the tight plant (open loop)."""
+    v = cfg["validation_tight"]
+    u = np.arange(v["motor_min_rad"], v["motor_max_rad"] + v["motor_step_rad"] / 2, v["motor_step_rad"])
+    return run_open_loop(make_plant(cfg["plant"], "tight"), u, rng_for(cfg["seed"], "fig6"))
+
+
+def tight_validation_errors(cfg: dict, traj: Trajectory) -> dict[str, np.ndarray]:
+    """Fig. 6: Method 1's angle for each motor angle vs the measured angle, and the tip positions (eq. 1)."""
+    u = traj.u[:-1, 0]
+    theory = u / -method1(cfg).ratio
+    measured = traj.y[1:, 0]
+    L = cfg["plant"]["length_mm"]
+    p_theory, p_measured = planar_arc_tip(L, theory), planar_arc_tip(L, measured)
+    return {
+        "motor": u,
+        "theory": theory,
+        "measured": measured,
+        "angle_error": np.abs(measured - theory),
+        "p_theory": p_theory,
+        "p_measured": p_measured,
+        "displacement_error": np.linalg.norm(p_measured - p_theory, axis=1),
+    }
+
+
+def cosine_reference(cfg: dict) -> np.ndarray:
+    """Eq. (30) for i = 1..steps, padded with one NaN (no command follows the last measurement)."""
+    c = cfg["cosine"]
+    i = np.arange(1, c["steps"] + 1)
+    ref = -np.deg2rad(c["amplitude_deg"]) * np.cos(np.pi / 18 * i)
+    return np.append(ref, np.nan)[:, None]
+
+
+def controller_for(cfg: dict, method: str, kmpc_model=None, nn=None):
+    if method == "method1":
+        return method1(cfg)
+    if method == "nn":
+        return NNInverse(nn)
+    if method == "kmpc":
+        return kmpc(cfg, kmpc_model)
+    raise ValueError(f"unknown method {method!r}; allowed: method1, nn, kmpc")
+
+
+def run_cosine(cfg: dict, method: str, wire_state: str, kmpc_model=None, nn=None) -> Trajectory:
+    """Sec. IV-D / Fig. 10: the cosine reference of eq. (30), from a straight tube."""
+    ref = cosine_reference(cfg)
+    plant = make_plant(cfg["plant"], wire_state)
+    ctl = controller_for(cfg, method, kmpc_model, nn)
+    return run_closed_loop(
+        plant, ctl, ref, len(ref) - 1, rng_for(cfg["seed"], f"cosine_{method}_{wire_state}")
+    )
+
+
+def random_targets(cfg: dict) -> dict[str, np.ndarray]:
+    """Sec. IV-E: 21 random distal positions (on the arc's workspace) and their angles by eq. (3)."""
+    t = cfg["targets"]
+    phi = rng_for(cfg["seed"], "targets").uniform(-t["max_abs_angle_rad"], t["max_abs_angle_rad"], t["count"])
+    tip = planar_arc_tip(cfg["plant"]["length_mm"], phi)
+    return {"tip": tip, "angle": planar_arc_angle(tip[:, 0], tip[:, 1])}
+
+
+def run_targets(cfg: dict, method: str, kmpc_model=None) -> Trajectory:
+    """Sec. IV-E / Fig. 11: the targets one after another on the slack plant."""
+    ref = np.append(random_targets(cfg)["angle"], np.nan)[:, None]
+    plant = make_plant(cfg["plant"], "slack")
+    ctl = controller_for(cfg, method, kmpc_model)
+    return run_closed_loop(plant, ctl, ref, len(ref) - 1, rng_for(cfg["seed"], f"targets_{method}"))
+
+
+def target_errors(cfg: dict, traj: Trajectory) -> dict[str, np.ndarray]:
+    """Fig. 11: |angle error|, and |x|, |y| errors of the tip computed from the measured angle by eq. (1)."""
+    L = cfg["plant"]["length_mm"]
+    target, measured = traj.r[:-1, 0], traj.y[1:, 0]
+    d = np.abs(planar_arc_tip(L, measured) - planar_arc_tip(L, target))
+    return {"angle": np.abs(measured - target), "x": d[:, 0], "y": d[:, 1]}
+
+
+def selective_controller(cfg: dict) -> SelectiveController:
+    """Fig. 4 with no Koopman operator yet: it identifies one itself if it finds the wires slack."""
+    c = cfg["identification"]
+    return SelectiveController(
+        method1(cfg),
+        u_max=cfg["mpc"]["u_max_rad"],
+        slack_tolerance=cfg["selective"]["slack_tolerance"],
+        sweep_rad=sweep_rad(cfg),
+        repetitions=c["repetitions"],
+        fit_model=lambda x, u: fit_kmpc_model(x, u[1:], c["legendre_order"], c["ridge_grid"]),
+        make_kmpc=lambda model: kmpc(cfg, model),
+    )
+
+
+def run_selective(cfg: dict, wire_state: str) -> tuple[Trajectory, SelectiveController]:
+    """The selective scheme on the cosine reference; its probe and identification steps come first."""
+    ctl = selective_controller(cfg)
+    ref_cos = cosine_reference(cfg)
+    n_setup = 1 + (len(ctl.sweep) * ctl.repetitions if wire_state == "slack" else 0)  # probe, sweep
+    ref = np.vstack([np.full((n_setup, 1), np.nan), ref_cos])
+    plant = make_plant(cfg["plant"], wire_state)
+    traj = run_closed_loop(plant, ctl, ref, len(ref) - 1, rng_for(cfg["seed"], f"selective_{wire_state}"))
+    return traj, ctl
+
+
+def error_stats(errors: np.ndarray) -> dict[str, float]:
+    """Table II: mean and standard deviation of the absolute angle error."""
+    e = errors[np.isfinite(errors)]
+    return {"mean_abs_error_rad": mean_abs_error(e, 0.0), "std_abs_error_rad": std_abs_error(e, 0.0)}

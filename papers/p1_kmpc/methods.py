@@ -1,0 +1,173 @@
+"""p1's controllers: Method 1 (eqs. 3-6), the NN inverse model, K-MPC (eqs. 18, 26-28) and the selective
+scheme of Fig. 4. What each sees: Method 1 and the NN map the reference alone to a motor angle (the
+paper: "based on the reference trajectory, the motor angles are calculated"); K-MPC starts each
+optimisation from the lifted camera measurement z[1] = Y(x[k]) (eq. 28). The same for tight and slack.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from common.koopman import Dictionary, KoopmanPredictor, LiftedState, edmd_with_input
+from common.mpc import LinearMPC
+from common.nn import FittedNet
+
+
+def sweep_signal(n_half: int = 40, step_pulses: int = 1000, start_pulses: int = -20000) -> np.ndarray:
+    """Eq. (29), in motor pulses: up from -20000 to 20000 in steps of 1000 (x in [0, 40]), then back."""
+    x = np.arange(2 * n_half + 1)
+    up = start_pulses + step_pulses * x
+    return np.where(x <= n_half, up, 2 * (start_pulses + step_pulses * n_half) - up)
+
+
+class Method1:
+    """Eq. (6) with i = 1: the motor angle u = -(r / R1) phi_ref for the reference bending angle."""
+
+    def __init__(self, wire_offset_mm: float, reel_radius_mm: float):
+        self.ratio = wire_offset_mm / reel_radius_mm
+
+    def reset(self) -> None:
+        pass
+
+    def step(self, y, r) -> np.ndarray:
+        return np.array([-self.ratio * float(np.asarray(r).reshape(-1)[0])])
+
+
+class NNInverse:
+    """The 1-10-1 network of Sec. IV-D: bending angle in, motor angle out (reference only)."""
+
+    def __init__(self, net: FittedNet):
+        self.net = net
+
+    def reset(self) -> None:
+        pass
+
+    def step(self, y, r) -> np.ndarray:
+        return self.net.predict(np.atleast_1d(np.asarray(r, float)).reshape(1, 1))[0]
+
+
+def fit_kmpc_model(x: np.ndarray, u: np.ndarray, legendre_order: int, ridge_grid) -> KoopmanPredictor:
+    """Eqs. (18), (26), (27): EDMD on the snapshot pairs (x[k], u[k]) -> x[k+1] with the Legendre lift.
+
+    The lift is [x, P_1(xi), ..., P_order(xi)] with xi the min-max normalised angle (DESIGN.md: x / max|x|
+    loses rank at order 28); the paper's overall factor e and the u / e block only rescale A and B.
+    80 pairs from one slow sweep leave [A B] ill-determined (u and x move together), and the plain fit's
+    A is unstable; Sec. III-B allows regularisation and judges convergence by the eigenvalues, so the
+    ridge is the smallest of ``ridge_grid`` whose A has all eigenvalues inside the unit circle.
+    """
+    x = np.asarray(x, float).reshape(-1, 1)
+    u = np.asarray(u, float).reshape(-1, 1)[: len(x) - 1]
+    for ridge in sorted(ridge_grid):
+        lift = Dictionary.from_spec([{"kind": "legendre", "order": legendre_order}])
+        model = edmd_with_input(x[:-1], x[1:], u, lift, ridge=ridge)
+        if np.abs(model.eigenvalues).max() < 1.0:
+            model.ridge = ridge
+            return model
+    raise ValueError(f"no ridge in {sorted(ridge_grid)} gives a stable Koopman predictor; extend ridge_grid")
+
+
+class RecedingInverse:
+    """K-MPC as p1 uses it: the motor angle for a reference, computed by receding-horizon MPC (eq. 28)
+    on the Koopman predictor itself, as Fig. 9 verifies it: start from the lifted measurement
+    z[1] = Y(x[k]), solve, advance the *model* one step with the first input, re-lift, repeat
+    ``receding_steps`` times; the last input is sent to the motor. Applying the first input of one
+    solve to the plant instead (plain KMPC) fails here: the predictor identified from a slow sweep
+    moves its state a little per step, so the optimiser saturates the motor (see README).
+    """
+
+    def __init__(self, model: KoopmanPredictor, mpc: LinearMPC, receding_steps: int):
+        self.model, self.mpc, self.n = model, mpc, int(receding_steps)
+        self.lifted = LiftedState(model.lift)
+
+    def reset(self) -> None:
+        pass
+
+    def plan(self, x0: float, r: float) -> tuple[np.ndarray, np.ndarray]:
+        """Model states and inputs of the receding steps (Fig. 9)."""
+        x, xs, us = float(x0), [float(x0)], []
+        for _ in range(self.n):
+            z = self.lifted([x])
+            u = self.mpc.solve(z, r, 0.0)
+            x = float((self.model.C @ (self.model.A @ z + self.model.B @ u))[0])
+            xs.append(x)
+            us.append(float(u[0]))
+        return np.array(xs), np.array(us)
+
+    def step(self, y, r) -> np.ndarray:
+        _, us = self.plan(float(np.asarray(y).reshape(-1)[0]), float(np.asarray(r).reshape(-1)[0]))
+        return us[-1:]
+
+
+def kmpc_controller(model: KoopmanPredictor, mcfg: dict, receding_steps: int) -> RecedingInverse:
+    """Eq. (28): Q, R, horizon N and box bounds on the motor angle (E z + F u <= b with E = 0).
+
+    The motor bound is rarely active here, so OSQP runs without polishing, to ``solver_eps`` (1e-8).
+    """
+    mpc = LinearMPC(
+        model.A, model.B, model.C,
+        horizon=mcfg["horizon"], Q=mcfg["Q"], R=mcfg["R"],
+        u_min=-mcfg["u_max_rad"], u_max=mcfg["u_max_rad"], eps=mcfg["solver_eps"], polish=False,
+    )  # fmt: skip
+    return RecedingInverse(model, mpc, receding_steps)
+
+
+class SelectiveController:
+    """Fig. 4: probe with u_max, judge the wires from the measured angle, then Method 1 or K-MPC.
+
+    Judgement: the wires are slack when the angle measured at u_max falls short of Method 1's prediction
+    by more than ``slack_tolerance`` (a fraction of it). If K-MPC is needed and no Koopman operator
+    exists yet, the controller first plays the identification sweep (eq. 29) ``repetitions`` times,
+    averages the measured angles, identifies the operator with ``fit_model(x, u)`` (eq. 18), and then
+    controls with ``make_kmpc(model)``. ``modes`` records each step's mode.
+    """
+
+    def __init__(self, method1: Method1, u_max: float, slack_tolerance: float, sweep_rad, repetitions: int,
+                 fit_model, make_kmpc, model: KoopmanPredictor | None = None):  # fmt: skip
+        self.method1, self.u_max, self.tol = method1, u_max, slack_tolerance
+        self.sweep, self.repetitions = np.asarray(sweep_rad, float), repetitions
+        self.fit_model, self.make_kmpc, self.model = fit_model, make_kmpc, model
+        self.reset()
+
+    def reset(self) -> None:
+        self.phase, self.modes, self.kmpc, self.wires_slack = "probe", [], None, None
+        self._queue: list[float] = []
+        self._measured: list[float] = []
+
+    def _judge(self, y0: float) -> None:
+        expected = self.u_max / -self.method1.ratio  # Method 1's angle at u_max
+        self.wires_slack = abs(y0) < (1.0 - self.tol) * abs(expected)
+        if not self.wires_slack:
+            self.phase = "method1"
+        elif self.model is None:
+            self.phase = "collect"
+            self._queue = list(np.tile(self.sweep, self.repetitions))
+        else:
+            self._start_kmpc()
+
+    def _start_kmpc(self) -> None:
+        self.phase = "kmpc"
+        self.kmpc = self.make_kmpc(self.model)
+        self.kmpc.reset()
+
+    def step(self, y, r) -> np.ndarray:
+        y0 = float(np.asarray(y).reshape(-1)[0])
+        if self.phase == "probe":
+            self.phase = "judge"
+            return self._emit("probe", self.u_max)
+        if self.phase == "judge":
+            self._judge(y0)
+        if self.phase == "collect":
+            if len(self._queue) < len(self.sweep) * self.repetitions:
+                self._measured.append(y0)  # the angle after the previous sweep command
+            if self._queue:
+                return self._emit("collect", self._queue.pop(0))
+            x = np.mean(np.reshape(self._measured, (self.repetitions, len(self.sweep))), axis=0)
+            self.model = self.fit_model(x, self.sweep)
+            self._start_kmpc()
+        if self.phase == "method1":
+            return self._emit("method1", self.method1.step(y, r)[0])
+        return self._emit("kmpc", self.kmpc.step(y, r)[0])
+
+    def _emit(self, mode: str, u: float) -> np.ndarray:
+        self.modes.append(mode)
+        return np.array([u])

@@ -1,0 +1,46 @@
+"""Rule p1_identify: the Koopman predictor (eqs. 18, 26, 27) and the NN inverse model (Sec. IV-D)."""
+
+from pathlib import Path
+
+import numpy as np
+
+from common.tables import write_table
+from common.workflow import rule_logger, stage
+from papers.p1_kmpc.experiments import fit_model, fit_nn, identification_pairs
+
+
+def main(smk):
+    log = rule_logger(smk)
+    cfg = smk.params.cfg
+    sweep = dict(np.load(smk.input.data))
+    with stage(log, "EDMD with the Legendre lift"):
+        model = fit_model(cfg, sweep)
+    model.save(smk.output.kmpc)
+    x, _ = identification_pairs(sweep)
+    Z = model.lift(x[:-1, None])
+    with stage(log, "Levenberg-Marquardt training of the inverse network"):
+        net = fit_nn(cfg, sweep)
+    net.save(smk.output.nn)
+    rows = [
+        {"quantity": "snapshot pairs", "value": len(x) - 1},
+        {"quantity": "lifted dimension", "value": model.A.shape[0]},
+        {"quantity": "rank of the lifted data", "value": int(np.linalg.matrix_rank(Z))},
+        {"quantity": "condition number of the lifted data", "value": float(np.linalg.cond(Z))},
+        {"quantity": "ridge chosen (smallest giving a stable A)", "value": float(model.ridge)},
+        {"quantity": "largest |eigenvalue| of A", "value": float(np.abs(model.eigenvalues).max())},
+        {"quantity": "NN epochs", "value": net.record.epochs},
+        {"quantity": "NN stop", "value": net.record.stop_reason},
+        {
+            "quantity": "NN training MSE (normalised)",
+            "value": net.record.train_mse[net.record.best_epoch - 1],
+        },
+    ]
+    for r in rows:
+        log.info("%s: %s", r["quantity"], r["value"])
+    write_table(
+        rows, Path(smk.output.table).with_suffix(""), title="Identification summary (Sec. IV-C, IV-D)"
+    )
+
+
+if "snakemake" in globals():
+    main(snakemake)  # noqa: F821

@@ -1,0 +1,65 @@
+"""Rule p1_run: one closed-loop (or validation) experiment, saved and recorded with the arc in 3-D."""
+
+import numpy as np
+
+from common.kinematics import planar_arc_backbone
+from common.koopman import KoopmanPredictor
+from common.nn import FittedNet
+from common.recording import log_backbones, log_series, open_recording, send_blueprint
+from common.workflow import rule_logger, stage
+from papers.p1_kmpc import experiments as ex
+
+
+def run(cfg, name, model, net):
+    kind, method = name.split("_", 1)
+    if kind == "fig6":
+        return ex.validate_tight(cfg), None
+    if kind == "cosine":
+        return ex.run_cosine(cfg, method, "slack", model, net), None
+    if kind == "targets":
+        return ex.run_targets(cfg, method, model), None
+    traj, ctl = ex.run_selective(cfg, method)
+    return traj, ctl
+
+
+def main(smk):
+    log = rule_logger(smk)
+    cfg, name = smk.params.cfg, smk.wildcards.experiment
+    model = KoopmanPredictor.load(smk.input.kmpc)
+    net = FittedNet.load(smk.input.nn)
+    with stage(log, name):
+        traj, ctl = run(cfg, name, model, net)
+    if ctl is not None:
+        traj.extras["mode_is_kmpc"] = np.array([m == "kmpc" for m in ctl.modes] + [False], float)
+        log.info("selective scheme: wires judged %s; modes used: %s", "slack" if ctl.wires_slack else "tight",
+                 sorted(set(ctl.modes)))  # fmt: skip
+    traj.save(smk.output.run)
+    closed_loop = traj.r.shape[1] > 0
+    if closed_loop:
+        err = ex.tracking_errors(traj)
+        log.info(
+            "mean |angle error| %.4f rad over %d commands", np.nanmean(np.abs(err)), np.isfinite(err).sum()
+        )
+    rec = open_recording(smk.output.rrd, "p1_kmpc")
+    experiment, controller = name.split("_", 1)
+    base = f"/{experiment}/{controller}"
+    log_series(rec, f"{base}/angle_rad", traj.t, traj.y, "measured angle [rad]")
+    log_series(rec, f"{base}/true_angle_rad", traj.t, traj.extras["phi_rad"], "true angle [rad]")
+    if closed_loop:
+        log_series(rec, f"{base}/reference_rad", traj.t[:-1], traj.r[:-1], "reference [rad]")
+    log_series(rec, f"{base}/motor_angle_rad", traj.t[:-1], traj.u[:-1], "motor angle [rad]")
+    L = cfg["plant"]["length_mm"]
+    log_backbones(
+        rec, f"{base}/arm", traj.t, np.array([planar_arc_backbone(L, p) for p in traj.extras["phi_rad"]])
+    )
+    send_blueprint(
+        rec,
+        {"angle [rad]": [f"{base}/angle_rad", f"{base}/true_angle_rad", f"{base}/reference_rad"],
+         "motor angle [rad]": [f"{base}/motor_angle_rad"]},
+        {"arc (mm)": f"{base}/arm"},
+    )  # fmt: skip
+    rec.flush()
+
+
+if "snakemake" in globals():
+    main(snakemake)  # noqa: F821
