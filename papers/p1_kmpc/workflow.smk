@@ -21,7 +21,7 @@ P1_FIGURES = [
     "fig10_cosine_comparison",
     "fig11_random_targets",
 ]
-P1_TABLES = ["identification", "table2_angle_error", "fig6_tight_validation", "fig8_fig9_kmpc", "fig11_targets", "selective_scheme"]
+P1_TABLES = ["identification", "table2_angle_error", "fig6_tight_validation", "fig8_fig9_kmpc", "fig11_targets", "selective_scheme", "seed_sweep"]
 FIGURES["p1_kmpc"] = [f"{P1R}/figures/{fig}.png" for fig in P1_FIGURES]
 
 
@@ -99,7 +99,7 @@ rule p1_tables:
         kmpc=rules.p1_identify.output.kmpc,
         data=f"{P1R}/data/sweep_slack.npz",
     output:
-        [f"{P1R}/tables/{t}.{ext}" for t in P1_TABLES[1:] for ext in ("csv", "md")],
+        [f"{P1R}/tables/{t}.{ext}" for t in P1_TABLES[1:-1] for ext in ("csv", "md")],
         analysis=f"{P1R}/runs/analysis.npz",
     params:
         cfg=P1,
@@ -111,6 +111,23 @@ rule p1_tables:
         "../../environment.yml"
     script:
         "scripts/tables.py"
+
+
+rule p1_seeds:
+    output:
+        table=f"{P1R}/tables/seed_sweep.csv",
+        table_md=f"{P1R}/tables/seed_sweep.md",
+    params:
+        cfg=P1,
+        extra_seeds=10,
+    log:
+        f"{P1R}/logs/seeds.log",
+    benchmark:
+        f"{P1R}/benchmarks/seeds.tsv"
+    conda:
+        "../../environment.yml"
+    script:
+        "scripts/seeds.py"
 
 
 rule p1_figures:

@@ -1,0 +1,97 @@
+# ---
+# jupyter:
+#   jupytext:
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#   kernelspec:
+#     display_name: Python 3
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# # Paper 1: Koopman MPC with Legendre lifting, on a simulated slack-wire continuum manipulator
+#
+# A walk through what `snakemake p1_all` produced: the plant's two wire states (Figs. 6, 7), the
+# Koopman predictor (Fig. 8) and its MPC verification (Fig. 9), the comparison of Method 1, the NN and
+# K-MPC on slack wires (Fig. 10, Table II, Fig. 11), the selective scheme (Fig. 4), and the published-vs-
+# reproduced table. It reads `results/` only; run `bash run.sh reproduce p1_all` first.
+
+# %%
+from pathlib import Path
+
+import numpy as np
+from IPython.display import Image, Markdown, display
+
+from common.recording import read_scalars
+from common.simulate import Trajectory
+
+ROOT = next(p for p in [Path.cwd(), *Path.cwd().parents] if (p / "Snakefile").exists())
+RES = ROOT / "results" / "p1_kmpc"
+
+
+def show(name):
+    display(Markdown((RES / "tables" / f"{name}.md").read_text()))
+
+
+def figure(stem):
+    display(Image(filename=str(RES / "figures" / f"{stem}.png")))
+
+
+# %% [markdown]
+# ## One plant, two wire states
+# Tight wires (slack length 0) give the near-linear map of Fig. 6; slack wires give the loop of Fig. 7:
+# both wires slack at once near zero, where friction holds the tube, and a narrow loop at large motor
+# angles, where the springback wins over friction.
+
+# %%
+figure("fig06_tight_validation")
+show("fig6_tight_validation")
+figure("fig07_identification_data")
+sweep = dict(np.load(RES / "data" / "sweep_slack.npz"))
+up, down = sweep["true"][0, :41], sweep["true"][0, 40:][::-1]
+print(f"loop height of the true angle at zero motor angle: {down[20] - up[20]:.3f} rad")
+
+# %% [markdown]
+# ## The Koopman predictor (Figs. 8, 9)
+
+# %%
+show("identification")
+figure("fig08_one_step_prediction")
+figure("fig09_mpc_verification")
+show("fig8_fig9_kmpc")
+
+# %% [markdown]
+# ## Slack wires: Method 1, NN and K-MPC (Fig. 10, Table II), random targets (Fig. 11)
+
+# %%
+figure("fig10_cosine_comparison")
+show("table2_angle_error")
+show("seed_sweep")
+figure("fig11_random_targets")
+show("fig11_targets")
+
+# %% [markdown]
+# ## The selective scheme (Fig. 4)
+
+# %%
+figure("fig04_selective_scheme")
+show("selective_scheme")
+
+# %% [markdown]
+# ## Published vs reproduced, and the claims
+
+# %%
+display(Markdown((RES / "comparison.md").read_text()))
+display(Markdown((RES / "claims.md").read_text()))
+
+# %% [markdown]
+# ## Recordings
+# `rerun results/p1_kmpc/recordings/cosine_kmpc.rrd` replays the run with the arc in 3-D. Read back:
+
+# %%
+scalars = read_scalars(RES / "recordings" / "cosine_kmpc.rrd")
+run = Trajectory.load(RES / "runs" / "cosine_kmpc.npz")
+assert np.allclose(scalars["/cosine/kmpc/angle_rad"], run.y[:, 0])
+print(sorted(scalars))

@@ -1,0 +1,36 @@
+import numpy as np
+import pytest
+
+from common.config import load_paper_config
+from papers.p1_kmpc import experiments as ex
+from papers.p1_kmpc.methods import Method1
+
+
+@pytest.fixture
+def cfg(repo):
+    return load_paper_config(repo / "papers" / "p1_kmpc")
+
+
+def test_method1_inverts_the_tight_geometry_of_eq_6():
+    m = Method1(wire_offset_mm=4.0, reel_radius_mm=6.0)
+    assert m.step(None, [-0.3])[0] == pytest.approx(0.2)
+
+
+@pytest.mark.parametrize("state, slack", [("tight", False), ("slack", True)])
+def test_selective_scheme_switches_on_a_slack_plant_and_not_on_a_tight_one(cfg, state, slack):
+    traj, ctl = ex.run_selective(cfg, state)
+    assert ctl.wires_slack is slack
+    assert ctl.modes[0] == "probe"
+    assert ("kmpc" in ctl.modes) is slack and ("method1" in ctl.modes) is not slack
+    assert ("collect" in ctl.modes) is slack
+    errors = np.abs(ex.tracking_errors(traj))
+    assert np.nanmean(errors) < 0.06  # it tracks the cosine once set up
+
+
+def test_kmpc_predictor_is_stable_and_full_rank_on_the_sweep(cfg):
+    sweep = ex.collect_sweep(cfg, "slack")
+    model = ex.fit_model(cfg, sweep)
+    x, _ = ex.identification_pairs(sweep)
+    Z = model.lift(x[:-1, None])
+    assert Z.shape[1] == 29 and np.linalg.matrix_rank(Z) == 29
+    assert np.abs(model.eigenvalues).max() < 1.0

@@ -1,0 +1,66 @@
+"""Tests that read the workflow's outputs for paper 1 (run `snakemake all` first)."""
+
+import numpy as np
+import pytest
+import yaml
+from rerun.chunk import RrdReader
+
+from common.compare import DEVIATES, REPRODUCED, SAME_ORDER
+from common.config import load_paper_config
+from common.recording import read_scalars
+from common.simulate import Trajectory
+from common.tables import read_table
+from papers.p1_kmpc import experiments as ex
+
+
+@pytest.fixture
+def results(repo):
+    path = repo / "results" / "p1_kmpc"
+    if not (path / "comparison.csv").exists():
+        pytest.fail("results/p1_kmpc is missing: run `snakemake all` first")
+    return path
+
+
+@pytest.fixture
+def cfg(repo):
+    return load_paper_config(repo / "papers" / "p1_kmpc")
+
+
+def test_every_check_row_has_a_verdict(repo, results):
+    published = yaml.safe_load((repo / "papers" / "p1_kmpc" / "published.yaml").read_text())
+    checks = {p["id"] for p in published["numbers"] if p["role"] == "check"}
+    rows = {r["id"]: r for r in read_table(results / "comparison.csv")}
+    assert checks <= set(rows)
+    assert all(rows[i]["verdict"] in (REPRODUCED, SAME_ORDER, DEVIATES) for i in checks)
+
+
+def test_table2_is_what_the_runs_give(results, cfg):
+    table = {r["row"]: r for r in read_table(results / "tables" / "table2_angle_error.csv")}
+    for m in ex.COSINE_METHODS:
+        stats = ex.error_stats(ex.tracking_errors(Trajectory.load(results / "runs" / f"cosine_{m}.npz")))
+        assert float(table[f"slack_{m}"]["mean_abs_error_rad"]) == pytest.approx(
+            stats["mean_abs_error_rad"], rel=1e-3
+        )
+
+
+def test_motor_angles_stay_in_the_identified_range(results, cfg):
+    for name in ("cosine_kmpc", "targets_kmpc"):
+        u = Trajectory.load(results / "runs" / f"{name}.npz").u[:-1, 0]
+        assert np.abs(u).max() <= cfg["mpc"]["u_max_rad"] + 1e-9
+
+
+def test_recordings_hold_the_angle_the_motor_and_the_arc_in_3d(results, cfg):
+    path = results / "recordings" / "cosine_kmpc.rrd"
+    scalars = read_scalars(path)
+    traj = Trajectory.load(results / "runs" / "cosine_kmpc.npz")
+    np.testing.assert_allclose(scalars["/cosine/kmpc/angle_rad"], traj.y[:, 0])
+    np.testing.assert_allclose(scalars["/cosine/kmpc/motor_angle_rad"], traj.u[:-1, 0])
+    entities = {chunk.entity_path for chunk in RrdReader(path).stream()}
+    assert {"/cosine/kmpc/arm/backbone", "/cosine/kmpc/arm/tip"} <= entities
+    reader = RrdReader(path)
+    assert reader.blueprints(), "a blueprint is sent with every recording"
+
+
+def test_seed_sweep_covers_eleven_seeds(results, cfg):
+    rows = read_table(results / "tables" / "seed_sweep.csv")
+    assert [int(r["seed"]) for r in rows] == list(range(cfg["seed"], cfg["seed"] + 11))
