@@ -17,11 +17,21 @@ def main(smk):
         with stage(log, f"seed {seed}"):
             sweep = ex.collect_sweep(cfg, "slack")
             model, net = ex.fit_model(cfg, sweep), ex.fit_nn(cfg, sweep)
-            err = {m: ex.error_stats(ex.tracking_errors(ex.run_cosine(cfg, m, "slack", model, net)))["mean_abs_error_rad"]
-                   for m in ex.COSINE_METHODS}  # fmt: skip
-        rows.append({"seed": seed, "ridge": float(model.ridge), **{f"{m}_mean_abs_error_rad": v for m, v in err.items()},
-                     "kmpc_lt_nn_lt_method1": bool(err["kmpc"] < err["nn"] < err["method1"]),
-                     "kmpc_lt_method1": bool(err["kmpc"] < err["method1"])})  # fmt: skip
+            err = {
+                m: ex.error_stats(ex.tracking_errors(ex.run_cosine(cfg, m, "slack", model, net)))[
+                    "mean_abs_error_rad"
+                ]
+                for m in ex.COSINE_METHODS
+            }
+        rows.append(
+            {
+                "seed": seed,
+                "ridge": float(model.ridge),
+                **{f"{m}_mean_abs_error_rad": v for m, v in err.items()},
+                "kmpc_lt_nn_lt_method1": bool(err["kmpc"] < err["nn"] < err["method1"]),
+                "kmpc_lt_method1": bool(err["kmpc"] < err["method1"]),
+            }
+        )
     held = sum(r["kmpc_lt_nn_lt_method1"] for r in rows)
     log.info("slack ordering K-MPC < NN < Method 1 holds for %d of %d seeds", held, len(rows))
     write_table(rows, Path(smk.output.table).with_suffix(""), title="Table II (slack) over seeds")
