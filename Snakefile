@@ -9,6 +9,7 @@ pin_threads()  # inherited by every job: one BLAS thread each (DESIGN.md, "Speed
 
 PAPERS = {
     "p1_kmpc": "Koopman MPC with Legendre lifting and a selective scheme for a slack-wire continuum manipulator",
+    "p2_narx_fuzzy": "NARX identification and hybrid PID-fuzzy position control of a two-section tendon arm",
     "p3_dc_motor": "Koopman models and MPC for speed control of an encoder DC motor",
 }
 
@@ -20,6 +21,7 @@ FIGURES = {}  # paper -> its figure PNGs; each workflow.smk fills in its own, th
 
 
 include: "papers/p1_kmpc/workflow.smk"
+include: "papers/p2_narx_fuzzy/workflow.smk"
 include: "papers/p3_dc_motor/workflow.smk"
 
 
@@ -27,6 +29,7 @@ rule all:
     default_target: True
     input:
         rules.p1_all.input,
+        rules.p2_all.input,
         rules.p3_all.input,
         "results/REPORT.md",
 

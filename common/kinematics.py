@@ -30,3 +30,39 @@ def planar_arc_backbone(length: float, phi: float, n: int = 20) -> np.ndarray:
     s = np.linspace(0.0, 1.0, n)
     xy = planar_arc_tip(length * s, phi * s)
     return np.column_stack([xy, np.zeros(n)])
+
+
+def cc_transform(bend, length: float) -> np.ndarray:
+    """4x4 transform from a constant-curvature section's base to its tip (Webster and Jones, eq. 3).
+
+    ``bend`` = theta * (cos phi, sin phi): the bending angle theta in the plane at angle phi from x.
+    Tip position L / theta [(1 - cos theta) cos phi, (1 - cos theta) sin phi, sin theta]; rotation by
+    theta about the axis (-sin phi, cos phi, 0). The straight limit is handled by series expansions.
+    """
+    bx, by = float(bend[0]), float(bend[1])
+    theta = np.hypot(bx, by)
+    c, s = (bx / theta, by / theta) if theta > 1e-12 else (1.0, 0.0)
+    if theta < 1e-6:
+        a = length * theta / 2.0  # L (1 - cos t) / t
+        h = length * (1.0 - theta**2 / 6.0)  # L sin t / t
+    else:
+        a = length * (1.0 - np.cos(theta)) / theta
+        h = length * np.sin(theta) / theta
+    axis = np.array([-s, c, 0.0])
+    K = np.array([[0.0, -axis[2], axis[1]], [axis[2], 0.0, -axis[0]], [-axis[1], axis[0], 0.0]])
+    R = np.eye(3) + np.sin(theta) * K + (1.0 - np.cos(theta)) * K @ K
+    T = np.eye(4)
+    T[:3, :3] = R
+    T[:3, 3] = [a * c, a * s, h]
+    return T
+
+
+def pcc_backbone(bends, lengths, base=None, points_per_section: int = 12) -> np.ndarray:
+    """Points along a piecewise-constant-curvature robot (sections in series), (n, 3), base first."""
+    T = np.eye(4) if base is None else np.asarray(base, float)
+    pts = [T[:3, 3].copy()]
+    for bend, L in zip(bends, lengths, strict=True):
+        for f in np.linspace(0.0, 1.0, points_per_section + 1)[1:]:
+            pts.append((T @ cc_transform(np.asarray(bend) * f, L * f))[:3, 3])
+        T = T @ cc_transform(bend, L)
+    return np.array(pts)

@@ -231,3 +231,14 @@ def train_lm(
         for p, t in zip(net.parameters(), unflatten(best_w, shape), strict=True):
             p.copy_(t)
     return FittedNet(net, x_map, y_map, record)
+
+
+def input_jacobian(fit: FittedNet, x: np.ndarray) -> np.ndarray:
+    """d outputs / d inputs (K x I) of a fitted one-hidden-layer net at x, in physical units."""
+    W1, b1 = fit.net.hidden.weight.detach().numpy(), fit.net.hidden.bias.detach().numpy()
+    W2 = fit.net.out.weight.detach().numpy()
+    z = fit.x_map.forward(np.asarray(x, float))
+    h = np.tanh(W1 @ z + b1)
+    dz_dx = 2.0 / fit.x_map._span()
+    dy_dn = fit.y_map._span() / 2.0
+    return dy_dn[:, None] * (W2 * (1.0 - h**2)) @ (W1 * dz_dx[None, :])

@@ -1,0 +1,46 @@
+# Paper 2: NARX identification and fuzzy-scheduled PID of a two-section tendon arm. Units in the keys.
+seed: 2  # excitation phases and frequencies, camera noise, NN initialisation and data division
+
+plant:                               # see plant.py; every value's source is in README.md
+  sample_time_s: 0.05                # Sec. 3.3
+  section_length_mm: 296.5           # Table 1: 593 mm, two sections
+  backbone_diameter_mm: 1.0          # Table 1
+  youngs_modulus_gpa: 203.0          # Table 1
+  tendon_radius_mm: 15.0
+  tendon_stiffness_n_per_mm: 1.0
+  pretension_mm: 0.5
+  spool_radius_mm: 10.0
+  linear_mass_g_per_mm: 0.08
+  mode_frequency_hz: 2.5
+  mode_damping: 0.08
+  servo_speed_deg_s: 354.0           # AX-12A datasheet: 59 RPM
+  servo_resolution_deg: 0.29296875   # AX-12: 300 deg / 1024
+  servo_margin_units: 1
+  camera_noise_mm: 0.5
+  base_x_mm: 40.0                    # the frame: see README ("Where the arm stands")
+  base_y_mm: 150.0
+  base_z_mm: -30.0
+
+excitation:                          # eq. 1, one multi-sine per servo
+  samples: 2800                      # 2798 training pairs after the two delays (Sec. 3.3)
+  sines_per_servo: 4
+  min_frequency_hz: 0.02
+  max_frequency_hz: 0.5
+  centre_deg: 50.0
+  amplitude_deg: 50.0                # the sum of the sines spans centre +- amplitude
+
+narx:                                # Table II
+  delays: 2
+  hidden: 10
+  max_epochs: 300
+  val_fraction: 0.15
+  test_fraction: 0.15
+
+control:                             # Sec. 4
+  iterations: 300
+  near_target_mm: [100.0, 200.0, 550.0]   # Fig. 13
+  far_target_mm: [200.0, 400.0, 100.0]    # Fig. 14
+  servo_min_deg: 0.0                 # the excitation's range: the identified region
+  servo_max_deg: 100.0
+  fixed_alpha: 3.0                   # the fixed-gain PID: mid-range Kp, Kd and this alpha
+  settle_band_mm: 2.0                # "converged": within this of the target on every axis

@@ -1,0 +1,190 @@
+"""p2's experiments as functions of the config (Secs. 3, 4, 5); rule scripts only do I/O around them."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from common.metrics import rmse
+from common.nn import input_jacobian
+from common.simulate import Trajectory, run_closed_loop, run_open_loop
+from common.workflow import rng_for
+from papers.p2_narx_fuzzy.fuzzy import TaskSpacePID
+from papers.p2_narx_fuzzy.narx import NarxPlant, fit_narx, free_run, one_step, static_gain
+from papers.p2_narx_fuzzy.plant import ArmParameters, TendonArm
+
+TARGETS = ("near", "far")
+GAINS = ("fuzzy", "fixed")
+
+
+def make_arm(cfg: dict) -> TendonArm:
+    c = dict(cfg["plant"])
+    dt = c.pop("sample_time_s")
+    return TendonArm(ArmParameters(**c), dt)
+
+
+def multisine(cfg: dict, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Eq. (1) per servo: sum of sines with log-uniform frequencies in the band and random phases.
+
+    Returns the signals (samples, 6) [deg], their frequencies (6, n) [Hz] and amplitudes (6, n) [deg].
+    """
+    e = cfg["excitation"]
+    dt = cfg["plant"]["sample_time_s"]
+    t = np.arange(e["samples"]) * dt
+    n = e["sines_per_servo"]
+    f = np.exp(rng.uniform(np.log(e["min_frequency_hz"]), np.log(e["max_frequency_hz"]), (6, n)))
+    phase = rng.uniform(0, 2 * np.pi, (6, n))
+    A = np.full((6, n), e["amplitude_deg"] / n)
+    q = e["centre_deg"] + np.einsum(
+        "ij,tij->ti", A, np.sin(2 * np.pi * f[None] * t[:, None, None] + phase[None])
+    )
+    return q, f, A
+
+
+def collect(cfg: dict, record: str) -> dict[str, np.ndarray]:
+    """A multi-sine record on the arm (``record`` = 'training' or 'validation': independent draws)."""
+    q, f, A = multisine(cfg, rng_for(cfg["seed"], f"excitation_{record}"))
+    traj = run_open_loop(make_arm(cfg), q[1:], rng_for(cfg["seed"], f"camera_{record}"))
+    # traj.y[k] is measured after q[k] (k >= 1) has been applied for one sample; q[0] is the start
+    return {"q": q, "x": traj.y, "tip": traj.extras["tip_mm"], "frequencies_hz": f, "amplitudes_deg": A,
+            "t": traj.t}  # fmt: skip
+
+
+def narx_io(record: dict) -> tuple[np.ndarray, np.ndarray]:
+    """(q(k), x(k)) aligned so that x(k) depends on q(k-1), q(k-2): the servo goal of the previous step."""
+    return record["q"], record["x"]
+
+
+def train(cfg: dict, record: dict):
+    c = cfg["narx"]
+    q, x = narx_io(record)
+    return fit_narx(q, x, c["hidden"], rng_for(cfg["seed"], "narx"), max_epochs=c["max_epochs"],
+                    val_fraction=c["val_fraction"], test_fraction=c["test_fraction"])  # fmt: skip
+
+
+def validate(net, record: dict) -> dict[str, np.ndarray]:
+    """Figs. 10-12: one-step (series-parallel) and free-run (parallel) estimates of a record."""
+    q, x = narx_io(record)
+    return {"measured": x, "one_step": one_step(net, q, x), "free_run": free_run(net, q, x[:2])}
+
+
+def fit_quality(measured: np.ndarray, estimated: np.ndarray) -> dict[str, np.ndarray]:
+    """Per axis: RMSE [mm] and the regression's R (Pearson correlation, as MATLAB's plotregression)."""
+    m, e = measured[2:], estimated[2:]
+    return {"rmse_mm": np.array([rmse(m[:, i], e[:, i]) for i in range(3)]),
+            "R": np.array([np.corrcoef(m[:, i], e[:, i])[0, 1] for i in range(3)])}  # fmt: skip
+
+
+def arm_at_home(cfg: dict) -> TendonArm:
+    """The simulated arm settled at the servos' home goals (the excitation's centre)."""
+    arm = make_arm(cfg)
+    arm.reset(rng_for(cfg["seed"], "home"))
+    for _ in range(40):
+        arm.step(np.full(6, cfg["excitation"]["centre_deg"]))
+    return arm
+
+
+def narx_plant(cfg: dict, net, x_start: np.ndarray) -> NarxPlant:
+    """The identified model as the loop's plant, at rest at the home goals, started from x_start (the
+    arm's measured tip there) and run to its own steady state."""
+    q_home = np.full(6, cfg["excitation"]["centre_deg"])
+    dt = cfg["plant"]["sample_time_s"]
+    x_home = NarxPlant(net, dt, q_home, x_start).steady_state(q_home)
+    return NarxPlant(net, dt, q_home, x_home)
+
+
+def ultimate_gain(net, q_home: np.ndarray, x_home: np.ndarray, dt: float) -> tuple[float, float]:
+    """Ku and Tu of the identified model under proportional task-space control, at home (Ziegler-Nichols).
+
+    Linearised at home, x(k) = A1 x(k-1) + A2 x(k-2) + B1 q(k-1) + B2 q(k-2), with q = q_home + J^+ g and
+    g = -K x: the loop's state [x(k-1), x(k-2), g(k-1), g(k-2)] evolves by M(K). Ku is the gain at which
+    M's spectral radius reaches 1 (bisection), Tu = 2 pi dt / angle of the eigenvalue that crosses.
+    """
+    D = input_jacobian(net, np.concatenate([q_home, q_home, x_home, x_home]))
+    B1, B2, A1, A2 = D[:, :6], D[:, 6:12], D[:, 12:15], D[:, 15:18]
+    J = static_gain(net, q_home, x_home)
+    Jp = np.linalg.pinv(J)
+    I3, Z3 = np.eye(3), np.zeros((3, 3))
+
+    def loop(K):
+        row_x = np.hstack([A1, A2, B1 @ Jp, B2 @ Jp])
+        return np.vstack([row_x, np.hstack([I3, Z3, Z3, Z3]), -K * row_x, np.hstack([Z3, Z3, I3, Z3])])
+
+    def radius(K):
+        return np.abs(np.linalg.eigvals(loop(K))).max()
+
+    lo, hi = 0.0, 1.0
+    while radius(hi) < 1.0:
+        hi *= 2.0
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if radius(mid) < 1.0 else (lo, mid)
+    lam = np.linalg.eigvals(loop(hi))
+    crossing = lam[np.argmax(np.abs(lam))]
+    angle = abs(np.angle(crossing))
+    return hi, (2 * np.pi * dt / angle if angle > 1e-9 else np.inf)
+
+
+def gain_ranges(ku: float, tu: float) -> tuple[tuple[float, float], tuple[float, float]]:
+    """Zhao-Tomizuka-Isaka's ranges: Kp in [0.32, 0.6] Ku, Kd in [0.08, 0.15] Ku Tu."""
+    return (0.32 * ku, 0.6 * ku), (0.08 * ku * tu, 0.15 * ku * tu)
+
+
+def controller(cfg: dict, net, x_home: np.ndarray, gains: str) -> TaskSpacePID:
+    """The PID of Sec. 4 with ZTI's gain ranges from the identified model's ultimate gain at home.
+
+    The fuzzy inputs are normalised per axis by the trained workspace: e by the extent of the training
+    record's outputs on that axis (the largest error a target inside it can cause), de/dt by that extent
+    per ultimate period Tu.
+    """
+    c = cfg["control"]
+    dt = cfg["plant"]["sample_time_s"]
+    q_home = np.full(6, cfg["excitation"]["centre_deg"])
+    ku, tu = ultimate_gain(net, q_home, x_home, dt)
+    kp, kd = gain_ranges(ku, tu)
+    e_range = net.y_map.hi - net.y_map.lo
+    jac = lambda q, x: static_gain(net, q, x)  # noqa: E731
+    q_min, q_max = c["servo_min_deg"], c["servo_max_deg"]
+    return TaskSpacePID(dt, kp, kd, e_range, e_range / tu, jac, q_home, q_min, q_max,
+                        fuzzy=gains == "fuzzy", fixed_alpha=c["fixed_alpha"])  # fmt: skip
+
+
+def run_control(cfg: dict, net, plant_kind: str, target: str, gains: str) -> Trajectory:
+    """Figs. 13, 14: the target held for ``iterations`` steps, on the NARX model or on the simulated arm."""
+    arm = arm_at_home(cfg)
+    model = narx_plant(cfg, net, arm.tip())
+    plant = model if plant_kind == "narx" else _Continue(arm)
+    n = cfg["control"]["iterations"]
+    ref = np.tile(cfg["control"][f"{target}_target_mm"], (n + 1, 1))
+    ctl = controller(cfg, net, model.x0, gains)
+    return run_closed_loop(plant, ctl, ref, n, rng_for(cfg["seed"], f"{plant_kind}_{target}_{gains}"))
+
+
+class _Continue:
+    """Wraps an arm already settled at home, so that the closed loop starts from there (reset = measure)."""
+
+    def __init__(self, arm: TendonArm):
+        self.arm, self.dt = arm, arm.dt
+        self.p = arm.p
+
+    def reset(self, rng):
+        return self.arm._measure()
+
+    def step(self, q):
+        return self.arm.step(q)
+
+    @property
+    def true_state(self):
+        return self.arm.true_state
+
+
+def response_metrics(traj: Trajectory, band_mm: float) -> dict[str, float]:
+    """Iterations until every axis stays in the band, x overshoot (Figs. 13, 14 show x), final error."""
+    err = np.abs(traj.y - traj.r)
+    inside = np.all(err <= band_mm, axis=1)
+    outside = np.nonzero(~inside)[0]
+    settle = 0 if outside.size == 0 else (np.nan if outside[-1] == len(inside) - 1 else int(outside[-1] + 1))
+    x, r = traj.y[:, 0], traj.r[0, 0]
+    step = r - x[0]
+    over = max(0.0, 100.0 * float(np.max((x - r) * np.sign(step))) / abs(step)) if step != 0 else 0.0
+    return {"settling_iterations": float(settle), "x_overshoot_pct": over,
+            "final_error_mm": float(np.linalg.norm(traj.y[-1] - traj.r[-1]))}  # fmt: skip

@@ -1,0 +1,89 @@
+"""p2's NARX model (Sec. 3.3, Table II): x(k) = f(q(k-1), q(k-2), x(k-1), x(k-2)), a 18-10-3 tanh network
+trained by Levenberg-Marquardt on the MSE in series-parallel form (measured outputs as regressors) and
+used either one step ahead or in free run (its own outputs fed back), as MATLAB's ``narxnet`` does.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from common.nn import FittedNet, input_jacobian, train_lm
+
+
+def regressors(q: np.ndarray, x: np.ndarray, delays: int = 2) -> tuple[np.ndarray, np.ndarray]:
+    """Rows phi(k) = [q(k-1)..q(k-d), x(k-1)..x(k-d)] and targets x(k), for k = d..n-1."""
+    n = len(x)
+    cols = [q[delays - i : n - i] for i in range(1, delays + 1)] + [
+        x[delays - i : n - i] for i in range(1, delays + 1)
+    ]
+    return np.hstack(cols), x[delays:]
+
+
+def fit_narx(q, x, hidden: int, rng, **lm) -> FittedNet:
+    """Series-parallel training (Sec. 3.3): 2 delays of the 6 inputs and 3 outputs = 18 inputs."""
+    phi, target = regressors(np.asarray(q, float), np.asarray(x, float))
+    return train_lm(phi, target, hidden, rng, **lm)
+
+
+def one_step(net: FittedNet, q, x) -> np.ndarray:
+    """Series-parallel prediction: x_hat(k) from the measured x(k-1), x(k-2); first two samples copied."""
+    phi, _ = regressors(np.asarray(q, float), np.asarray(x, float))
+    return np.vstack([x[:2], net.predict(phi)])
+
+
+def free_run(net: FittedNet, q, x0: np.ndarray) -> np.ndarray:
+    """Parallel (free-run) simulation from the first two measured outputs, its own outputs fed back."""
+    q = np.asarray(q, float)
+    out = [np.asarray(x0[0], float), np.asarray(x0[1], float)]
+    for k in range(2, len(q)):
+        phi = np.concatenate([q[k - 1], q[k - 2], out[k - 1], out[k - 2]])
+        out.append(net.predict(phi[None, :])[0])
+    return np.array(out)
+
+
+def static_gain(net: FittedNet, q: np.ndarray, x: np.ndarray) -> np.ndarray:
+    """dx/dq (3 x 6) of the model's steady state x = f(q, q, x, x) near (q, x), from the net's Jacobian:
+    (I - df/dx1 - df/dx2)^-1 (df/dq1 + df/dq2)."""
+    phi = np.concatenate([q, q, x, x])
+    D = input_jacobian(net, phi)
+    n_q = len(q)
+    Fq = D[:, :n_q] + D[:, n_q : 2 * n_q]
+    Fx = D[:, 2 * n_q : 2 * n_q + 3] + D[:, 2 * n_q + 3 :]
+    return np.linalg.solve(np.eye(3) - Fx, Fq)
+
+
+class NarxPlant:
+    """The identified model as a plant (Plant interface), as the paper's Simulink loop uses it (Fig. 8)."""
+
+    def __init__(self, net: FittedNet, dt: float, q0: np.ndarray, x0: np.ndarray):
+        self.net, self.dt, self.q0, self.x0 = net, float(dt), np.asarray(q0, float), np.asarray(x0, float)
+        W1, b1 = net.net.hidden.weight.detach().numpy(), net.net.hidden.bias.detach().numpy()
+        W2, b2 = net.net.out.weight.detach().numpy(), net.net.out.bias.detach().numpy()
+        self._w = (W1, b1, W2, b2)
+
+    def _predict(self, phi: np.ndarray) -> np.ndarray:
+        W1, b1, W2, b2 = self._w
+        z = self.net.x_map.forward(phi)
+        return self.net.y_map.inverse(W2 @ np.tanh(W1 @ z + b1) + b2)
+
+    def reset(self, rng) -> np.ndarray:
+        self.q_hist = [self.q0.copy(), self.q0.copy()]
+        self.x_hist = [self.x0.copy(), self.x0.copy()]
+        return self.x0.copy()
+
+    def step(self, q) -> np.ndarray:
+        self.q_hist = [np.asarray(q, float), self.q_hist[0]]
+        x = self._predict(np.concatenate([*self.q_hist, *self.x_hist]))
+        self.x_hist = [x, self.x_hist[0]]
+        return x
+
+    @property
+    def true_state(self) -> dict[str, np.ndarray]:
+        return {"tip_mm": self.x_hist[0].copy(), "servo_deg": self.q_hist[0].copy()}
+
+    def steady_state(self, q: np.ndarray, steps: int = 200) -> np.ndarray:
+        """The model's output after holding q (the static map the controller's Jacobian is taken from)."""
+        self.reset(None)
+        for _ in range(steps):
+            x = self.step(q)
+        return x

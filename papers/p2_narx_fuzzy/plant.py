@@ -1,0 +1,165 @@
+"""Simulated plant of p2: a two-section, six-tendon continuum arm (Table 1) on six AX-12 servos.
+
+Kinematics: piecewise constant curvature. Section j (length L_j) has the bend vector u_j = theta_j
+(cos phi_j, sin phi_j). A tendon at angle psi and radius d shortens its path by d (cos psi, sin psi) . u
+over every section it runs through; the proximal tendons (psi = 0, 120, 240 deg) end at the middle
+spacer, the distal ones (psi = 60, 180, 300 deg) run through the proximal section to the tip.
+
+Statics: a servo reels its tendon in by p_i = r_spool q_i (plus a pretension offset); the tendon is a
+tension-only spring, T_i = k_t max(0, p_i - d g_i . u). The equilibrium bend u* minimises
+    E(u) = 1/2 u^T (K_b - K_g) u + 1/2 k_t sum_i max(0, p_i - d g_i . u)^2
+with K_b = EI / L per section (1 mm steel backbone, E = 203 GPa) and K_g the linearised gravity
+softening of the upright arm (spacer and backbone weight): E is piecewise quadratic, solved exactly by
+an active-set iteration over the taut tendons.
+
+Dynamics: the arm's first bending mode, lightly damped, follows the equilibrium:
+    u'' = w^2 (u* - u) - 2 zeta w u'     (exact discretisation over each 0.05 s sample).
+
+Servos (Dynamixel AX-12): goal position in units of 300/1024 deg, moving at most ``servo_speed_deg_s``,
+stopping within the compliance margin. Cameras: two webcams triangulate the tip with Gaussian noise.
+Frame: the arm's base at ``base_mm``, pointing up (+z); see README for why.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.linalg import expm
+
+from common.kinematics import cc_transform, pcc_backbone
+
+PROXIMAL_DEG = (0.0, 120.0, 240.0)
+DISTAL_DEG = (60.0, 180.0, 300.0)
+
+
+@dataclass(frozen=True)
+class ArmParameters:
+    """Every parameter with its source; config.yaml's ``plant`` block overrides these."""
+
+    section_length_mm: float = 296.5  # Table 1: 593 mm in two sections (equal split assumed)
+    backbone_diameter_mm: float = 1.0  # Table 1
+    youngs_modulus_gpa: float = 203.0  # Table 1
+    tendon_radius_mm: float = 15.0  # spacer radius: not given; a 30 mm spacer disc (assumed)
+    tendon_stiffness_n_per_mm: float = 1.0  # 0.5 mm nylon line (E ~ 3 GPa) over ~600 mm: EA / l
+    pretension_mm: float = 0.5  # reel-in at the servos' zero, so that every tendon starts taut
+    spool_radius_mm: float = 10.0  # AX-12 horn spool (assumed)
+    linear_mass_g_per_mm: float = 0.08  # backbone 6 g/m + a ~2 g spacer every 30 mm (Table 1's spacing)
+    mode_frequency_hz: float = 2.5  # first bending mode of a 0.6 m tendon arm: order of Hz (assumed)
+    mode_damping: float = 0.08  # lightly damped (steel backbone, little friction)
+    servo_speed_deg_s: float = 354.0  # AX-12A: 59 RPM no-load at 12 V
+    servo_resolution_deg: float = 300.0 / 1024  # AX-12: 0..1023 over 300 deg
+    servo_margin_units: int = 1  # AX-12 compliance margin default
+    camera_noise_mm: float = 0.5  # A4tech PK7 at ~1 m: ~1.5 mm per pixel, 1/3 pixel triangulation
+    base_x_mm: float = 40.0  # the frame: see README
+    base_y_mm: float = 150.0
+    base_z_mm: float = -30.0
+
+    @property
+    def bending_stiffness(self) -> float:
+        """EI / L [N mm / rad] of one section."""
+        second_moment = np.pi * self.backbone_diameter_mm**4 / 64.0
+        return self.youngs_modulus_gpa * 1e3 * second_moment / self.section_length_mm
+
+    def gravity_softening(self) -> np.ndarray:
+        """Linearised gravity stiffness of the upright arm per section [N mm / rad] (negative spring).
+
+        A uniform section (weight w per length) bent by theta lowers its own weight's potential by
+        w L^2 theta^2 / 24, a stiffness of -w L^2 / 12; the distal section's weight w L, carried at the
+        proximal tip, adds -w L^2 / 2 to the proximal section.
+        """
+        w = self.linear_mass_g_per_mm * 9.81e-3  # N / mm
+        L = self.section_length_mm
+        own = w * L**2 / 12.0
+        return np.array([own + w * L * L / 2.0, own])
+
+
+def tendon_geometry(radius: float) -> np.ndarray:
+    """G (6 x 4): path shortening of tendon i = radius * G[i] . [u1x, u1y, u2x, u2y]."""
+    G = np.zeros((6, 4))
+    for i, psi in enumerate(np.deg2rad(PROXIMAL_DEG)):
+        G[i, :2] = np.cos(psi), np.sin(psi)
+    for i, psi in enumerate(np.deg2rad(DISTAL_DEG)):
+        G[3 + i, :2] = G[3 + i, 2:] = np.cos(psi), np.sin(psi)
+    return radius * G
+
+
+def equilibrium(pull: np.ndarray, G: np.ndarray, K: np.ndarray, k_t: float, iters: int = 20) -> np.ndarray:
+    """The bend u* minimising E(u): active-set iteration on the taut tendons (exact for a fixed set)."""
+    taut = np.ones(len(pull), bool)
+    for _ in range(iters):
+        Ga = G[taut]
+        u = np.linalg.solve(K + k_t * Ga.T @ Ga, k_t * Ga.T @ pull[taut])
+        new = pull - G @ u > 0
+        if np.array_equal(new, taut):
+            return u
+        taut = new
+    return u
+
+
+class TendonArm:
+    """The p2 plant (Plant interface): ``step(6 servo goals [deg]) -> tip x, y, z [mm]`` every ``dt``."""
+
+    def __init__(self, params: ArmParameters, dt: float):
+        self.p, self.dt = params, float(dt)
+        self.G = tendon_geometry(params.tendon_radius_mm)
+        kb = params.bending_stiffness
+        self.K = np.diag(np.repeat(kb - params.gravity_softening(), 2))
+        w = 2 * np.pi * params.mode_frequency_hz
+        z = params.mode_damping
+        # mode state [u, u'] (8), input u* (4): exact ZOH discretisation over one sample
+        Ac = np.block([[np.zeros((4, 4)), np.eye(4)], [-(w**2) * np.eye(4), -2 * z * w * np.eye(4)]])
+        Bc = np.vstack([np.zeros((4, 4)), w**2 * np.eye(4)])
+        M = expm(np.block([[Ac, Bc], [np.zeros((4, 12))]]) * self.dt)
+        self._Ad, self._Bd = M[:8, :8], M[:8, 8:]
+        self.base = np.eye(4)
+        self.base[:3, 3] = [params.base_x_mm, params.base_y_mm, params.base_z_mm]
+
+    def reset(self, rng: np.random.Generator) -> np.ndarray:
+        self.rng = rng
+        self.q = np.zeros(6)  # servo positions [deg]
+        self.mode = np.zeros(8)
+        self.mode[:4] = self.equilibrium_bend(self.q)
+        return self._measure()
+
+    def equilibrium_bend(self, q: np.ndarray) -> np.ndarray:
+        p = self.p
+        pull = p.pretension_mm + p.spool_radius_mm * np.deg2rad(q)
+        return equilibrium(pull, self.G, self.K, p.tendon_stiffness_n_per_mm)
+
+    def tensions(self) -> np.ndarray:
+        p = self.p
+        pull = p.pretension_mm + p.spool_radius_mm * np.deg2rad(self.q)
+        return p.tendon_stiffness_n_per_mm * np.maximum(0.0, pull - self.G @ self.mode[:4])
+
+    def _servo_move(self, goal: np.ndarray) -> None:
+        p = self.p
+        res = p.servo_resolution_deg
+        goal = np.round(np.asarray(goal, float) / res) * res
+        err = goal - self.q
+        step = np.clip(err, -p.servo_speed_deg_s * self.dt, p.servo_speed_deg_s * self.dt)
+        self.q = np.where(np.abs(err) <= p.servo_margin_units * res, self.q, self.q + step)
+
+    def tip(self) -> np.ndarray:
+        u = self.mode[:4]
+        L = self.p.section_length_mm
+        return (self.base @ cc_transform(u[:2], L) @ cc_transform(u[2:], L))[:3, 3]
+
+    def backbone(self) -> np.ndarray:
+        u = self.mode[:4]
+        L = self.p.section_length_mm
+        return pcc_backbone([u[:2], u[2:]], [L, L], base=self.base)
+
+    def _measure(self) -> np.ndarray:
+        return self.tip() + self.rng.normal(0.0, self.p.camera_noise_mm, 3)
+
+    def step(self, goal) -> np.ndarray:
+        self._servo_move(goal)
+        target = self.equilibrium_bend(self.q)
+        self.mode = self._Ad @ self.mode + self._Bd @ target
+        return self._measure()
+
+    @property
+    def true_state(self) -> dict[str, np.ndarray]:
+        return {"tip_mm": self.tip(), "servo_deg": self.q.copy(), "bend_rad": self.mode[:4].copy(),
+                "tension_n": self.tensions()}  # fmt: skip

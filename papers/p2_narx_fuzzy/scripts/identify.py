@@ -1,0 +1,54 @@
+"""Rule p2_identify: the 18-10-3 NARX network (Table II), trained by Levenberg-Marquardt in series-parallel
+form, then evaluated one step ahead and in free run on the fresh validation record (Figs. 10-12)."""
+
+from pathlib import Path
+
+import numpy as np
+
+from common.tables import write_table
+from common.workflow import rule_logger, stage
+from papers.p2_narx_fuzzy.experiments import fit_quality, train, validate
+
+
+def main(smk):
+    log = rule_logger(smk)
+    cfg = smk.params.cfg
+    training, validation = dict(np.load(smk.input.training)), dict(np.load(smk.input.validation))
+    with stage(log, "Levenberg-Marquardt training of the NARX network"):
+        net = train(cfg, training)
+    net.save(smk.output.model)
+    log.info("%d epochs, stop: %s", net.record.epochs, net.record.stop_reason)
+    rows = []
+    estimates = {}
+    for name, record in (("training", training), ("validation", validation)):
+        est = validate(net, record)
+        estimates.update({f"{name}_{k}": v for k, v in est.items()})
+        for mode in ("one_step", "free_run"):
+            q = fit_quality(est["measured"], est[mode])
+            for i, axis in enumerate("xyz"):
+                rows.append({"row": f"{name}_{mode}_{axis}", "record": name, "mode": mode, "axis": axis,
+                             "rmse_mm": float(q["rmse_mm"][i]), "R": float(q["R"][i])})  # fmt: skip
+    np.savez(smk.output.estimates, **estimates)
+    write_table(rows, Path(smk.output.fit).with_suffix(""), title="NARX fit: RMSE and regression R per axis")
+    n_in = net.net.hidden.in_features
+    structure = [
+        {
+            "row": "inputs",
+            "value": n_in,
+            "note": "2 delays of the 6 servo positions and of the 3 tip coordinates",
+        },
+        {"row": "hidden_neurons", "value": net.net.hidden.out_features, "note": "tanh"},
+        {"row": "outputs", "value": net.net.out.out_features, "note": "x, y, z, linear"},
+        {
+            "row": "training_samples",
+            "value": len(training["x"]) - cfg["narx"]["delays"],
+            "note": "series-parallel pairs",
+        },
+        {"row": "sample_time_s", "value": cfg["plant"]["sample_time_s"], "note": ""},
+        {"row": "epochs", "value": net.record.epochs, "note": net.record.stop_reason},
+    ]
+    write_table(structure, Path(smk.output.table2).with_suffix(""), title="Table II: the NARX network")
+
+
+if "snakemake" in globals():
+    main(snakemake)  # noqa: F821
