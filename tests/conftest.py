@@ -14,3 +14,16 @@ def rng():
 @pytest.fixture
 def repo():
     return ROOT
+
+
+@pytest.fixture
+def results_of(repo):
+    """results/<paper>, failing (not skipping) when the workflow has not produced it."""
+
+    def get(paper: str):
+        path = repo / "results" / paper
+        if not (path / "comparison.csv").exists():
+            pytest.fail(f"results/{paper} is missing: run `snakemake all` first")
+        return path
+
+    return get

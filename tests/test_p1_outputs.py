@@ -14,11 +14,8 @@ from papers.p1_kmpc import experiments as ex
 
 
 @pytest.fixture
-def results(repo):
-    path = repo / "results" / "p1_kmpc"
-    if not (path / "comparison.csv").exists():
-        pytest.fail("results/p1_kmpc is missing: run `snakemake all` first")
-    return path
+def results(results_of):
+    return results_of("p1_kmpc")
 
 
 @pytest.fixture

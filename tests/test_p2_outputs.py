@@ -11,11 +11,8 @@ from common.tables import read_table
 
 
 @pytest.fixture
-def results(repo):
-    path = repo / "results" / "p2_narx_fuzzy"
-    if not (path / "comparison.csv").exists():
-        pytest.fail("results/p2_narx_fuzzy is missing: run `snakemake all` first")
-    return path
+def results(results_of):
+    return results_of("p2_narx_fuzzy")
 
 
 def test_every_check_row_has_a_verdict(results):

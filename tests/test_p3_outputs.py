@@ -14,11 +14,8 @@ from papers.p3_dc_motor.experiments import PREDICTORS, closed_loop_metrics, open
 
 
 @pytest.fixture
-def results(repo):
-    path = repo / "results" / "p3_dc_motor"
-    if not (path / "comparison.csv").exists():
-        pytest.fail("results/p3_dc_motor is missing: run `snakemake all` first")
-    return path
+def results(results_of):
+    return results_of("p3_dc_motor")
 
 
 @pytest.fixture

@@ -19,24 +19,13 @@
 # reproduced table. It reads `results/` only; run `bash run.sh reproduce p1_all` first.
 
 # %%
-from pathlib import Path
-
 import numpy as np
-from IPython.display import Image, Markdown, display
 
+from common.notebook import results_dir, show_figure, show_table
 from common.recording import read_scalars
 from common.simulate import Trajectory
 
-ROOT = next(p for p in [Path.cwd(), *Path.cwd().parents] if (p / "Snakefile").exists())
-RES = ROOT / "results" / "p1_kmpc"
-
-
-def show(name):
-    display(Markdown((RES / "tables" / f"{name}.md").read_text()))
-
-
-def figure(stem):
-    display(Image(filename=str(RES / "figures" / f"{stem}.png")))
+RES = results_dir("p1_kmpc")
 
 
 # %% [markdown]
@@ -46,9 +35,9 @@ def figure(stem):
 # angles, where the springback wins over friction.
 
 # %%
-figure("fig06_tight_validation")
-show("fig6_tight_validation")
-figure("fig07_identification_data")
+show_figure(RES, "fig06_tight_validation")
+show_table(RES, "fig6_tight_validation")
+show_figure(RES, "fig07_identification_data")
 sweep = dict(np.load(RES / "data" / "sweep_slack.npz"))
 up, down = sweep["true"][0, :41], sweep["true"][0, 40:][::-1]
 print(f"loop height of the true angle at zero motor angle: {down[20] - up[20]:.3f} rad")
@@ -57,34 +46,34 @@ print(f"loop height of the true angle at zero motor angle: {down[20] - up[20]:.3
 # ## The Koopman predictor (Figs. 8, 9)
 
 # %%
-show("identification")
-figure("fig08_one_step_prediction")
-figure("fig09_mpc_verification")
-show("fig8_fig9_kmpc")
+show_table(RES, "identification")
+show_figure(RES, "fig08_one_step_prediction")
+show_figure(RES, "fig09_mpc_verification")
+show_table(RES, "fig8_fig9_kmpc")
 
 # %% [markdown]
 # ## Slack wires: Method 1, NN and K-MPC (Fig. 10, Table II), random targets (Fig. 11)
 
 # %%
-figure("fig10_cosine_comparison")
-show("table2_angle_error")
-show("seed_sweep")
-figure("fig11_random_targets")
-show("fig11_targets")
+show_figure(RES, "fig10_cosine_comparison")
+show_table(RES, "table2_angle_error")
+show_table(RES, "seed_sweep")
+show_figure(RES, "fig11_random_targets")
+show_table(RES, "fig11_targets")
 
 # %% [markdown]
 # ## The selective scheme (Fig. 4)
 
 # %%
-figure("fig04_selective_scheme")
-show("selective_scheme")
+show_figure(RES, "fig04_selective_scheme")
+show_table(RES, "selective_scheme")
 
 # %% [markdown]
 # ## Published vs reproduced, and the claims
 
 # %%
-display(Markdown((RES / "comparison.md").read_text()))
-display(Markdown((RES / "claims.md").read_text()))
+show_table(RES, "comparison")
+show_table(RES, "claims")
 
 # %% [markdown]
 # ## Recordings

@@ -18,32 +18,21 @@
 # on the model and on the arm for the near and the far target (Figs. 13, 14). Reads `results/` only.
 
 # %%
-from pathlib import Path
-
 import numpy as np
-from IPython.display import Image, Markdown, display
 
+from common.notebook import results_dir, show_figure, show_table
 from common.recording import read_scalars
 from common.simulate import Trajectory
 
-ROOT = next(p for p in [Path.cwd(), *Path.cwd().parents] if (p / "Snakefile").exists())
-RES = ROOT / "results" / "p2_narx_fuzzy"
-
-
-def show(name):
-    display(Markdown((RES / "tables" / f"{name}.md").read_text()))
-
-
-def figure(stem):
-    display(Image(filename=str(RES / "figures" / f"{stem}.png")))
+RES = results_dir("p2_narx_fuzzy")
 
 
 # %% [markdown]
 # ## Excitation and workspace (Figs. 4, 5)
 
 # %%
-figure("fig04_excitation")
-figure("fig05_workspace")
+show_figure(RES, "fig04_excitation")
+show_figure(RES, "fig05_workspace")
 training = dict(np.load(RES / "data" / "training.npz"))
 print(
     "tip range over the training record [mm]:",
@@ -55,25 +44,25 @@ print(
 # ## The NARX model (Table II, Figs. 10-12)
 
 # %%
-show("table2_narx_structure")
-show("narx_fit")
+show_table(RES, "table2_narx_structure")
+show_table(RES, "narx_fit")
 for stem in ("fig10_narx_x", "fig11_narx_y", "fig12_narx_z"):
-    figure(stem)
+    show_figure(RES, stem)
 
 # %% [markdown]
 # ## Fuzzy-scheduled PID (Figs. 13, 14)
 
 # %%
-figure("fig13_control_near")
-figure("fig14_control_far")
-show("control_response")
+show_figure(RES, "fig13_control_near")
+show_figure(RES, "fig14_control_far")
+show_table(RES, "control_response")
 
 # %% [markdown]
 # ## Published vs reproduced
 
 # %%
-display(Markdown((RES / "comparison.md").read_text()))
-display(Markdown((RES / "claims.md").read_text()))
+show_table(RES, "comparison")
+show_table(RES, "claims")
 
 # %% [markdown]
 # ## Recordings

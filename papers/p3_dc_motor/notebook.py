@@ -20,22 +20,16 @@
 
 # %%
 import json
-from pathlib import Path
 
 import matplotlib.pyplot as plt
 import numpy as np
-from IPython.display import Image, Markdown, display
 
+from common.notebook import results_dir, show_figure, show_table
 from common.recording import read_scalars
 from common.simulate import Trajectory
 from common.tables import read_table
 
-ROOT = next(p for p in [Path.cwd(), *Path.cwd().parents] if (p / "Snakefile").exists())
-RES = ROOT / "results" / "p3_dc_motor"
-
-
-def show_table(name):
-    display(Markdown((RES / "tables" / f"{name}.md").read_text()))
+RES = results_dir("p3_dc_motor")
 
 
 # %% [markdown]
@@ -46,7 +40,7 @@ def show_table(name):
 
 # %%
 data = Trajectory.load(RES / "data" / "step_response.npz")
-display(Image(filename=str(RES / "figures" / "fig07_step_response_data.png")))
+show_figure(RES, "fig07_step_response_data")
 unfiltered = data.extras["unfiltered_rpm"]
 print("distinct unfiltered speeds in the last 5 s [RPM]:", np.unique(unfiltered[data.t >= 5]))
 
@@ -54,8 +48,8 @@ print("distinct unfiltered speeds in the last 5 s [RPM]:", np.unique(unfiltered[
 # ## The four predictors (Table I and the TF)
 
 # %%
-show_table("table1_observables")
-show_table("tf_model")
+show_table(RES, "table1_observables")
+show_table(RES, "tf_model")
 for name in ("Koopman_1", "Koopman_2", "Koopman_3"):
     model = json.loads((RES / "models" / f"{name}.json").read_text())
     print(name, "A =", np.round(np.array(model["A"]), 4).tolist())
@@ -64,17 +58,17 @@ for name in ("Koopman_1", "Koopman_2", "Koopman_3"):
 # ## Open-loop validation (Figs. 8, 9)
 
 # %%
-display(Image(filename=str(RES / "figures" / "fig08_open_loop_prediction.png")))
-display(Image(filename=str(RES / "figures" / "fig09_open_loop_error.png")))
-show_table("open_loop_rmse")
+show_figure(RES, "fig08_open_loop_prediction")
+show_figure(RES, "fig09_open_loop_error")
+show_table(RES, "open_loop_rmse")
 
 # %% [markdown]
 # ## MPC tracking of 50 RPM (Figs. 10, 11, Table II)
 
 # %%
-display(Image(filename=str(RES / "figures" / "fig10_mpc_tracking.png")))
-display(Image(filename=str(RES / "figures" / "fig11_mpc_input.png")))
-show_table("table2_closed_loop")
+show_figure(RES, "fig10_mpc_tracking")
+show_figure(RES, "fig11_mpc_input")
+show_table(RES, "table2_closed_loop")
 
 # %% [markdown]
 # The 2 % settling band around 50 RPM is +-1 RPM, narrower than one encoder count (1.25 RPM) at this
@@ -95,8 +89,8 @@ plt.show()
 # ## Published vs reproduced
 
 # %%
-display(Markdown((RES / "comparison.md").read_text()))
-display(Markdown((RES / "claims.md").read_text()))
+show_table(RES, "comparison")
+show_table(RES, "claims")
 
 # %% [markdown]
 # ## The recordings
