@@ -28,7 +28,11 @@ def paper_section(name: str, title: str, results_dir: Path, readme: str, figures
             markdown_table(["claim", "holds", "text"], [[c["id"], c["holds"], c["text"]] for c in claims])
         )
     cols = ["id", "published", "reproduced", "unit", "deviation", "verdict"]
-    lines.append(markdown_table(cols, [[r[c] for c in cols] for r in rows]))
+    judged = [r for r in rows if not r["verdict"].startswith("setting")]
+    lines.append(markdown_table(cols, [[r[c] for c in cols] for r in judged]))
+    n_settings = len(rows) - len(judged)
+    lines += [f"The {n_settings} settings the paper states and we use as given are listed in "
+              f"[{name}/comparison.md]({name}/comparison.md).", ""]  # fmt: skip
     if figures:
         links = [f"[{Path(f).stem}]({Path(f).relative_to(results_dir.parent)})" for f in figures]
         lines += ["Figures: " + ", ".join(links), ""]
@@ -45,6 +49,16 @@ def write_report(papers: list[dict], out: str | Path) -> None:
         'deviates (DESIGN.md, "Published numbers").',
         "",
     ]
+    summary_rows = []
+    for p in papers:
+        counts = summary(read_table(Path(p["results_dir"]) / "comparison.csv"))
+        claims = read_table(Path(p["results_dir"]) / "claims.csv")
+        held = sum(c["holds"] == "True" for c in claims)
+        verdicts = [str(counts[v]) for v in ("reproduced", "same order", "deviates")]
+        summary_rows.append([p["name"], *verdicts, f"{held} of {len(claims)}"])
+    parts.append(
+        markdown_table(["paper", "reproduced", "same order", "deviates", "claims holding"], summary_rows)
+    )
     for p in papers:
         parts.append(paper_section(p["name"], p["title"], Path(p["results_dir"]), p["readme"], p["figures"]))
     Path(out).write_text("\n".join(parts))
