@@ -11,6 +11,7 @@ PAPERS = {
     "p1_kmpc": "Koopman MPC with Legendre lifting and a selective scheme for a slack-wire continuum manipulator",
     "p2_narx_fuzzy": "NARX identification and hybrid PID-fuzzy position control of a two-section tendon arm",
     "p3_dc_motor": "Koopman models and MPC for speed control of an encoder DC motor",
+    "p4_bcm_hybrid": "Hybrid NN + PCC inverse kinematics and Jacobian-tuned cascaded PI of a pneumatic trunk",
 }
 
 _unknown = sorted(set(config) - set(PAPERS))
@@ -23,6 +24,7 @@ FIGURES = {}  # paper -> its figure PNGs; each workflow.smk fills in its own, th
 include: "papers/p1_kmpc/workflow.smk"
 include: "papers/p2_narx_fuzzy/workflow.smk"
 include: "papers/p3_dc_motor/workflow.smk"
+include: "papers/p4_bcm_hybrid/workflow.smk"
 
 
 rule all:
@@ -31,6 +33,7 @@ rule all:
         rules.p1_all.input,
         rules.p2_all.input,
         rules.p3_all.input,
+        rules.p4_all.input,
         "results/REPORT.md",
 
 

@@ -1,0 +1,102 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+title: p4_bcm_hybrid config
+type: object
+additionalProperties: false
+required: [seed, plant, data, networks, controller, paths]
+$defs:
+  pos: {type: number, exclusiveMinimum: 0}
+  nonneg: {type: number, minimum: 0}
+properties:
+  seed: {type: integer, minimum: 0}
+  plant:
+    type: object
+    additionalProperties: false
+    required: [sample_time_s, total_length_mm, bellow_offset_mm, free_length_mm, extension_mm_per_bar,
+               play_thresholds_bar, play_weights, pressure_tau_s, max_pressure_bar, sag_rad_per_m,
+               length_noise_mm, tip_noise_mm]
+    properties:
+      sample_time_s: {$ref: "#/$defs/pos"}
+      total_length_mm: {$ref: "#/$defs/pos"}
+      bellow_offset_mm: {$ref: "#/$defs/pos"}
+      free_length_mm: {$ref: "#/$defs/pos"}
+      extension_mm_per_bar: {$ref: "#/$defs/pos"}
+      play_thresholds_bar: {type: array, items: {$ref: "#/$defs/pos"}, minItems: 1}
+      play_weights: {type: array, items: {$ref: "#/$defs/nonneg"}, minItems: 1}
+      pressure_tau_s: {$ref: "#/$defs/pos"}
+      max_pressure_bar: {$ref: "#/$defs/pos"}
+      sag_rad_per_m: {$ref: "#/$defs/nonneg"}
+      length_noise_mm: {$ref: "#/$defs/nonneg"}
+      tip_noise_mm: {$ref: "#/$defs/nonneg"}
+  data:
+    type: object
+    additionalProperties: false
+    required: [levels_bar, settle_samples, validation_samples, cluster_sets_bar, cluster_repeats]
+    properties:
+      levels_bar: {type: array, items: {type: number, minimum: 0, maximum: 2}, minItems: 2}
+      settle_samples: {type: integer, minimum: 1}
+      validation_samples: {type: integer, minimum: 10}
+      cluster_sets_bar:
+        type: array
+        items: {type: array, items: {type: number, minimum: 0, maximum: 2}, minItems: 6, maxItems: 6}
+      cluster_repeats: {type: integer, minimum: 1}
+  networks:
+    type: object
+    additionalProperties: false
+    required: [hidden_min, hidden_max, hidden_step, sl_lambda, sl_iterations, mlp_learning_rate, mlp_momentum,
+               mlp_epochs, lm_hidden, lm_epochs]
+    properties:
+      hidden_min: {type: integer, minimum: 1}
+      hidden_max: {type: integer, minimum: 1}
+      hidden_step: {type: integer, minimum: 1}
+      sl_lambda: {$ref: "#/$defs/nonneg"}
+      sl_iterations: {type: integer, minimum: 1}
+      mlp_learning_rate: {$ref: "#/$defs/pos"}
+      mlp_momentum: {type: number, minimum: 0, exclusiveMaximum: 1}
+      mlp_epochs: {type: integer, minimum: 1}
+      lm_hidden: {type: integer, minimum: 1}
+      lm_epochs: {type: integer, minimum: 1}
+  controller:
+    type: object
+    additionalProperties: false
+    required: [eta, w_p, w_i, block_diagonal_jacobian, k0]
+    properties:
+      eta: {$ref: "#/$defs/pos"}
+      w_p: {$ref: "#/$defs/nonneg"}
+      w_i: {$ref: "#/$defs/nonneg"}
+      block_diagonal_jacobian: {type: boolean}
+      k0: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+  paths:
+    type: object
+    additionalProperties: false
+    required: [update_hz, circle, double_circle, lissajous]
+    properties:
+      update_hz: {type: array, items: {$ref: "#/$defs/pos"}}
+      circle:
+        type: object
+        additionalProperties: false
+        required: [radius_mm, z_mm, step_deg]
+        properties: {radius_mm: {$ref: "#/$defs/pos"}, z_mm: {type: number}, step_deg: {$ref: "#/$defs/pos"}}
+      double_circle:
+        type: object
+        additionalProperties: false
+        required: [diameter1_mm, diameter2_mm, touch_x_mm, z_mm, step_deg]
+        properties:
+          diameter1_mm: {$ref: "#/$defs/pos"}
+          diameter2_mm: {$ref: "#/$defs/pos"}
+          touch_x_mm: {type: number}
+          z_mm: {type: number}
+          step_deg: {$ref: "#/$defs/pos"}
+      lissajous:
+        type: object
+        additionalProperties: false
+        required: [points, A1, B1, A2, B2, a, b, delta, z_mm]
+        properties:
+          points: {type: integer, minimum: 2}
+          A1: {type: number}
+          B1: {type: number}
+          A2: {type: number}
+          B2: {type: number}
+          a: {type: number}
+          b: {type: number}
+          delta: {type: number}
+          z_mm: {type: number}

@@ -1,0 +1,52 @@
+# Paper 4: hybrid NN + PCC IK and a Jacobian-tuned cascaded PI on a pneumatic trunk. Units in the keys.
+seed: 4
+
+plant:                               # see plant.py; sources in README.md
+  sample_time_s: 0.05                # Sec. VI-A: the controller's sampling time
+  total_length_mm: 215.0
+  bellow_offset_mm: 25.0
+  free_length_mm: 110.5
+  extension_mm_per_bar: 20.0
+  play_thresholds_bar: [0.05, 0.1, 0.2, 0.3]
+  play_weights: [0.15, 0.1, 0.08, 0.07]
+  pressure_tau_s: 0.5
+  max_pressure_bar: 2.0              # Sec. IV-A
+  sag_rad_per_m: 0.4
+  length_noise_mm: 0.05
+  tip_noise_mm: 0.137                # Sec. V: OptiTrack mean reconstruction error
+
+data:
+  levels_bar: [0.0, 0.6, 1.2, 1.8]   # Sec. V: 4^6 full factorial
+  settle_samples: 60                 # 3 s per pressure set (inputs at least 2 s apart, Sec. V)
+  validation_samples: 600
+  cluster_sets_bar:                  # Fig. 4
+    - [0.35, 1.35, 1.25, 0.27, 1.29, 1.38]
+    - [0.35, 1.35, 0.40, 1.26, 1.29, 0.32]
+    - [1.30, 1.35, 1.25, 0.27, 0.38, 0.32]
+    - [0.35, 0.25, 1.25, 1.26, 1.29, 0.32]
+  cluster_repeats: 10
+
+networks:                            # Sec. III-B, V-A, Table 1
+  hidden_min: 2
+  hidden_max: 32
+  hidden_step: 2
+  sl_lambda: 0.001                   # Sec. III-B
+  sl_iterations: 40
+  mlp_learning_rate: 0.01            # Sec. V-A grid search
+  mlp_momentum: 0.5
+  mlp_epochs: 1000
+  lm_hidden: 20
+  lm_epochs: 200
+
+controller:                          # Sec. IV-B, V-B
+  eta: 0.01                          # Sec. V-B
+  w_p: 4.0e-5                        # W_P = w_p I [1/mm^2]: the paper gives no values ("trial and error")
+  w_i: 1.0e-8                        # W_I = w_i I
+  block_diagonal_jacobian: false     # the paper's block-diagonal J drifts in the common mode here (README)
+  k0: 0.02                           # base gains K_P0 = K_I0 / 10 = k0 J^-1: critical damping with the pressure lag
+
+paths:
+  update_hz: [0.5, 0.33, 0.2]        # Sec. VI-A (the runs are listed in workflow.smk)
+  circle: {radius_mm: 115.0, z_mm: 165.0, step_deg: 10}
+  double_circle: {diameter1_mm: 46.0, diameter2_mm: 25.5, touch_x_mm: 86.0, z_mm: 200.0, step_deg: 15}
+  lissajous: {points: 193, A1: 0.0, B1: 100.0, A2: 100.0, B2: -200.0, a: 2.0, b: 1.0, delta: 1.5707963, z_mm: 180.0}

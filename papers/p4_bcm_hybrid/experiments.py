@@ -1,0 +1,322 @@
+"""p4's experiments as functions of the config (Secs. II, III, V, VI); the rule scripts do the I/O."""
+
+from __future__ import annotations
+
+import itertools
+import time
+
+import numpy as np
+
+from common.nn import train_lm, train_mlp_momentum, train_separate_learning
+from common.workflow import rng_for
+from papers.p4_bcm_hybrid.control import CascadedPI, HybridIK, arc_to_nn
+from papers.p4_bcm_hybrid.kinematics import arc_parameters, forward
+from papers.p4_bcm_hybrid.plant import PneumaticTrunk, TrunkParameters
+
+NETWORKS = ("NN1", "NN2", "NN3")
+
+
+def make_trunk(cfg: dict) -> PneumaticTrunk:
+    c = dict(cfg["plant"])
+    dt = c.pop("sample_time_s")
+    c["play_thresholds_bar"] = tuple(c["play_thresholds_bar"])
+    c["play_weights"] = tuple(c["play_weights"])
+    return PneumaticTrunk(TrunkParameters(**c), dt)
+
+
+def settle(trunk: PneumaticTrunk, pressures, samples: int) -> np.ndarray:
+    """Hold a pressure command for ``samples`` control periods; return the measured lengths."""
+    return trunk.hold(np.asarray(pressures, float), samples)
+
+
+def pcc_poses(lengths: np.ndarray, d: float) -> dict[str, np.ndarray]:
+    """x1, x2', x2 (eqs. 4-7) and both segments' arc parameters from measured lengths (n, 6)."""
+    arcs1, arcs2 = arc_parameters(lengths[:, :3], d), arc_parameters(lengths[:, 3:], d)
+    out = {"x1": [], "x2p": [], "x2": []}
+    for a1, a2 in zip(arcs1, arcs2, strict=True):
+        fk = forward([a1, a2])
+        for k in out:
+            out[k].append(fk[k])
+    return {**{k: np.array(v) for k, v in out.items()}, "arc1": arcs1, "arc2": arcs2}
+
+
+def factorial_data(cfg: dict) -> dict[str, np.ndarray]:
+    """Sec. V / Fig. 12: the 4^6 full-factorial pressure design (0, 0.6, 1.2, 1.8 bar), applied one after
+    another, each held until steady; lengths by the potentiometers, the tip by the OptiTrack."""
+    trunk = make_trunk(cfg)
+    trunk.reset(rng_for(cfg["seed"], "factorial"))
+    levels = cfg["data"]["levels_bar"]
+    n_settle = cfg["data"]["settle_samples"]
+    P, L, X = [], [], []
+    for p in itertools.product(levels, repeat=6):
+        L.append(settle(trunk, np.array(p), n_settle))
+        P.append(p)
+        X.append(trunk.tip())
+    return {"pressure": np.array(P), "lengths": np.array(L), "tip": np.array(X)}
+
+
+def random_data(cfg: dict, n: int, name: str) -> dict[str, np.ndarray]:
+    """Fresh samples: random pressure sets in [0, 2] bar, applied one after another (validation)."""
+    rng = rng_for(cfg["seed"], name)
+    trunk = make_trunk(cfg)
+    trunk.reset(rng)
+    P, L, X = [], [], []
+    for p in rng.uniform(0.0, cfg["plant"]["max_pressure_bar"], size=(n, 6)):
+        L.append(settle(trunk, p, cfg["data"]["settle_samples"]))
+        P.append(p)
+        X.append(trunk.tip())
+    return {"pressure": np.array(P), "lengths": np.array(L), "tip": np.array(X)}
+
+
+def clusters(cfg: dict) -> dict[str, np.ndarray]:
+    """Fig. 4: the paper's four pressure sets, each applied ten times after a random earlier pressure set."""
+    rng = rng_for(cfg["seed"], "clusters")
+    trunk = make_trunk(cfg)
+    trunk.reset(rng)
+    sets = np.array(cfg["data"]["cluster_sets_bar"])
+    tips = np.zeros((len(sets), cfg["data"]["cluster_repeats"], 3))
+    for i, p in enumerate(sets):
+        for j in range(tips.shape[1]):
+            settle(trunk, rng.uniform(0, 2, 6), cfg["data"]["settle_samples"])
+            settle(trunk, p, cfg["data"]["settle_samples"])
+            tips[i, j] = trunk.tip(noisy=False)
+    return {"sets": sets, "tips": tips}
+
+
+def network_data(cfg: dict, data: dict) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+    """Inputs and targets of NN_1, NN_2, NN_3 (Fig. 8), from the PCC poses of the measured lengths."""
+    poses = pcc_poses(data["lengths"], cfg["plant"]["bellow_offset_mm"])
+    return {
+        "NN1": (poses["x2"], np.hstack([poses["x1"], poses["x2p"]])),
+        "NN2": (poses["x1"], arc_to_nn(poses["arc1"])),
+        "NN3": (poses["x2p"], arc_to_nn(poses["arc2"])),
+    }
+
+
+def table1(cfg: dict, train: dict, val: dict) -> list[dict]:
+    """Table 1: SL and MLP trainings of the three networks over hidden sizes (96 in all), with times."""
+    c = cfg["networks"]
+    tr, va = network_data(cfg, train), network_data(cfg, val)
+    rows = []
+    for name in NETWORKS:
+        (X, T), (Xv, Tv) = tr[name], va[name]
+        for h in range(c["hidden_min"], c["hidden_max"] + 1, c["hidden_step"]):
+            for algo in ("SL", "MLP"):
+                rng = rng_for(cfg["seed"], f"{name}_{algo}_{h}")
+                t0 = time.perf_counter()
+                if algo == "SL":
+                    _, info = train_separate_learning(
+                        X, T, h, rng, lam=c["sl_lambda"], iterations=c["sl_iterations"], X_val=Xv, T_val=Tv
+                    )
+                else:
+                    _, info = train_mlp_momentum(
+                        X,
+                        T,
+                        h,
+                        rng,
+                        learning_rate=c["mlp_learning_rate"],
+                        momentum=c["mlp_momentum"],
+                        epochs=c["mlp_epochs"],
+                        X_val=Xv,
+                        T_val=Tv,
+                    )
+                rows.append(
+                    {
+                        "network": name,
+                        "algorithm": algo,
+                        "hidden": h,
+                        "train_mse": info["train_mse"],
+                        "val_mse": info["val_mse"],
+                        "time_s": time.perf_counter() - t0,
+                    }
+                )
+    return rows
+
+
+def best_sizes(rows: list[dict]) -> dict[tuple[str, str], dict]:
+    """The row with the lowest validation MSE per (network, algorithm)."""
+    best = {}
+    for r in rows:
+        key = (r["network"], r["algorithm"])
+        if key not in best or r["val_mse"] < best[key]["val_mse"]:
+            best[key] = r
+    return best
+
+
+def fit_models(cfg: dict, train: dict, val: dict, sizes: dict[str, int]) -> dict:
+    """The hybrid IK's three SL networks at their best sizes, and the LM networks lengths -> pressures
+    (the nominal P0 of Sec. IV-B) and pressures -> lengths (the Jacobian of eq. 21)."""
+    c = cfg["networks"]
+    tr, va = network_data(cfg, train), network_data(cfg, val)
+    nets = {}
+    for name in NETWORKS:
+        nets[name], _ = train_separate_learning(
+            *tr[name],
+            sizes[name],
+            rng_for(cfg["seed"], f"{name}_final"),
+            lam=c["sl_lambda"],
+            iterations=c["sl_iterations"],
+            X_val=va[name][0],
+            T_val=va[name][1],
+        )
+    lm = dict(max_epochs=c["lm_epochs"])
+    nets["pressure"] = train_lm(
+        train["lengths"], train["pressure"], c["lm_hidden"], rng_for(cfg["seed"], "nn_p"), **lm
+    )
+    nets["forward"] = train_lm(
+        train["pressure"], train["lengths"], c["lm_hidden"], rng_for(cfg["seed"], "nn_f"), **lm
+    )
+    return nets
+
+
+def hybrid_ik(cfg: dict, nets: dict) -> HybridIK:
+    p = cfg["plant"]
+    return HybridIK(nets["NN1"], nets["NN2"], nets["NN3"], p["bellow_offset_mm"], p["total_length_mm"])
+
+
+def accuracy(cfg: dict, nets: dict, val: dict) -> dict[str, float]:
+    """Table 2's two numbers for this project: FK (PCC of the measured lengths vs the measured tip) and IK
+    (the tip the PCC model gives for the hybrid IK's lengths vs the target), mean error in mm."""
+    d = cfg["plant"]["bellow_offset_mm"]
+    fk = pcc_poses(val["lengths"], d)["x2"]
+    ik_lengths = hybrid_ik(cfg, nets).lengths(val["tip"])
+    ik = pcc_poses(np.atleast_2d(ik_lengths), d)["x2"]
+    return {
+        "fk_mm": float(np.mean(np.linalg.norm(fk - val["tip"], axis=1))),
+        "ik_mm": float(np.mean(np.linalg.norm(ik - val["tip"], axis=1))),
+    }
+
+
+# ----------------------------------------------------------------------------------------- paths
+
+
+def circle_path(cfg: dict) -> dict[str, np.ndarray]:
+    """Sec. VI-A: 37 points, 10 deg apart, on a circle of radius 115 mm at z = 165 mm; base fixed."""
+    c = cfg["paths"]["circle"]
+    a = np.deg2rad(np.arange(0, 361, c["step_deg"]))
+    pts = np.column_stack(
+        [c["radius_mm"] * np.cos(a), c["radius_mm"] * np.sin(a), np.full(a.size, c["z_mm"])]
+    )
+    return {"targets": pts, "base": np.zeros((a.size, 2)), "centre": np.array([0.0, 0.0, c["z_mm"]])}
+
+
+def double_circle_path(cfg: dict) -> dict[str, np.ndarray]:
+    """Sec. VI-B: a 46 mm circle inside the workspace (clockwise) and a 25.5 mm one beside it outside
+    (anticlockwise), from their touching point; the base moves out along x only as far as needed to keep
+    every relative target within the touching point's radius (``reach``)."""
+    c = cfg["paths"]["double_circle"]
+    r1, r2 = c["diameter1_mm"] / 2, c["diameter2_mm"] / 2
+    touch = c["touch_x_mm"]
+    a = np.deg2rad(np.arange(0, 361, c["step_deg"]))
+    big = np.column_stack([touch - r1 + r1 * np.cos(a), -r1 * np.sin(a)])  # clockwise from the touching point
+    small = np.column_stack([touch + r2 - r2 * np.cos(a), -r2 * np.sin(a)])  # anticlockwise
+    xy = np.vstack([big, small[1:]])
+    base = np.column_stack([np.maximum(0.0, xy[:, 0] - touch), np.zeros(len(xy))])
+    pts = np.column_stack([xy, np.full(len(xy), c["z_mm"])])
+    which = np.r_[np.zeros(len(big)), np.ones(len(small) - 1)]
+    return {
+        "targets": pts,
+        "base": base,
+        "circle": which,
+        "centres": np.array([[touch - r1, 0.0], [touch + r2, 0.0]]),
+        "radii": np.array([r1, r2]),
+    }
+
+
+def lissajous_path(cfg: dict) -> dict[str, np.ndarray]:
+    """Sec. VI-C, eqs. (47)-(48): x = A1 + A2 sin(a t), y = B1 + B2 sin(b t + delta), 193 points for t in
+    [0, 2 pi]. The base moves along y only: the tip's target relative to the base stays on a circle of
+    radius A2 (x = A2 sin(a t), y = -A2 cos(a t)), the base makes up the difference in y (Fig. 18)."""
+    c = cfg["paths"]["lissajous"]
+    t = np.linspace(0, 2 * np.pi, c["points"])
+    x = c["A1"] + c["A2"] * np.sin(c["a"] * t)
+    y = c["B1"] + c["B2"] * np.sin(c["b"] * t + c["delta"])
+    y_rel = -c["A2"] * np.cos(c["a"] * t)
+    base = np.column_stack([np.zeros_like(t), y - y_rel])
+    return {"targets": np.column_stack([x, y, np.full(t.size, c["z_mm"])]), "base": base, "t": t}
+
+
+def run_path(
+    cfg: dict, nets: dict, path: dict, update_hz: float, closed_loop: bool, name: str
+) -> dict[str, np.ndarray]:
+    """Track a path point by point: for each target the base moves, the hybrid IK gives the desired
+    lengths (relative to the base), the pressure network the nominal P0; open loop holds P0 for the
+    update step, closed loop runs the cascaded PI from it. The tip is measured at the end of each step."""
+    trunk = make_trunk(cfg)
+    trunk.reset(rng_for(cfg["seed"], f"path_{name}"))
+    dt = cfg["plant"]["sample_time_s"]
+    n = int(1.0 / update_hz / dt + 1e-9)  # control periods per update step: 40, 60 (3 s at "0.33 Hz"), 100
+    ik = hybrid_ik(cfg, nets)
+    c = cfg["controller"]
+    pi = CascadedPI(
+        nets["forward"],
+        c["eta"],
+        c["w_p"],
+        c["w_i"],
+        c["k0"],
+        cfg["plant"]["max_pressure_bar"],
+        block_diagonal=c["block_diagonal_jacobian"],
+    )
+    tips, lengths_log, desired_log, arcs = [], [], [], []
+    l_a = trunk.measure_lengths()
+    for target, base in zip(path["targets"], path["base"], strict=True):
+        trunk.move_base(base)
+        rel = target - np.append(base, 0.0)
+        l_d = ik.lengths(rel)
+        p_hat = nets["pressure"].predict(l_d[None, :])[0]
+        if closed_loop:
+            pi.start_step(l_d, l_a, p_hat, trunk.epsilon)
+        trace = []
+        for _ in range(n):
+            if closed_loop:
+                p_hat = pi.step(l_a, p_hat)
+            l_a = trunk.step(p_hat)
+            trace.append(trunk.lengths.copy())
+        tips.append(trunk.tip())
+        arcs.append(np.array(trunk.arcs))
+        lengths_log.append(np.array(trace))
+        desired_log.append(l_d)
+    out = {
+        "tips": np.array(tips),
+        "targets": path["targets"],
+        "base": path["base"],
+        "arcs": np.array(arcs),
+        "lengths": np.array(lengths_log),
+        "desired": np.array(desired_log),
+        "step_s": np.array(n * dt),
+    }
+    if closed_loop:
+        out["cond43"] = np.array([ch["cond43"] for ch in pi.checks])
+        out["cond44"] = np.array([ch["cond44"] for ch in pi.checks])
+    return out
+
+
+def circle_error(tips: np.ndarray, centre, radius: float) -> np.ndarray:
+    """e_n = (r_d - r_a) / r_d, r_a the tip's distance from the circle's centre in its plane (Sec. VI-A)."""
+    r_a = np.hypot(tips[:, 0] - centre[0], tips[:, 1] - centre[1])
+    return (radius - r_a) / radius
+
+
+PATHS = {"circle": circle_path, "double": double_circle_path, "lissajous": lissajous_path}
+
+
+def path_errors(cfg: dict, path_name: str, run: dict) -> dict[str, np.ndarray]:
+    """The paper's error of each path: e_n per circle (signed), |e_n| of eq. (49) for the Lissajous."""
+    if path_name == "circle":
+        c = cfg["paths"]["circle"]
+        return {"circle": circle_error(run["tips"], (0.0, 0.0), c["radius_mm"])}
+    if path_name == "double":
+        path = double_circle_path(cfg)
+        out = {}
+        for i, label in enumerate(("first", "second")):
+            m = path["circle"] == i
+            out[label] = circle_error(run["tips"][m], path["centres"][i], path["radii"][i])
+        return out
+    c = cfg["paths"]["lissajous"]
+    return {"lissajous": lissajous_error(run, c["A2"], abs(c["B2"]))}
+
+
+def lissajous_error(run: dict, A: float, B: float) -> np.ndarray:
+    """Eq. (49): |e_n| = sqrt(((x_d - x_a) / A)^2 + ((y_d - y_a) / B)^2)."""
+    d = run["targets"] - run["tips"]
+    return np.hypot(d[:, 0] / A, d[:, 1] / B)

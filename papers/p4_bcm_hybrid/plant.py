@@ -1,0 +1,157 @@
+"""Simulated plant of p4: the two-segment, six-bellow pneumatic trunk (PBHA) of a Robotino-XT.
+
+Input stage: the commanded pressures pass the low-level saturation of eqs. (10)-(11) (negative -> 0;
+if any exceeds 2 bar all are scaled by 2 / max), then a first-order pressure response (time constant
+``pressure_tau_s``: about 2 s to settle, Sec. V "similar to a first-order system").
+
+Bellows: each extends with pressure through a rate-independent Prandtl-Ishlinskii hysteresis (a
+weighted sum of play operators of the pressure, with memory), from its unpressurised length. The
+central steel wire keeps s1 + s2 = L: it is pretensioned (the bellows' free lengths add up to more than
+L), and its tension shortens every bellow by the same amount so that the segments' mean lengths add up
+to L (Sec. II, eq. 2 and the note below it). Each segment's shape is then the circular arc its three
+lengths define (eq. 2), plus a self-weight sag: each segment's bend grows towards its head's horizontal
+offset by ``sag_rad_per_m`` per metre of that offset (the trunk's weight bends it further outwards).
+
+Sensors: wire potentiometers measure the six lengths with Gaussian noise (used by the controller); the
+OptiTrack measures the tip (validation only). The mobile base moves exactly as commanded (Sec. II).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from papers.p4_bcm_hybrid.kinematics import arc_parameters, backbone, forward
+
+
+@dataclass(frozen=True)
+class TrunkParameters:
+    """Every parameter with its source; config.yaml's ``plant`` block overrides these."""
+
+    total_length_mm: float = (
+        215.0  # s1 + s2: sized so that the circle of Sec. VI-A (r 115 at z 165) is inside
+    )
+    bellow_offset_mm: float = 25.0  # r_s = d: bellows of a ~80 mm trunk (Fig. 2(b)), assumed
+    free_length_mm: float = 110.5  # unpressurised bellow length: 3 mm above L/2, the wire's pretension
+    extension_mm_per_bar: float = 20.0  # a PBHA bellow extends tens of mm over 0..2 bar (assumed)
+    play_thresholds_bar: tuple = (0.05, 0.1, 0.2, 0.3)  # Prandtl-Ishlinskii play widths (assumed)
+    play_weights: tuple = (0.15, 0.1, 0.08, 0.07)  # fraction of the extension that is hysteretic
+    pressure_tau_s: float = 0.5  # first order: ~2 s (4 tau) to settle, Sec. V
+    max_pressure_bar: float = 2.0  # Sec. IV-A
+    sag_rad_per_m: float = 0.4  # self-weight: extra bend per metre of horizontal head offset (assumed)
+    length_noise_mm: float = 0.05  # wire potentiometers
+    tip_noise_mm: float = 0.137  # OptiTrack: the paper's mean reconstruction error (Sec. V)
+
+
+def saturate(p_hat: np.ndarray, p_max: float) -> tuple[np.ndarray, float]:
+    """Eqs. (10)-(11): negatives -> 0; if any > p_max, scale all by p_max / max. Returns (P, epsilon)."""
+    p = np.maximum(np.asarray(p_hat, float), 0.0)
+    peak = p.max()
+    if peak > p_max:
+        eps = p_max / peak
+        return eps * p, eps
+    return p, 1.0
+
+
+@dataclass
+class PlayHysteresis:
+    """Prandtl-Ishlinskii operator per bellow: y = w0 P + sum_i w_i play_{r_i}(P), with memory."""
+
+    thresholds: np.ndarray
+    weights: np.ndarray
+    state: np.ndarray = field(default=None)
+
+    def reset(self, n: int, p0: np.ndarray | None = None) -> None:
+        self.state = (
+            np.zeros((n, len(self.thresholds)))
+            if p0 is None
+            else np.repeat(p0[:, None], len(self.thresholds), 1)
+        )
+
+    def __call__(self, p: np.ndarray) -> np.ndarray:
+        r = self.thresholds[None, :]
+        self.state = np.clip(self.state, p[:, None] - r, p[:, None] + r)
+        w0 = 1.0 - self.weights.sum()
+        return w0 * p + self.state @ self.weights
+
+
+class PneumaticTrunk:
+    """The p4 plant (Plant interface): ``step(6 pressure commands [bar]) -> 6 measured lengths [mm]``."""
+
+    def __init__(self, params: TrunkParameters, dt: float):
+        self.p, self.dt = params, float(dt)
+        self.a = float(np.exp(-dt / params.pressure_tau_s))
+        self.hyst = PlayHysteresis(np.array(params.play_thresholds_bar), np.array(params.play_weights))
+        self.base_xy = np.zeros(2)
+
+    def reset(self, rng: np.random.Generator, p0=None) -> np.ndarray:
+        self.rng = rng
+        self.pressure = np.zeros(6) if p0 is None else np.asarray(p0, float).copy()
+        self.hyst.reset(6, self.pressure)
+        self.epsilon = 1.0
+        self.command = self.pressure.copy()
+        self._update_shape(self.hyst(self.pressure))
+        return self.measure_lengths()
+
+    def _update_shape(self, effective_bar: np.ndarray) -> None:
+        p = self.p
+        free = p.free_length_mm + p.extension_mm_per_bar * effective_bar
+        shortening = (free[:3].mean() + free[3:].mean() - p.total_length_mm) / 2.0  # the wire's pull
+        self.lengths = free - max(shortening, 0.0)
+        arcs = [
+            arc_parameters(self.lengths[:3], p.bellow_offset_mm),
+            arc_parameters(self.lengths[3:], p.bellow_offset_mm),
+        ]
+        self.arcs = self._sag(arcs)
+
+    def _sag(self, arcs):
+        """Self-weight: each segment bends further towards where its head already leans."""
+        out = []
+        base = np.eye(4)
+        for s, beta, kappa in arcs:
+            fk = forward([(s, beta, kappa), (1e-9, 0.0, 0.0)], base)
+            lean = (fk["x1"] - base[:3, 3])[:2] @ base[:2, :2]  # horizontal offset in the segment's frame
+            bend = kappa * s * np.array([np.cos(beta), np.sin(beta)]) + self.p.sag_rad_per_m * lean / 1000.0
+            theta = np.hypot(*bend)
+            out.append((s, float(np.arctan2(bend[1], bend[0])), theta / s))
+            base = fk["T1"]
+        return out
+
+    def measure_lengths(self) -> np.ndarray:
+        return self.lengths + self.rng.normal(0.0, self.p.length_noise_mm, 6)
+
+    def tip(self, noisy: bool = True) -> np.ndarray:
+        x = forward(self.arcs)["x2"] + np.append(self.base_xy, 0.0)
+        return x + (self.rng.normal(0.0, self.p.tip_noise_mm, 3) if noisy else 0.0)
+
+    def backbone(self) -> np.ndarray:
+        b = np.eye(4)
+        b[:2, 3] = self.base_xy
+        return backbone(self.arcs, b)
+
+    def move_base(self, xy) -> None:
+        self.base_xy = np.asarray(xy, float).copy()
+
+    def hold(self, p_hat, samples: int) -> np.ndarray:
+        """``samples`` steps of one command at once: the first-order pressure has a closed form, and the
+        hysteresis is rate-independent and sees a monotone path per bellow, so one update is exact."""
+        self.command, self.epsilon = saturate(p_hat, self.p.max_pressure_bar)
+        self.pressure = self.command + self.a**samples * (self.pressure - self.command)
+        self._update_shape(self.hyst(self.pressure))
+        return self.measure_lengths()
+
+    def step(self, p_hat) -> np.ndarray:
+        self.command, self.epsilon = saturate(p_hat, self.p.max_pressure_bar)
+        self.pressure = self.a * self.pressure + (1.0 - self.a) * self.command
+        self._update_shape(self.hyst(self.pressure))
+        return self.measure_lengths()
+
+    @property
+    def true_state(self) -> dict[str, np.ndarray]:
+        return {
+            "lengths_mm": self.lengths.copy(),
+            "pressure_bar": self.pressure.copy(),
+            "tip_mm": self.tip(noisy=False),
+            "base_mm": self.base_xy.copy(),
+        }

@@ -1,0 +1,455 @@
+# Every number p4 reports, with its source; check rows are read from our result tables.
+numbers:
+- id: pressure.max
+  what: "Maximum bellow pressure"
+  source: Sec. II, IV-A
+  value: 2
+  unit: "bar"
+  role: setting
+- id: factorial.levels
+  what: "Levels of the full-factorial design (0, 0.6, 1.2, 1.8)"
+  source: Sec. V
+  value: 4
+  unit: "1"
+  role: setting
+- id: sl.lambda
+  what: "Penalty of the SL algorithm"
+  source: Sec. III-B
+  value: 0.001
+  unit: "1"
+  role: setting
+- id: mlp.learning_rate
+  what: "MLP learning rate"
+  source: Sec. V-A
+  value: 0.01
+  unit: "1"
+  role: setting
+- id: mlp.momentum
+  what: "MLP momentum"
+  source: Sec. V-A
+  value: 0.5
+  unit: "1"
+  role: setting
+- id: controller.eta
+  what: "Learning rate of the gain update"
+  source: Sec. V-B
+  value: 0.01
+  unit: "1"
+  role: setting
+- id: controller.sample_time
+  what: "Controller sampling time"
+  source: Sec. VI-A
+  value: 0.05
+  unit: "s"
+  role: setting
+- id: circle.radius
+  what: "Circle radius"
+  source: Sec. VI-A
+  value: 115
+  unit: "mm"
+  role: setting
+- id: circle.z
+  what: "Circle height above the base plane"
+  source: Sec. VI-A
+  value: 165
+  unit: "mm"
+  role: setting
+- id: circle.points
+  what: "Circle points"
+  source: Sec. VI-A
+  value: 37
+  unit: "1"
+  role: setting
+- id: double.d1
+  what: "Diameter of the first circle"
+  source: Sec. VI-B
+  value: 46
+  unit: "mm"
+  role: setting
+- id: double.d2
+  what: "Diameter of the second circle"
+  source: Sec. VI-B
+  value: 25.5
+  unit: "mm"
+  role: setting
+- id: lissajous.points
+  what: "Lissajous points"
+  source: Sec. VI-C
+  value: 193
+  unit: "1"
+  role: setting
+- id: table1.NN1.sl.train_mse
+  what: "NN1 training MSE, SL (x1e-5)"
+  source: Table 1
+  value: 0.21
+  unit: "1e-5"
+  role: check
+  reproduced: {table: tables/table1_networks.csv, row: NN1_SL, column: train_mse_1e5}
+- id: table1.NN1.sl.val_mse
+  what: "NN1 validation MSE, SL (x1e-5)"
+  source: Table 1
+  value: 0.37
+  unit: "1e-5"
+  role: check
+  reproduced: {table: tables/table1_networks.csv, row: NN1_SL, column: val_mse_1e5}
+- id: table1.NN1.sl.time
+  what: "NN1 training time, SL"
+  source: Table 1
+  value: 81.29
+  unit: "s"
+  role: check
+  reproduced: {table: tables/table1_networks.csv, row: NN1_SL, column: time_s}
+- id: table1.NN1.mlp.train_mse
+  what: "NN1 training MSE, MLP (x1e-5)"
+  source: Table 1
+  value: 4.98
+  unit: "1e-5"
+  role: check
+  reproduced: {table: tables/table1_networks.csv, row: NN1_MLP, column: train_mse_1e5}
+- id: table1.NN1.mlp.time
+  what: "NN1 training time, MLP"
+  source: Table 1
+  value: 84.9
+  unit: "s"
+  role: check
+  reproduced: {table: tables/table1_networks.csv, row: NN1_MLP, column: time_s}
+- id: table1.NN2.sl.train_mse
+  what: "NN2 training MSE, SL (x1e-5)"
+  source: Table 1
+  value: 0.57
+  unit: "1e-5"
+  role: check
+  reproduced: {table: tables/table1_networks.csv, row: NN2_SL, column: train_mse_1e5}
+- id: table1.NN2.sl.val_mse
+  what: "NN2 validation MSE, SL (x1e-5)"
+  source: Table 1
+  value: 0.71
+  unit: "1e-5"
+  role: check
+  reproduced: {table: tables/table1_networks.csv, row: NN2_SL, column: val_mse_1e5}
+- id: table1.NN2.sl.time
+  what: "NN2 training time, SL"
+  source: Table 1
+  value: 74.25
+  unit: "s"
+  role: check
+  reproduced: {table: tables/table1_networks.csv, row: NN2_SL, column: time_s}
+- id: table1.NN2.mlp.train_mse
+  what: "NN2 training MSE, MLP (x1e-5)"
+  source: Table 1
+  value: 13.67
+  unit: "1e-5"
+  role: check
+  reproduced: {table: tables/table1_networks.csv, row: NN2_MLP, column: train_mse_1e5}
+- id: table1.NN2.mlp.time
+  what: "NN2 training time, MLP"
+  source: Table 1
+  value: 137
+  unit: "s"
+  role: check
+  reproduced: {table: tables/table1_networks.csv, row: NN2_MLP, column: time_s}
+- id: table1.NN3.sl.train_mse
+  what: "NN3 training MSE, SL (x1e-5)"
+  source: Table 1
+  value: 0.76
+  unit: "1e-5"
+  role: check
+  reproduced: {table: tables/table1_networks.csv, row: NN3_SL, column: train_mse_1e5}
+- id: table1.NN3.sl.val_mse
+  what: "NN3 validation MSE, SL (x1e-5)"
+  source: Table 1
+  value: 1.03
+  unit: "1e-5"
+  role: check
+  reproduced: {table: tables/table1_networks.csv, row: NN3_SL, column: val_mse_1e5}
+- id: table1.NN3.sl.time
+  what: "NN3 training time, SL"
+  source: Table 1
+  value: 78.61
+  unit: "s"
+  role: check
+  reproduced: {table: tables/table1_networks.csv, row: NN3_SL, column: time_s}
+- id: table1.NN3.mlp.train_mse
+  what: "NN3 training MSE, MLP (x1e-5)"
+  source: Table 1
+  value: 7.16
+  unit: "1e-5"
+  role: check
+  reproduced: {table: tables/table1_networks.csv, row: NN3_MLP, column: train_mse_1e5}
+- id: table1.NN3.mlp.time
+  what: "NN3 training time, MLP"
+  source: Table 1
+  value: 127
+  unit: "s"
+  role: check
+  reproduced: {table: tables/table1_networks.csv, row: NN3_MLP, column: time_s}
+- id: table1.NN1.sl.hidden
+  what: "NN1 best hidden size, SL"
+  source: Table 1
+  value: 24
+  unit: "neurons"
+  role: check
+  reproduced: {table: tables/table1_networks.csv, row: NN1_SL, column: hidden}
+- id: table1.NN2.sl.hidden
+  what: "NN2 best hidden size, SL"
+  source: Table 1
+  value: 20
+  unit: "neurons"
+  role: check
+  reproduced: {table: tables/table1_networks.csv, row: NN2_SL, column: hidden}
+- id: table1.NN3.sl.hidden
+  what: "NN3 best hidden size, SL"
+  source: Table 1
+  value: 20
+  unit: "neurons"
+  role: check
+  reproduced: {table: tables/table1_networks.csv, row: NN3_SL, column: hidden}
+- id: table2.fk
+  what: "FK accuracy of the present work"
+  source: Table 2
+  value: 2.7
+  unit: "mm"
+  role: check
+  reproduced: {table: tables/table2_accuracy.csv, row: present_project, column: fk_mm}
+- id: table2.ik
+  what: "IK accuracy of the present work"
+  source: Table 2
+  value: 3.2
+  unit: "mm"
+  role: check
+  reproduced: {table: tables/table2_accuracy.csv, row: present_project, column: ik_mm}
+- id: circle.0.5.e_min
+  what: "Circle, closed loop 0.5 Hz: lowest e_n"
+  source: Sec. VI-A, Fig. 13(c)
+  value: -0.08
+  unit: "1"
+  role: check
+  reproduced: {table: tables/path_errors.csv, row: circle_circle_closed_0.5, column: e_min}
+- id: circle.0.5.e_max
+  what: "Circle, closed loop 0.5 Hz: highest e_n"
+  source: Sec. VI-A, Fig. 13(c)
+  value: 0.07
+  unit: "1"
+  role: check
+  reproduced: {table: tables/path_errors.csv, row: circle_circle_closed_0.5, column: e_max}
+- id: circle.0.5.e_mean
+  what: "Circle, closed loop 0.5 Hz: mean e_n (judged on the e_n range it sits in)"
+  source: Sec. VI-A
+  value: -0.0041
+  unit: "1"
+  role: check
+  scale: 0.075
+  reproduced: {table: tables/path_errors.csv, row: circle_circle_closed_0.5, column: e_mean}
+- id: circle.0.33.e_min
+  what: "Circle, closed loop 0.33 Hz: lowest e_n"
+  source: Sec. VI-A, Fig. 13(c)
+  value: -0.035
+  unit: "1"
+  role: check
+  reproduced: {table: tables/path_errors.csv, row: circle_circle_closed_0.33, column: e_min}
+- id: circle.0.33.e_max
+  what: "Circle, closed loop 0.33 Hz: highest e_n"
+  source: Sec. VI-A, Fig. 13(c)
+  value: 0.035
+  unit: "1"
+  role: check
+  reproduced: {table: tables/path_errors.csv, row: circle_circle_closed_0.33, column: e_max}
+- id: circle.0.33.e_mean
+  what: "Circle, closed loop 0.33 Hz: mean e_n (judged on the e_n range it sits in)"
+  source: Sec. VI-A
+  value: -0.0027
+  unit: "1"
+  role: check
+  scale: 0.035
+  reproduced: {table: tables/path_errors.csv, row: circle_circle_closed_0.33, column: e_mean}
+- id: circle.0.2.e_min
+  what: "Circle, closed loop 0.2 Hz: lowest e_n"
+  source: Sec. VI-A, Fig. 13(c)
+  value: -0.032
+  unit: "1"
+  role: check
+  reproduced: {table: tables/path_errors.csv, row: circle_circle_closed_0.2, column: e_min}
+- id: circle.0.2.e_max
+  what: "Circle, closed loop 0.2 Hz: highest e_n"
+  source: Sec. VI-A, Fig. 13(c)
+  value: 0.032
+  unit: "1"
+  role: check
+  reproduced: {table: tables/path_errors.csv, row: circle_circle_closed_0.2, column: e_max}
+- id: circle.0.2.e_mean
+  what: "Circle, closed loop 0.2 Hz: mean e_n (judged on the e_n range it sits in)"
+  source: Sec. VI-A
+  value: 0.0022
+  unit: "1"
+  role: check
+  scale: 0.032
+  reproduced: {table: tables/path_errors.csv, row: circle_circle_closed_0.2, column: e_mean}
+- id: circle.reduction_0.5_0.33
+  what: "Reduction of e_n from 0.5 to 0.33 Hz"
+  source: Sec. VI-A
+  value: 53
+  unit: "%"
+  role: check
+  reproduced: {table: tables/update_rate_reductions.csv, row: circle_0.5_to_0.33, column: reduction_pct}
+- id: circle.reduction_0.33_0.2
+  what: "Reduction of e_n from 0.33 to 0.2 Hz"
+  source: Sec. VI-A
+  value: 8
+  unit: "%"
+  role: check
+  reproduced: {table: tables/update_rate_reductions.csv, row: circle_0.33_to_0.2, column: reduction_pct}
+- id: circle.time_0.5
+  what: "Time to complete the circle at 0.5 Hz"
+  source: Sec. VI-A
+  value: 72
+  unit: "s"
+  role: check
+  reproduced: {table: tables/path_errors.csv, row: circle_circle_closed_0.5, column: travel_time_s}
+- id: circle.time_0.33
+  what: "Time to complete the circle at 0.33 Hz"
+  source: Sec. VI-A
+  value: 108
+  unit: "s"
+  role: check
+  reproduced: {table: tables/path_errors.csv, row: circle_circle_closed_0.33, column: travel_time_s}
+  note: "36 intervals of 3 s (the paper's 60 control periods per update at 0.33 Hz)"
+- id: double.0.5.first.e_min
+  what: "Double circle, first circle, 0.5 Hz: lowest e_n"
+  source: Sec. VI-B, Fig. 17(c)
+  value: -0.09
+  unit: "1"
+  role: check
+  reproduced: {table: tables/path_errors.csv, row: double_first_closed_0.5, column: e_min}
+- id: double.0.5.first.e_max
+  what: "Double circle, first circle, 0.5 Hz: highest e_n"
+  source: Sec. VI-B, Fig. 17(c)
+  value: 0.07
+  unit: "1"
+  role: check
+  reproduced: {table: tables/path_errors.csv, row: double_first_closed_0.5, column: e_max}
+- id: double.0.5.second.e_min
+  what: "Double circle, second circle, 0.5 Hz: lowest e_n"
+  source: Sec. VI-B, Fig. 17(c)
+  value: -0.16
+  unit: "1"
+  role: check
+  reproduced: {table: tables/path_errors.csv, row: double_second_closed_0.5, column: e_min}
+- id: double.0.5.second.e_max
+  what: "Double circle, second circle, 0.5 Hz: highest e_n"
+  source: Sec. VI-B, Fig. 17(c)
+  value: 0.16
+  unit: "1"
+  role: check
+  reproduced: {table: tables/path_errors.csv, row: double_second_closed_0.5, column: e_max}
+- id: double.0.33.first.e_min
+  what: "Double circle, first circle, 0.33 Hz: lowest e_n"
+  source: Sec. VI-B, Fig. 17(c)
+  value: -0.06
+  unit: "1"
+  role: check
+  reproduced: {table: tables/path_errors.csv, row: double_first_closed_0.33, column: e_min}
+- id: double.0.33.first.e_max
+  what: "Double circle, first circle, 0.33 Hz: highest e_n"
+  source: Sec. VI-B, Fig. 17(c)
+  value: 0.04
+  unit: "1"
+  role: check
+  reproduced: {table: tables/path_errors.csv, row: double_first_closed_0.33, column: e_max}
+- id: double.0.33.second.e_min
+  what: "Double circle, second circle, 0.33 Hz: lowest e_n"
+  source: Sec. VI-B, Fig. 17(c)
+  value: -0.07
+  unit: "1"
+  role: check
+  reproduced: {table: tables/path_errors.csv, row: double_second_closed_0.33, column: e_min}
+- id: double.0.33.second.e_max
+  what: "Double circle, second circle, 0.33 Hz: highest e_n"
+  source: Sec. VI-B, Fig. 17(c)
+  value: 0.07
+  unit: "1"
+  role: check
+  reproduced: {table: tables/path_errors.csv, row: double_second_closed_0.33, column: e_max}
+- id: double.reduction
+  what: "Reduction of the mean error from 0.5 to 0.33 Hz"
+  source: Sec. VI-B
+  value: 70
+  unit: "%"
+  role: check
+  reproduced: {table: tables/update_rate_reductions.csv, row: double_0.5_to_0.33, column: reduction_pct}
+- id: lissajous.0.5.max
+  what: "Lissajous, 0.5 Hz: bound of |e_n|"
+  source: Sec. VI-C, Fig. 20(b)
+  value: 0.1
+  unit: "1"
+  role: check
+  reproduced: {table: tables/path_errors.csv, row: lissajous_lissajous_closed_0.5, column: abs_e_max}
+- id: lissajous.0.5.mean
+  what: "Lissajous, 0.5 Hz: mean |e_n|"
+  source: Sec. VI-C, Fig. 20(b)
+  value: 0.055
+  unit: "1"
+  role: check
+  reproduced: {table: tables/path_errors.csv, row: lissajous_lissajous_closed_0.5, column: abs_e_mean}
+- id: lissajous.0.33.max
+  what: "Lissajous, 0.33 Hz: bound of |e_n|"
+  source: Sec. VI-C, Fig. 20(b)
+  value: 0.05
+  unit: "1"
+  role: check
+  reproduced: {table: tables/path_errors.csv, row: lissajous_lissajous_closed_0.33, column: abs_e_max}
+- id: lissajous.0.33.mean
+  what: "Lissajous, 0.33 Hz: mean |e_n|"
+  source: Sec. VI-C, Fig. 20(b)
+  value: 0.025
+  unit: "1"
+  role: check
+  reproduced: {table: tables/path_errors.csv, row: lissajous_lissajous_closed_0.33, column: abs_e_mean}
+- id: open_loop.error
+  what: "Open-loop tip error (at the workspace boundary, 'nearly 7 mm in some instances')"
+  source: Sec. V-A
+  value: 7
+  unit: "mm"
+  role: check
+  reproduced: {table: tables/path_errors.csv, row: circle_circle_open_0.33, column: tip_error_max_mm}
+claims:
+  - id: closed_beats_open
+    text: '"The closed-loop control model gives a much better result than the open-loop controller" (Sec. VII), on every path'
+    uses:
+      c_open: {table: tables/path_errors.csv, row: circle_circle_open_0.33, column: tip_error_mean_mm}
+      c_closed: {table: tables/path_errors.csv, row: circle_circle_closed_0.33, column: tip_error_mean_mm}
+      d_open: {table: tables/path_errors.csv, row: double_first_open_0.33, column: tip_error_mean_mm}
+      d_closed: {table: tables/path_errors.csv, row: double_first_closed_0.33, column: tip_error_mean_mm}
+      l_open: {table: tables/path_errors.csv, row: lissajous_lissajous_open_0.33, column: tip_error_mean_mm}
+      l_closed: {table: tables/path_errors.csv, row: lissajous_lissajous_closed_0.33, column: tip_error_mean_mm}
+    holds_if: "c_closed < c_open and d_closed < d_open and l_closed < l_open"
+  - id: slower_is_better
+    text: '"the accuracy is much better for a lower update frequency" (Sec. VII): 0.33 Hz below 0.5 Hz on every path'
+    uses:
+      c5: {table: tables/path_errors.csv, row: circle_circle_closed_0.5, column: abs_e_mean}
+      c3: {table: tables/path_errors.csv, row: circle_circle_closed_0.33, column: abs_e_mean}
+      d5: {table: tables/path_errors.csv, row: double_second_closed_0.5, column: abs_e_mean}
+      d3: {table: tables/path_errors.csv, row: double_second_closed_0.33, column: abs_e_mean}
+      l5: {table: tables/path_errors.csv, row: lissajous_lissajous_closed_0.5, column: abs_e_mean}
+      l3: {table: tables/path_errors.csv, row: lissajous_lissajous_closed_0.33, column: abs_e_mean}
+    holds_if: "c3 < c5 and d3 < d5 and l3 < l5"
+  - id: diminishing_returns
+    text: '"by reducing the update frequency from 0.33 Hz to 0.20 Hz ... the normalized error reduced by only 8%" against 53% from 0.5 to 0.33 Hz (Sec. VI-A)'
+    uses:
+      first: {table: tables/update_rate_reductions.csv, row: circle_0.5_to_0.33, column: reduction_pct}
+      second: {table: tables/update_rate_reductions.csv, row: circle_0.33_to_0.2, column: reduction_pct}
+    holds_if: "second < first"
+  - id: sl_beats_mlp
+    text: '"the inverse solutions with SL algorithm-based NN model gives better result" (Sec. V-A), for all three networks'
+    uses:
+      nn1_sl: {table: tables/table1_networks.csv, row: NN1_SL, column: train_mse_1e5}
+      nn1_mlp: {table: tables/table1_networks.csv, row: NN1_MLP, column: train_mse_1e5}
+      nn2_sl: {table: tables/table1_networks.csv, row: NN2_SL, column: train_mse_1e5}
+      nn2_mlp: {table: tables/table1_networks.csv, row: NN2_MLP, column: train_mse_1e5}
+      nn3_sl: {table: tables/table1_networks.csv, row: NN3_SL, column: train_mse_1e5}
+      nn3_mlp: {table: tables/table1_networks.csv, row: NN3_MLP, column: train_mse_1e5}
+    holds_if: "nn1_sl < nn1_mlp and nn2_sl < nn2_mlp and nn3_sl < nn3_mlp"
+  - id: within_1_5_percent
+    text: '"the maximum normalized error that occurs is within +-1.5% of the manipulator length" (Sec. VII), at the lower update frequency, circle'
+    uses:
+      err: {table: tables/path_errors.csv, row: circle_circle_closed_0.33, column: tip_error_max_mm}
+    holds_if: "err <= 0.015 * 215"

@@ -1,0 +1,96 @@
+"""Paper 4: kinematics (eq. 2 and its inverse, eq. 3 against Webster and Jones), the plant's physics
+(total length, hysteresis memory, saturation) and the PI's convergence on the linear model of eq. (25)."""
+
+import numpy as np
+import pytest
+
+from common.kinematics import cc_transform
+from papers.p4_bcm_hybrid.control import CascadedPI, arc_to_nn, nn_to_arc
+from papers.p4_bcm_hybrid.kinematics import arc_parameters, bellow_lengths, forward, segment_transform
+from papers.p4_bcm_hybrid.plant import PneumaticTrunk, TrunkParameters, saturate
+
+
+def random_arcs(rng, n):
+    return np.column_stack(
+        [rng.uniform(90, 130, n), rng.uniform(-np.pi, np.pi, n), rng.uniform(1e-4, 8e-3, n)]
+    )
+
+
+def test_arc_parameters_to_lengths_to_arc_parameters_round_trips(rng):
+    arcs = random_arcs(rng, 500)
+    back = arc_parameters(bellow_lengths(arcs, 25.0), 25.0)
+    np.testing.assert_allclose(back[:, 0], arcs[:, 0], atol=1e-9)
+    np.testing.assert_allclose(np.angle(np.exp(1j * (back[:, 1] - arcs[:, 1]))), 0.0, atol=1e-9)
+    np.testing.assert_allclose(back[:, 2], arcs[:, 2], rtol=1e-9)
+
+
+def test_segment_position_matches_webster_and_jones(rng):
+    for s, beta, kappa in random_arcs(rng, 100):
+        theta = kappa * s
+        wj = cc_transform([theta * np.cos(beta), theta * np.sin(beta)], s)
+        T = segment_transform((s, beta, kappa))
+        np.testing.assert_allclose(T[:3, 3], wj[:3, 3], atol=1e-9)
+        np.testing.assert_allclose(T[:3, 2], wj[:3, 2], atol=1e-12)  # the tangent at the head
+        np.testing.assert_allclose(T[:3, :3] @ T[:3, :3].T, np.eye(3), atol=1e-12)
+
+
+def test_network_arc_coding_round_trips(rng):
+    arcs = random_arcs(rng, 200)
+    np.testing.assert_allclose(nn_to_arc(arc_to_nn(arcs))[:, [0, 2]], arcs[:, [0, 2]], rtol=1e-12)
+
+
+def test_the_central_wire_conserves_the_total_length(rng):
+    p = TrunkParameters()
+    trunk = PneumaticTrunk(p, 0.05)
+    trunk.reset(rng)
+    for pressures in rng.uniform(0, 2, size=(50, 6)):
+        trunk.hold(pressures, 60)
+        s1, s2 = trunk.lengths[:3].mean(), trunk.lengths[3:].mean()
+        assert s1 + s2 == pytest.approx(p.total_length_mm, abs=1e-9)
+
+
+def test_hysteresis_gives_different_lengths_for_the_same_pressure_from_different_histories():
+    p = TrunkParameters(length_noise_mm=0.0)
+    target = np.full(6, 1.0)
+    lengths = []
+    for before in (np.zeros(6), np.full(6, 2.0)):
+        trunk = PneumaticTrunk(p, 0.05)
+        trunk.reset(np.random.default_rng(0))
+        trunk.hold(np.r_[before[:3], np.zeros(3)], 100)
+        lengths.append(trunk.hold(np.r_[target[:3], np.zeros(3)], 100))
+    assert np.abs(lengths[0] - lengths[1]).max() > 0.5  # mm: the memory of the earlier pressure
+
+
+def test_saturation_of_eq_11_keeps_every_pressure_in_range(rng):
+    for p_hat in rng.uniform(-3, 6, size=(500, 6)):
+        p, eps = saturate(p_hat, 2.0)
+        assert np.all(p >= 0.0) and np.all(p <= 2.0 + 1e-12)
+        if np.max(p_hat) > 2.0:
+            assert eps == pytest.approx(2.0 / np.max(p_hat))
+            np.testing.assert_allclose(p, np.maximum(p_hat, 0) * eps)
+
+
+def test_pi_converges_on_the_linear_model_of_eq_25_when_condition_43_holds(rng, monkeypatch):
+    """The forward network replaced by the linear model's steady-state gain J = C (I - A)^-1 B."""
+    J = np.diag(rng.uniform(10, 20, 6))
+    import papers.p4_bcm_hybrid.control as control
+
+    monkeypatch.setattr(control, "input_jacobian", lambda net, p: J.copy())
+    a = 0.9  # x(t+1) = A x + B P, l = C x with A = a I, B = (1 - a) J, C = I
+    pi = CascadedPI(None, eta=0.01, w_p=4e-5, w_i=1e-8, k0=0.02, p_max=1e9)
+    x = np.zeros(6)
+    l_d = rng.uniform(1, 5, 6)  # reachable with pressures >= 0
+    p = np.zeros(6)
+    pi.start_step(l_d, x, p, 1.0)
+    assert pi.checks[-1]["cond43"] < 1.0 and pi.checks[-1]["cond44"] <= 1.0
+    for _ in range(2000):
+        p = pi.step(x, p)
+        x = a * x + (1 - a) * J @ p
+    np.testing.assert_allclose(x, l_d, atol=1e-3)
+
+
+def test_forward_kinematics_composes_the_segments():
+    arcs = [(110.0, 0.3, 0.004), (105.0, -1.0, 0.006)]
+    fk = forward(arcs)
+    np.testing.assert_allclose(fk["T2"], segment_transform(arcs[0]) @ segment_transform(arcs[1]), atol=1e-12)
+    np.testing.assert_allclose(fk["x2p"], segment_transform(arcs[1])[:3, 3])

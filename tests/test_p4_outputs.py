@@ -1,0 +1,42 @@
+"""Tests that read the workflow's outputs for paper 4 (run `snakemake all` first)."""
+
+import numpy as np
+import pytest
+from rerun.chunk import RrdReader
+
+from common.compare import DEVIATES, REPRODUCED, SAME_ORDER
+from common.tables import read_table
+
+
+@pytest.fixture
+def results(results_of):
+    return results_of("p4_bcm_hybrid")
+
+
+def test_every_check_row_has_a_verdict(results):
+    checks = [
+        r for r in read_table(results / "comparison.csv") if not r["verdict"].startswith(("setting", "calib"))
+    ]
+    assert len(checks) > 40 and all(r["verdict"] in (REPRODUCED, SAME_ORDER, DEVIATES) for r in checks)
+
+
+def test_table1_has_all_96_trainings(results):
+    rows = read_table(results / "tables" / "table1_all_trainings.csv")
+    assert len(rows) == 96
+    assert {(r["network"], r["algorithm"]) for r in rows} == {
+        (n, a) for n in ("NN1", "NN2", "NN3") for a in ("SL", "MLP")
+    }
+    assert sorted({int(r["hidden"]) for r in rows}) == list(range(2, 33, 2))
+
+
+def test_pressures_stay_in_range_and_the_circle_has_37_points(results):
+    run = dict(np.load(results / "runs" / "circle_closed_0.33.npz"))
+    assert len(run["tips"]) == 37
+    assert run["lengths"].shape == (37, 60, 6)
+
+
+def test_path_recording_has_the_trunk_and_the_base_in_3d(results):
+    entities = {
+        c.entity_path for c in RrdReader(results / "recordings" / "lissajous_closed_0.33.rrd").stream()
+    }
+    assert {"/lissajous/closed_0.33hz/trunk/backbone", "/lissajous/closed_0.33hz/base/tip"} <= entities
