@@ -7,6 +7,8 @@ Each ``check`` row of ``published.yaml`` names where its reproduced value is rea
 (the file is relative to the paper's results folder, ``row`` matches the table's first column). The
 value is never typed in. Verdict: relative deviation |ours - paper| / |paper| (or / ``scale`` where the
 row states one) <= 25 %: reproduced; <= 100 %: same order; otherwise deviates.
+A ``measured`` row is a machine-dependent number (a training time): it is listed with where our
+measurement is (``measured_in``), and not judged, so that two runs give the same comparison.
 """
 
 from __future__ import annotations
@@ -21,7 +23,7 @@ import yaml
 from common.tables import read_table, write_table
 
 REPRODUCED, SAME_ORDER, DEVIATES = "reproduced", "same order", "deviates"
-ROLES = ("check", "calibration", "setting")
+ROLES = ("check", "calibration", "setting", "measured")
 
 
 def verdict(published: float, reproduced: float, scale: float | None = None) -> tuple[float, str]:
@@ -126,6 +128,8 @@ def compare(published_path: str | Path, results_dir: str | Path) -> tuple[list[d
             dev, v = verdict(float(p["value"]), ours, p.get("scale"))
         elif p["role"] == "calibration":
             v = "calibration (not counted)"
+        elif p["role"] == "measured":
+            v = "machine-dependent (see " + p.get("measured_in", "the benchmarks") + ")"
         else:
             v = "setting (used as given)"
         rows.append(

@@ -14,10 +14,9 @@ def results(results_of):
 
 
 def test_every_check_row_has_a_verdict(results):
-    checks = [
-        r for r in read_table(results / "comparison.csv") if not r["verdict"].startswith(("setting", "calib"))
-    ]
-    assert len(checks) > 40 and all(r["verdict"] in (REPRODUCED, SAME_ORDER, DEVIATES) for r in checks)
+    skip = ("setting", "calib", "machine-dependent")
+    checks = [r for r in read_table(results / "comparison.csv") if not r["verdict"].startswith(skip)]
+    assert len(checks) > 35 and all(r["verdict"] in (REPRODUCED, SAME_ORDER, DEVIATES) for r in checks)
 
 
 def test_table1_has_all_96_trainings(results):

@@ -2,11 +2,23 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 title: p4_bcm_hybrid config
 type: object
 additionalProperties: false
-required: [seed, plant, data, networks, controller, paths]
+required: [seed, plant, data, networks, controller, paths, table2_cited]
 $defs:
   pos: {type: number, exclusiveMinimum: 0}
   nonneg: {type: number, minimum: 0}
 properties:
+  table2_cited:
+    type: array
+    items:
+      type: object
+      additionalProperties: false
+      required: [work, robot, model, fk_mm, ik_mm]
+      properties:
+        work: {type: string}
+        robot: {type: string}
+        model: {type: string}
+        fk_mm: {type: number}
+        ik_mm: {type: number}
   seed: {type: integer, minimum: 0}
   plant:
     type: object

@@ -50,3 +50,11 @@ paths:
   circle: {radius_mm: 115.0, z_mm: 165.0, step_deg: 10}
   double_circle: {diameter1_mm: 46.0, diameter2_mm: 25.5, touch_x_mm: 86.0, z_mm: 200.0, step_deg: 15}
   lissajous: {points: 193, A1: 0.0, B1: 100.0, A2: 100.0, B2: -200.0, a: 2.0, b: 1.0, delta: 1.5707963, z_mm: 180.0}
+
+table2_cited:                        # Table 2 of p4, transcribed: printed beside this project's row
+  - {work: "Escande et al. [17]", robot: PBHA, model: "model-based: constant curvature", fk_mm: 8.0, ik_mm: .nan}
+  - {work: "Mahl et al. [22]", robot: BHA, model: "model-based: variable curvature", fk_mm: 20.0, ik_mm: 50.0}
+  - {work: "Rolf et al. [35]", robot: BHA, model: "model-free: goal babbling", fk_mm: 5.0, ik_mm: 6.0}
+  - {work: "Braganza et al. [28]", robot: OctArm VI, model: "model-free: feed-forward NN", fk_mm: .nan, ik_mm: 30.0}
+  - {work: "Melingui et al. [34]", robot: PBHA, model: "model-free: adaptive NN", fk_mm: 4.0, ik_mm: 5.0}
+  - {work: "the paper (present work)", robot: PBHA, model: "hybrid: PCC + SL-NN", fk_mm: 2.7, ik_mm: 3.2}

@@ -97,8 +97,8 @@ numbers:
   source: Table 1
   value: 81.29
   unit: "s"
-  role: check
-  reproduced: {table: tables/table1_networks.csv, row: NN1_SL, column: time_s}
+  role: measured
+  measured_in: "results/p4_bcm_hybrid/benchmarks/table1_times.csv"
 - id: table1.NN1.mlp.train_mse
   what: "NN1 training MSE, MLP (x1e-5)"
   source: Table 1
@@ -111,8 +111,8 @@ numbers:
   source: Table 1
   value: 84.9
   unit: "s"
-  role: check
-  reproduced: {table: tables/table1_networks.csv, row: NN1_MLP, column: time_s}
+  role: measured
+  measured_in: "results/p4_bcm_hybrid/benchmarks/table1_times.csv"
 - id: table1.NN2.sl.train_mse
   what: "NN2 training MSE, SL (x1e-5)"
   source: Table 1
@@ -132,8 +132,8 @@ numbers:
   source: Table 1
   value: 74.25
   unit: "s"
-  role: check
-  reproduced: {table: tables/table1_networks.csv, row: NN2_SL, column: time_s}
+  role: measured
+  measured_in: "results/p4_bcm_hybrid/benchmarks/table1_times.csv"
 - id: table1.NN2.mlp.train_mse
   what: "NN2 training MSE, MLP (x1e-5)"
   source: Table 1
@@ -146,8 +146,8 @@ numbers:
   source: Table 1
   value: 137
   unit: "s"
-  role: check
-  reproduced: {table: tables/table1_networks.csv, row: NN2_MLP, column: time_s}
+  role: measured
+  measured_in: "results/p4_bcm_hybrid/benchmarks/table1_times.csv"
 - id: table1.NN3.sl.train_mse
   what: "NN3 training MSE, SL (x1e-5)"
   source: Table 1
@@ -167,8 +167,8 @@ numbers:
   source: Table 1
   value: 78.61
   unit: "s"
-  role: check
-  reproduced: {table: tables/table1_networks.csv, row: NN3_SL, column: time_s}
+  role: measured
+  measured_in: "results/p4_bcm_hybrid/benchmarks/table1_times.csv"
 - id: table1.NN3.mlp.train_mse
   what: "NN3 training MSE, MLP (x1e-5)"
   source: Table 1
@@ -181,8 +181,8 @@ numbers:
   source: Table 1
   value: 127
   unit: "s"
-  role: check
-  reproduced: {table: tables/table1_networks.csv, row: NN3_MLP, column: time_s}
+  role: measured
+  measured_in: "results/p4_bcm_hybrid/benchmarks/table1_times.csv"
 - id: table1.NN1.sl.hidden
   what: "NN1 best hidden size, SL"
   source: Table 1

@@ -53,12 +53,15 @@ rule p4_networks:
         models=directory(f"{P4R}/models"),
         all_runs=f"{P4R}/tables/table1_all_trainings.csv",
         all_runs_md=f"{P4R}/tables/table1_all_trainings.md",
+        times=f"{P4R}/benchmarks/table1_times.csv",
+        times_md=f"{P4R}/benchmarks/table1_times.md",
         table1=f"{P4R}/tables/table1_networks.csv",
         table1_md=f"{P4R}/tables/table1_networks.md",
         table2=f"{P4R}/tables/table2_accuracy.csv",
         table2_md=f"{P4R}/tables/table2_accuracy.md",
     params:
         cfg={k: P4[k] for k in ("seed", "plant", "networks")},
+        table2_cited=P4["table2_cited"],
     log:
         f"{P4R}/logs/networks.log",
     benchmark:

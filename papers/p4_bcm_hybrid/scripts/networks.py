@@ -17,10 +17,16 @@ def main(smk):
     train, val = dict(np.load(smk.input.factorial)), dict(np.load(smk.input.validation))
     with stage(log, "Table 1: 3 networks x 16 sizes x 2 algorithms"):
         rows = ex.table1(cfg, train, val)
-    write_table(
-        rows, Path(smk.output.all_runs).with_suffix(""), title="Table 1, every training (normalised MSE)"
-    )
     best = ex.best_sizes(rows)
+    times = [{k: r[k] for k in ("network", "algorithm", "hidden", "time_s")} for r in rows]
+    write_table(
+        times, Path(smk.output.times).with_suffix(""), title="Table 1: training times on this machine"
+    )
+    # times vary from run to run: they stay out of the committed tables
+    mse = [{k: v for k, v in r.items() if k != "time_s"} for r in rows]
+    write_table(
+        mse, Path(smk.output.all_runs).with_suffix(""), title="Table 1, every training (normalised MSE)"
+    )
     summary = []
     for name in ex.NETWORKS:
         for algo in ("SL", "MLP"):
@@ -33,7 +39,6 @@ def main(smk):
                     "hidden": b["hidden"],
                     "train_mse_1e5": 1e5 * b["train_mse"],
                     "val_mse_1e5": 1e5 * b["val_mse"],
-                    "time_s": b["time_s"],
                 }
             )
     write_table(
@@ -49,18 +54,29 @@ def main(smk):
     nets["forward"].save(models / "forward.json")
     acc = ex.accuracy(cfg, nets, val)
     log.info("FK %.2f mm, IK %.2f mm", acc["fk_mm"], acc["ik_mm"])
+    cited = [
+        {
+            "row": c["work"],
+            "source": "p4 Table 2 (transcribed)",
+            "robot": c["robot"],
+            "model": c["model"],
+            "fk_mm": c["fk_mm"],
+            "ik_mm": c["ik_mm"],
+        }
+        for c in smk.params.table2_cited
+    ]
+    ours = {
+        "row": "present_project",
+        "source": "this workflow",
+        "robot": "simulated PBHA",
+        "model": "hybrid: PCC + SL-NN",
+        "fk_mm": acc["fk_mm"],
+        "ik_mm": acc["ik_mm"],
+    }
     write_table(
-        [
-            {
-                "row": "present_project",
-                "robot": "simulated PBHA",
-                "model": "hybrid: PCC + SL-NN",
-                "fk_mm": acc["fk_mm"],
-                "ik_mm": acc["ik_mm"],
-            }
-        ],
+        cited + [ours],
         Path(smk.output.table2).with_suffix(""),
-        title="Table 2: this project's FK and IK accuracy (mean)",
+        title="Table 2: FK and IK accuracy (mean, mm): the paper's rows beside this project's",
     )
 
 
