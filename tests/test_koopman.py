@@ -1,7 +1,7 @@
 import numpy as np
 import pytest
 
-from common.koopman import Dictionary, KoopmanPredictor, Legendre, LiftedState, edmd_with_input
+from common.koopman import Dictionary, KoopmanPredictor, Legendre, LiftedState, UserDefined, edmd_with_input
 
 
 def random_stable(rng, n, m):
@@ -48,7 +48,7 @@ def test_known_nonlinear_system_is_exact_in_its_koopman_invariant_lift(rng):
     a, b, c = 0.9, 0.5, 0.3
     X = rng.uniform(-1, 1, size=(100, 2))
     Y = np.column_stack([a * X[:, 0], b * X[:, 1] + c * X[:, 0] ** 2])
-    lift = Dictionary([_Square()])
+    lift = Dictionary([UserDefined(lambda X: X[:, :1] ** 2)])
     model = edmd_with_input(X, Y, np.zeros((100, 1)), lift)
     np.testing.assert_allclose(model.A, [[a, 0, 0], [0, b, c], [0, 0, a * a]], atol=1e-10)
     x0 = np.array([0.7, -0.2])
@@ -57,19 +57,6 @@ def test_known_nonlinear_system_is_exact_in_its_koopman_invariant_lift(rng):
     for k in range(5):
         x = np.array([a * x[0], b * x[1] + c * x[0] ** 2])
         np.testing.assert_allclose(pred[k + 1], x, atol=1e-10)
-
-
-class _Square:
-    kind = "user"
-
-    def fit(self, X):
-        return self
-
-    def __call__(self, X):
-        return X[:, :1] ** 2
-
-    def params(self):
-        return {}
 
 
 def test_legendre_order_28_is_well_conditioned_on_minmax_normalised_one_sided_data(rng):

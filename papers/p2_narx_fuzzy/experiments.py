@@ -164,7 +164,6 @@ class _Continue:
 
     def __init__(self, arm: TendonArm):
         self.arm, self.dt = arm, arm.dt
-        self.p = arm.p
 
     def reset(self, rng):
         return self.arm._measure()

@@ -22,7 +22,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from papers.p4_bcm_hybrid.kinematics import arc_parameters, backbone, forward
+from papers.p4_bcm_hybrid.kinematics import arc_parameters, forward
 
 
 @dataclass(frozen=True)
@@ -124,11 +124,6 @@ class PneumaticTrunk:
     def tip(self, noisy: bool = True) -> np.ndarray:
         x = forward(self.arcs)["x2"] + np.append(self.base_xy, 0.0)
         return x + (self.rng.normal(0.0, self.p.tip_noise_mm, 3) if noisy else 0.0)
-
-    def backbone(self) -> np.ndarray:
-        b = np.eye(4)
-        b[:2, 3] = self.base_xy
-        return backbone(self.arcs, b)
 
     def move_base(self, xy) -> None:
         self.base_xy = np.asarray(xy, float).copy()
