@@ -89,7 +89,6 @@ class LinearMPC:
         Rbar = np.kron(np.eye(horizon), R)
         H = self.Gamma.T @ Qbar @ self.Gamma + Rbar
         self._G = 2.0 * self.Gamma.T @ Qbar  # q_U = G (Phi z0 + d - r)
-        self._Gphi = self._G @ self.Phi
         nu = horizon * m
         nv = nu + (1 if self.soft else 0)
         P = np.zeros((nv, nv))
@@ -133,7 +132,6 @@ class LinearMPC:
         # The extension object under osqp.OSQP: its public solve() rebuilds a namespace of every info
         # field on each call, which costs more than the QP itself here (osqp pinned in requirements.lock).
         self._ext = self._solver._solver
-        self.last_solution: np.ndarray | None = None
         self.last_status = ""
 
     def qp_vectors(self, z0, r, d=0.0):
@@ -159,7 +157,6 @@ class LinearMPC:
         if info.status_val not in _SOLVED:
             raise RuntimeError(f"OSQP failed: {info.status}")
         x = self._ext.solution.x
-        self.last_solution = x
         return x[: self._nu].reshape(self.N, self.m)
 
     def solve(self, z0, r, d=0.0) -> np.ndarray:

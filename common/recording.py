@@ -35,16 +35,6 @@ def log_series(rec: rr.RecordingStream, entity: str, t: np.ndarray, values: np.n
     )
 
 
-def send_time_series_blueprint(rec: rr.RecordingStream, views: dict[str, list[str]]) -> None:
-    """A blueprint with one time-series view per name, each showing the listed entity paths."""
-    rec.send_blueprint(
-        rrb.Blueprint(
-            rrb.Vertical(*[rrb.TimeSeriesView(name=name, contents=paths) for name, paths in views.items()]),
-            collapse_panels=False,
-        )
-    )
-
-
 def read_scalars(path: str | Path) -> dict[str, np.ndarray]:
     """Read a recording back: {entity path: scalars ordered by step}, for tests and notebooks."""
     from rerun.chunk import RrdReader
@@ -71,8 +61,10 @@ def log_backbones(rec: rr.RecordingStream, entity: str, t: np.ndarray, backbones
         rec.log(f"{entity}/tip", rr.Points3D([pts[-1]], radii=0.8))
 
 
-def send_blueprint(rec: rr.RecordingStream, series: dict[str, list[str]], spatial: dict[str, str]) -> None:
-    """Time-series views (name -> entity paths) beside 3-D views (name -> origin)."""
+def send_blueprint(
+    rec: rr.RecordingStream, series: dict[str, list[str]], spatial: dict[str, str] | None = None
+) -> None:
+    """Time-series views (name -> entity paths), beside 3-D views (name -> origin) if any."""
     ts = [rrb.TimeSeriesView(name=name, contents=paths) for name, paths in series.items()]
-    views = [rrb.Spatial3DView(name=name, origin=origin) for name, origin in spatial.items()]
+    views = [rrb.Spatial3DView(name=name, origin=origin) for name, origin in (spatial or {}).items()]
     rec.send_blueprint(rrb.Blueprint(rrb.Horizontal(rrb.Vertical(*ts), *views), collapse_panels=False))

@@ -197,7 +197,7 @@ def circle_path(cfg: dict) -> dict[str, np.ndarray]:
     pts = np.column_stack(
         [c["radius_mm"] * np.cos(a), c["radius_mm"] * np.sin(a), np.full(a.size, c["z_mm"])]
     )
-    return {"targets": pts, "base": np.zeros((a.size, 2)), "centre": np.array([0.0, 0.0, c["z_mm"]])}
+    return {"targets": pts, "base": np.zeros((a.size, 2))}
 
 
 def double_circle_path(cfg: dict) -> dict[str, np.ndarray]:

@@ -1,6 +1,6 @@
 """Rule p3_collect: the step-response record of Sec. III-A (Fig. 7), saved and recorded."""
 
-from common.recording import log_series, open_recording, send_time_series_blueprint
+from common.recording import log_series, open_recording, send_blueprint
 from common.workflow import rule_logger, stage
 from papers.p3_dc_motor.experiments import collect_step
 
@@ -19,7 +19,7 @@ def main(smk):
     log_series(rec, f"{base}/true_speed_rpm", traj.t, traj.extras["output_speed_rpm"], "true speed [RPM]")
     log_series(rec, f"{base}/input_v", traj.t[:-1], traj.u[:-1], "input [V]")
     log_series(rec, f"{base}/current_a", traj.t, traj.extras["current_a"], "armature current [A]")
-    send_time_series_blueprint(
+    send_blueprint(
         rec,
         {
             "speed [RPM]": [f"{base}/measured_speed_rpm", f"{base}/true_speed_rpm"],

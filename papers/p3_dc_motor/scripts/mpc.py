@@ -2,7 +2,7 @@
 
 import time
 
-from common.recording import log_series, open_recording, send_time_series_blueprint
+from common.recording import log_series, open_recording, send_blueprint
 from common.workflow import rule_logger, stage
 from papers.p3_dc_motor.experiments import run_mpc
 
@@ -26,7 +26,7 @@ def main(smk):
     log_series(rec, f"{base}/true_speed_rpm", traj.t, traj.extras["output_speed_rpm"], "true speed [RPM]")
     log_series(rec, f"{base}/input_v", traj.t[:-1], traj.u[:-1], "MPC input [V]")
     log_series(rec, f"{base}/motor_voltage_v", traj.t, traj.extras["motor_voltage_v"], "PWM voltage [V]")
-    send_time_series_blueprint(
+    send_blueprint(
         rec,
         {
             f"Fig. 10: speed, {name} [RPM]": [

@@ -4,7 +4,7 @@ from pathlib import Path
 
 import numpy as np
 
-from common.recording import log_series, open_recording, send_time_series_blueprint
+from common.recording import log_series, open_recording, send_blueprint
 from common.simulate import Trajectory
 from common.tables import write_table
 from common.workflow import rule_logger
@@ -30,7 +30,7 @@ def main(smk):
     for name, pred in predictions.items():
         log_series(rec, f"/open_loop/{name}/speed_rpm", t, pred, name)
         log_series(rec, f"/open_loop/{name}/error_rpm", t, y - pred, f"{name} error")
-    send_time_series_blueprint(
+    send_blueprint(
         rec,
         {
             "Fig. 8: predicted vs true speed [RPM]": [
