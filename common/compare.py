@@ -104,6 +104,8 @@ def evaluate(expression: str, names: dict[str, float]):
             case ast.Compare(left=a, ops=ops, comparators=cs):
                 left = ev(a)
                 for op, c in zip(ops, cs, strict=True):
+                    if type(op) not in _OPS:
+                        raise ValueError(f"unsupported comparison {type(op).__name__} in claim; use < <= > >")
                     right = ev(c)
                     if not _OPS[type(op)](left, right):
                         return False

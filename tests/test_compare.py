@@ -29,6 +29,8 @@ def test_claim_expressions():
         evaluate("d < a", names)
     with pytest.raises(ValueError, match="unsupported"):
         evaluate("__import__('os')", names)
+    with pytest.raises(ValueError, match="unsupported comparison Eq"):
+        evaluate("a == 1", names)
 
 
 def test_compare_reads_reproduced_values_from_the_result_tables(tmp_path):

@@ -34,3 +34,17 @@ def test_kmpc_predictor_is_stable_and_full_rank_on_the_sweep(cfg):
     Z = model.lift(x[:-1, None])
     assert Z.shape[1] == 29 and np.linalg.matrix_rank(Z) == 29
     assert np.abs(model.eigenvalues).max() < 1.0
+
+
+def test_kmpc_command_forgets_the_measured_angle_but_the_first_input_does_not(cfg):
+    """The README's reason K-MPC ties with the NN: after Fig. 9's receding steps on a stable predictor the
+    command is the model's equilibrium input for r, whatever angle the tube was measured at; the plain
+    first input of one solve does depend on it."""
+    sweep = ex.collect_sweep(cfg, "slack")
+    model = ex.fit_model(cfg, sweep)
+    receding, first = ex.kmpc(cfg, model), ex.controller_for(cfg, "kmpc_first_input", model)
+    for r in (-0.25, 0.0, 0.2):
+        commands = [receding.step([r + dy], [r])[0] for dy in (-0.15, 0.0, 0.15)]
+        assert np.ptp(commands) < 1e-6
+        first_inputs = [first.step([r + dy], [r])[0] for dy in (-0.15, 0.15)]
+        assert abs(first_inputs[1] - first_inputs[0]) > 1e-3

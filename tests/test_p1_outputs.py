@@ -61,3 +61,27 @@ def test_recordings_hold_the_angle_the_motor_and_the_arc_in_3d(results, cfg):
 def test_seed_sweep_covers_eleven_seeds(results, cfg):
     rows = read_table(results / "tables" / "seed_sweep.csv")
     assert [int(r["seed"]) for r in rows] == list(range(cfg["seed"], cfg["seed"] + 11))
+
+
+def test_seed_summary_counts_the_seed_rows_and_feeds_the_robustness_claim(results):
+    rows = read_table(results / "tables" / "seed_sweep.csv")
+    summary = {r["row"]: r for r in read_table(results / "tables" / "seed_sweep_summary.csv")}
+    for key, s in summary.items():
+        holds = [r[key] == "True" for r in rows]
+        assert int(s["default_seed_holding"]) == holds[0]
+        assert int(s["other_seeds_holding"]) == sum(holds[1:])
+    claims = {c["id"]: c for c in read_table(results / "claims.csv")}
+    robust = (
+        int(summary["kmpc_lt_nn_lt_method1"]["default_seed_holding"]) == 1
+        and int(summary["kmpc_lt_nn_lt_method1"]["other_seeds_holding"]) >= 9
+    )
+    assert (claims["slack_ordering_over_seeds"]["holds"] == "True") is robust
+
+
+def test_inverse_map_table_matches_the_analysis_the_figure_draws(results):
+    analysis = dict(np.load(results / "runs" / "analysis.npz"))
+    table = {r["row"]: r for r in read_table(results / "tables" / "inverse_maps.csv")}
+    maps = {k.removeprefix("inverse_"): v for k, v in analysis.items() if k.startswith("inverse_")}
+    for row in ex.inverse_map_summary(maps):
+        got = float(table[row["row"]]["rms_from_loop_midline_rad"])
+        assert got == pytest.approx(row["rms_from_loop_midline_rad"], rel=1e-3)

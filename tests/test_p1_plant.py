@@ -68,3 +68,14 @@ def test_camera_noise_comes_from_the_tip_position_only():
     quiet.reset(np.random.default_rng(0))
     y = quiet.step(0.2)[0]
     assert y == pytest.approx(quiet.phi, abs=1e-12)
+
+
+@pytest.mark.parametrize("direction", [1, -1])
+@pytest.mark.parametrize("phi", [-0.4, -0.1, 0.05, 0.3])
+def test_the_loop_branches_are_where_the_driven_tube_comes_to_rest(phi, direction):
+    """From 0.1 rad on the side the motor drives away from, the branch's motor angle stops the tube at phi."""
+    plant = SlackWireManipulator(dataclasses.replace(ManipulatorParameters(), slack_mm=0.23))
+    u = plant.motor_angle_on_branch(phi, direction)
+    start = -(phi + 0.1 * direction)  # b = -phi; the motor turning up (+1) increases b
+    assert plant.equilibrium(u, start) == pytest.approx(-phi, abs=1e-9)
+    assert plant.motor_angle_on_branch(phi, 1) > plant.motor_angle_on_branch(phi, -1)  # a loop

@@ -20,6 +20,7 @@ from papers.p1_kmpc.methods import (
     SelectiveController,
     fit_kmpc_model,
     kmpc_controller,
+    kmpc_first_input,
     sweep_signal,
 )
 from papers.p1_kmpc.plant import make_plant
@@ -138,7 +139,9 @@ def controller_for(cfg: dict, method: str, kmpc_model=None, nn=None):
         return NNInverse(nn)
     if method == "kmpc":
         return kmpc(cfg, kmpc_model)
-    raise ValueError(f"unknown method {method!r}; allowed: method1, nn, kmpc")
+    if method == "kmpc_first_input":
+        return kmpc_first_input(kmpc_model, cfg["mpc"])
+    raise ValueError(f"unknown method {method!r}; allowed: method1, nn, kmpc, kmpc_first_input")
 
 
 def run_cosine(cfg: dict, method: str, wire_state: str, kmpc_model=None, nn=None) -> Trajectory:
@@ -198,6 +201,65 @@ def run_selective(cfg: dict, wire_state: str) -> tuple[Trajectory, SelectiveCont
     plant = make_plant(cfg["plant"], wire_state)
     traj = run_closed_loop(plant, ctl, ref, len(ref) - 1, rng_for(cfg["seed"], f"selective_{wire_state}"))
     return traj, ctl
+
+
+def inverse_maps(cfg: dict, model: KoopmanPredictor, net, offset_rad: float = 0.1, points: int = 41):
+    """The motor angle each method commands for a reference angle r, beside the slack loop's branches.
+
+    Why K-MPC and the NN tie in Table II (README): K-MPC's command is asked for twice, with the tube
+    measured ``offset_rad`` above and below r; after the receding steps of Fig. 9 the stable predictor
+    has forgotten where it started, so the two commands agree and K-MPC, like the NN and Method 1, is a
+    static inverse r -> u. The loop's branches (``motor_angle_on_branch``) are what a hysteresis-aware
+    inverse would need; a static one can at best sit between them.
+    """
+    amplitude = np.deg2rad(cfg["cosine"]["amplitude_deg"])
+    r = np.linspace(-amplitude, amplitude, points)
+    plant = make_plant(cfg["plant"], "slack")
+    k, m1, nn = kmpc(cfg, model), method1(cfg), NNInverse(net)
+    return {
+        "reference": r,
+        "branch_rising": np.array([plant.motor_angle_on_branch(x, 1) for x in r]),
+        "branch_falling": np.array([plant.motor_angle_on_branch(x, -1) for x in r]),
+        "method1": np.array([m1.step(None, [x])[0] for x in r]),
+        "nn": np.array([nn.step(None, [x])[0] for x in r]),
+        "kmpc_from_above": np.array([k.step([x + offset_rad], [x])[0] for x in r]),
+        "kmpc_from_below": np.array([k.step([x - offset_rad], [x])[0] for x in r]),
+    }
+
+
+def inverse_map_summary(maps: dict[str, np.ndarray], offset_rad: float = 0.1) -> list[dict]:
+    """Per method: how much its command moves with the measured angle, and its RMS distance (motor rad)
+    from the loop's midline, beside the loop's half width: the distance to the branch the motor needs."""
+    mid = (maps["branch_rising"] + maps["branch_falling"]) / 2
+    half_width = (maps["branch_rising"] - maps["branch_falling"]) / 2
+
+    def rms(a):
+        return float(np.sqrt(np.mean(np.square(a))))
+
+    rows = []
+    for m, below, above in (
+        ("method1", maps["method1"], maps["method1"]),
+        ("nn", maps["nn"], maps["nn"]),
+        ("kmpc", maps["kmpc_from_below"], maps["kmpc_from_above"]),
+    ):
+        command = (below + above) / 2
+        rows.append(
+            {
+                "row": m,
+                "command_change_per_rad_of_measured_angle": round(  # to 1e-6: the solver's eps is 1e-8
+                    float(np.mean(np.abs(above - below)) / (2 * offset_rad)), 6
+                ),
+                "rms_from_loop_midline_rad": rms(command - mid),
+            }
+        )
+    rows.append(
+        {
+            "row": "loop_half_width",
+            "command_change_per_rad_of_measured_angle": float("nan"),
+            "rms_from_loop_midline_rad": rms(half_width),
+        }
+    )
+    return rows
 
 
 def error_stats(errors: np.ndarray) -> dict[str, float]:

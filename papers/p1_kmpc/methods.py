@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 
 from common.koopman import Dictionary, KoopmanPredictor, LiftedState, edmd_with_input
-from common.mpc import LinearMPC
+from common.mpc import LinearMPC, MPCController
 from common.nn import FittedNet
 
 
@@ -98,17 +98,29 @@ class RecedingInverse:
         return us[-1:]
 
 
-def kmpc_controller(model: KoopmanPredictor, mcfg: dict, receding_steps: int) -> RecedingInverse:
+def kmpc_mpc(model: KoopmanPredictor, mcfg: dict) -> LinearMPC:
     """Eq. (28): Q, R, horizon N and box bounds on the motor angle (E z + F u <= b with E = 0).
 
     The motor bound is rarely active here, so OSQP runs without polishing, to ``solver_eps`` (1e-8).
     """
-    mpc = LinearMPC(
+    return LinearMPC(
         model.A, model.B, model.C,
         horizon=mcfg["horizon"], Q=mcfg["Q"], R=mcfg["R"],
         u_min=-mcfg["u_max_rad"], u_max=mcfg["u_max_rad"], eps=mcfg["solver_eps"], polish=False,
     )  # fmt: skip
-    return RecedingInverse(model, mpc, receding_steps)
+
+
+def kmpc_controller(model: KoopmanPredictor, mcfg: dict, receding_steps: int) -> RecedingInverse:
+    """K-MPC as the paper's Figs. 9-11 use it (``RecedingInverse`` on the MPC of eq. 28)."""
+    return RecedingInverse(model, kmpc_mpc(model, mcfg), receding_steps)
+
+
+def kmpc_first_input(model: KoopmanPredictor, mcfg: dict) -> MPCController:
+    """Plain receding-horizon KMPC (Korda and Mezic, the paper's ref. [20]): one solve of eq. (28) per
+    command from the lifted measurement, its first input to the motor, no offset correction. Not the
+    paper's procedure; the seed sweep runs it beside K-MPC to show what feedback alone does (README).
+    """
+    return MPCController(kmpc_mpc(model, mcfg), LiftedState(model.lift), offset_free=False)
 
 
 class SelectiveController:

@@ -58,8 +58,21 @@ show_table(RES, "fig8_fig9_kmpc")
 show_figure(RES, "fig10_cosine_comparison")
 show_table(RES, "table2_angle_error")
 show_table(RES, "seed_sweep")
+show_table(RES, "seed_sweep_summary")
 show_figure(RES, "fig11_random_targets")
 show_table(RES, "fig11_targets")
+
+# %% [markdown]
+# ## Why K-MPC and the NN tie here
+# Each method's command as a function of the reference, drawn over the slack loop's two branches (from
+# the plant's equations). K-MPC is asked twice, with the tube measured 0.1 rad above and below r: after
+# Fig. 9's receding steps the stable predictor has settled at its own equilibrium, so both commands are
+# the same. Like the NN and Method 1, K-MPC is then a static inverse r -> u, and a static inverse can at
+# best sit on the loop's midline, half a loop width from the branch the motor needs.
+
+# %%
+show_figure(RES, "fig10s_inverse_maps")
+show_table(RES, "inverse_maps")
 
 # %% [markdown]
 # ## The selective scheme (Fig. 4)

@@ -94,6 +94,20 @@ class SlackWireManipulator:
             return end  # the notches close before the torques balance
         return brentq(lambda x: self.torque(u, x) - target, b, end, xtol=1e-12)
 
+    def motor_angle_on_branch(self, phi: float, direction: int) -> float:
+        """The motor angle at which the tube, driven with the motor turning up (+1) or down (-1), slides
+        through the bend angle ``phi``: the loading (+1) and unloading (-1) branches of the loop, from
+        tau(b) = +-tau_f solved for u (the wires' dead zone inverted). Noise-free, without the stops.
+        """
+        if direction not in (1, -1):
+            raise ValueError(f"direction must be +1 (motor turning up) or -1, got {direction}")
+        p, b = self.p, -float(phi)
+        tension_difference = (p.bending_stiffness_nmm_per_rad * b + direction * p.friction_torque_nmm) / (
+            p.wire_offset_mm * p.wire_stiffness_n_per_mm
+        )  # (T1 - T2) / k_w, the stretch of the taut wire
+        pull = np.sign(tension_difference) * p.slack_mm + tension_difference
+        return float((pull + p.wire_offset_mm * b) / p.reel_radius_mm)
+
     def reset(self, rng: np.random.Generator) -> np.ndarray:
         self.rng = rng
         self.b = 0.0

@@ -334,6 +334,12 @@ claims:
       nn: {table: tables/table2_angle_error.csv, row: slack_nn, column: mean_abs_error_rad}
       method1: {table: tables/table2_angle_error.csv, row: slack_method1, column: mean_abs_error_rad}
     holds_if: "kmpc < nn < method1"
+  - id: slack_ordering_over_seeds
+    text: 'The slack ordering K-MPC < NN < Method 1 is robust: it holds for the default seed and for at least 9 of 10 other seeds (camera noise, NN initialisation and data division). Not a sentence of the paper: the robustness bar of this replication (issue 3) for the claim above'
+    uses:
+      default: {table: tables/seed_sweep_summary.csv, row: kmpc_lt_nn_lt_method1, column: default_seed_holding}
+      others: {table: tables/seed_sweep_summary.csv, row: kmpc_lt_nn_lt_method1, column: other_seeds_holding}
+    holds_if: "default >= 1 and others >= 9"
   - id: kmpc_slack_close_to_tight
     text: '"the accuracy of the K-MPC algorithm in the slack state of the driving wire is close to Method 1 in the tight state" (Sec. IV-D); close read as within a factor 2 (the paper has 0.0345 vs 0.0211)'
     uses:

@@ -20,8 +20,9 @@ P1_FIGURES = [
     "fig09_mpc_verification",
     "fig10_cosine_comparison",
     "fig11_random_targets",
+    "fig10s_inverse_maps",
 ]
-P1_TABLES = ["identification", "table2_angle_error", "fig6_tight_validation", "fig8_fig9_kmpc", "fig11_targets", "selective_scheme", "seed_sweep"]
+P1_TABLES = ["identification", "table2_angle_error", "fig6_tight_validation", "fig8_fig9_kmpc", "fig11_targets", "selective_scheme", "inverse_maps", "seed_sweep", "seed_sweep_summary"]
 FIGURES["p1_kmpc"] = [f"{P1R}/figures/{fig}.png" for fig in P1_FIGURES]
 
 
@@ -97,9 +98,10 @@ rule p1_tables:
     input:
         runs=expand(f"{P1R}/runs/{{e}}.npz", e=P1_RUNS),
         kmpc=rules.p1_identify.output.kmpc,
+        nn=rules.p1_identify.output.nn,
         data=f"{P1R}/data/sweep_slack.npz",
     output:
-        [f"{P1R}/tables/{t}.{ext}" for t in P1_TABLES[1:-1] for ext in ("csv", "md")],
+        [f"{P1R}/tables/{t}.{ext}" for t in P1_TABLES[1:-2] for ext in ("csv", "md")],
         analysis=f"{P1R}/runs/analysis.npz",
     params:
         cfg=P1,
@@ -117,6 +119,8 @@ rule p1_seeds:
     output:
         table=f"{P1R}/tables/seed_sweep.csv",
         table_md=f"{P1R}/tables/seed_sweep.md",
+        summary=f"{P1R}/tables/seed_sweep_summary.csv",
+        summary_md=f"{P1R}/tables/seed_sweep_summary.md",
     params:
         cfg=P1,
         extra_seeds=10,

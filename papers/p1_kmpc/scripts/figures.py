@@ -91,6 +91,26 @@ def fig10(runs, out):
     save_figure(fig, out)
 
 
+def fig10s(sweeps, analysis, out):
+    """Supplement to Fig. 10: the three methods' commands over the slack loop (why K-MPC and the NN tie)."""
+    fig, ax = new_figure()
+    r = analysis["inverse_reference"]
+    slack = sweeps["slack"]
+    ax.plot(slack["mean"], slack["u"], ".", color="0.6", ms=4, label="identification data (Fig. 7)")
+    ax.plot(r, analysis["inverse_branch_rising"], "k-", lw=1.0, label="loop: motor turning up (plant)")
+    ax.plot(r, analysis["inverse_branch_falling"], "k--", lw=1.0, label="loop: motor turning down (plant)")
+    ax.plot(r, analysis["inverse_method1"], color=COLOR["method1"], label=LABEL["method1"])
+    ax.plot(r, analysis["inverse_nn"], color=COLOR["nn"], label=LABEL["nn"])
+    ax.plot(r, analysis["inverse_kmpc_from_above"], color=COLOR["kmpc"], lw=2.5, alpha=0.5,
+            label="K-MPC, tube measured 0.1 rad above r")  # fmt: skip
+    ax.plot(r, analysis["inverse_kmpc_from_below"], ":", color="k", lw=1.2,
+            label="K-MPC, tube measured 0.1 rad below r")  # fmt: skip
+    ax.set(xlabel="reference deformation angle r [rad]", ylabel="commanded motor angle ΔM [rad]",
+           title="Fig. 10 (supplement): each method's command against the slack loop")  # fmt: skip
+    ax.legend(fontsize=7)
+    save_figure(fig, out)
+
+
 def fig11(cfg, runs, out):
     fig, ax = new_figure(2, 2, figsize=(8.0, 5.6))
     errs = {m: ex.target_errors(cfg, runs[f"targets_{m}"]) for m in ex.TARGET_METHODS}
@@ -141,6 +161,7 @@ def main(smk):
     fig08(analysis, out["fig08_one_step_prediction"])
     fig09(cfg, analysis, out["fig09_mpc_verification"])
     fig10(runs, out["fig10_cosine_comparison"])
+    fig10s(sweeps, analysis, out["fig10s_inverse_maps"])
     fig11(cfg, runs, out["fig11_random_targets"])
     log.info("wrote %d figures", len(out))
 

@@ -1,4 +1,6 @@
-"""Rule p1_seeds: Table II's slack row for the default seed and ten others (is the ordering robust?)."""
+"""Rule p1_seeds: Table II's slack row for the default seed and ten others (is the ordering robust?),
+with two diagnostics per seed: how much K-MPC's command moves with the measured angle, and the plain
+receding-horizon KMPC (first input of one solve per command) that does use the measurement."""
 
 from pathlib import Path
 
@@ -7,34 +9,54 @@ from common.tables import write_table
 from common.workflow import rule_logger, stage
 from papers.p1_kmpc import experiments as ex
 
+METHODS = (*ex.COSINE_METHODS, "kmpc_first_input")
+
+
+def seed_row(cfg: dict) -> dict:
+    sweep = ex.collect_sweep(cfg, "slack")
+    model, net = ex.fit_model(cfg, sweep), ex.fit_nn(cfg, sweep)
+    err = {
+        m: ex.error_stats(ex.tracking_errors(ex.run_cosine(cfg, m, "slack", model, net)))[
+            "mean_abs_error_rad"
+        ]
+        for m in METHODS
+    }
+    summary = {r["row"]: r for r in ex.inverse_map_summary(ex.inverse_maps(cfg, model, net))}
+    return {
+        "seed": cfg["seed"],
+        "ridge": float(model.ridge),
+        **{f"{m}_mean_abs_error_rad": v for m, v in err.items()},
+        "kmpc_command_change_per_rad_measured": summary["kmpc"]["command_change_per_rad_of_measured_angle"],
+        "kmpc_lt_nn_lt_method1": bool(err["kmpc"] < err["nn"] < err["method1"]),
+        "kmpc_lt_method1": bool(err["kmpc"] < err["method1"]),
+        "first_input_lt_nn_lt_method1": bool(err["kmpc_first_input"] < err["nn"] < err["method1"]),
+    }
+
 
 def main(smk):
     log = rule_logger(smk)
     base = smk.params.cfg
     rows = []
     for seed in range(base["seed"], base["seed"] + smk.params.extra_seeds + 1):
-        cfg = deep_merge(base, {"seed": seed})
         with stage(log, f"seed {seed}"):
-            sweep = ex.collect_sweep(cfg, "slack")
-            model, net = ex.fit_model(cfg, sweep), ex.fit_nn(cfg, sweep)
-            err = {
-                m: ex.error_stats(ex.tracking_errors(ex.run_cosine(cfg, m, "slack", model, net)))[
-                    "mean_abs_error_rad"
-                ]
-                for m in ex.COSINE_METHODS
-            }
-        rows.append(
-            {
-                "seed": seed,
-                "ridge": float(model.ridge),
-                **{f"{m}_mean_abs_error_rad": v for m, v in err.items()},
-                "kmpc_lt_nn_lt_method1": bool(err["kmpc"] < err["nn"] < err["method1"]),
-                "kmpc_lt_method1": bool(err["kmpc"] < err["method1"]),
-            }
-        )
-    held = sum(r["kmpc_lt_nn_lt_method1"] for r in rows)
-    log.info("slack ordering K-MPC < NN < Method 1 holds for %d of %d seeds", held, len(rows))
+            rows.append(seed_row(deep_merge(base, {"seed": seed})))
     write_table(rows, Path(smk.output.table).with_suffix(""), title="Table II (slack) over seeds")
+    others = rows[1:]
+    summary = [
+        {
+            "row": key,
+            "default_seed_holding": int(rows[0][key]),
+            "other_seeds_holding": sum(r[key] for r in others),
+            "other_seeds": len(others),
+        }
+        for key in ("kmpc_lt_nn_lt_method1", "kmpc_lt_method1", "first_input_lt_nn_lt_method1")
+    ]
+    for s in summary:
+        log.info("%s: default seed %d, %d of %d other seeds", s["row"], s["default_seed_holding"],
+                 s["other_seeds_holding"], s["other_seeds"])  # fmt: skip
+    write_table(
+        summary, Path(smk.output.summary).with_suffix(""), title="Orderings over seeds (Table II, slack)"
+    )
 
 
 if "snakemake" in globals():

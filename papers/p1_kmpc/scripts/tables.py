@@ -5,6 +5,7 @@ from pathlib import Path
 import numpy as np
 
 from common.koopman import KoopmanPredictor
+from common.nn import FittedNet
 from common.simulate import Trajectory
 from common.tables import write_table
 from common.workflow import rule_logger
@@ -54,11 +55,18 @@ def main(smk):
     sweep = dict(np.load(smk.input.data))
     one = ex.one_step_prediction(model, sweep)
     ver = ex.verify_mpc(model, cfg)
+    maps = ex.inverse_maps(cfg, model, FittedNet.load(smk.input.nn))
     target_input = cfg["plant"]["wire_states"]["slack"]["slack_from_pair"]["motor_angle_rad"]
     np.savez(
         smk.output.analysis,
         **{f"one_step_{k}": v for k, v in one.items()},
         **{f"verification_{k}": v for k, v in ver.items()},
+        **{f"inverse_{k}": v for k, v in maps.items()},
+    )
+    write_table(
+        ex.inverse_map_summary(maps),
+        out["inverse_maps"],
+        title="Each method's command for a reference angle, against the slack loop (motor rad; README)",
     )
     write_table(
         [
