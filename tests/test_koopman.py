@@ -43,6 +43,32 @@ def test_svd_fit_equals_paper3_eq5_normal_equations_when_well_conditioned(rng):
     np.testing.assert_allclose(np.hstack([model.A, model.B]), K, atol=1e-8)
 
 
+def test_legendre_edmd_agrees_with_pykoop(rng):
+    """An independent EDMD (pykoop's Edmd, the lift passed in with u kept linear) on p1's order-28
+    Legendre lift gives the same one-step predictions of every lifted coordinate on a well-excited
+    nonlinear system (the coefficients of a degree-28 basis are determined less well than its fit)."""
+    import pykoop
+    from sklearn.preprocessing import FunctionTransformer
+
+    n = 400
+    x, u = np.zeros(n + 1), rng.uniform(-1, 1, n)
+    for k in range(n):
+        x[k + 1] = 0.8 * np.sin(x[k]) + 0.3 * u[k]
+    lift = Dictionary.from_spec([{"kind": "legendre", "order": 28}])
+    model = edmd_with_input(x[:-1, None], x[1:, None], u[:, None], lift)
+    state_lift = pykoop.SkLearnLiftingFn(FunctionTransformer(lift))  # the lift fitted on x[:-1] above
+    split = pykoop.SplitPipeline(lifting_functions_state=[("legendre", state_lift)])  # u stays linear
+    pipeline = pykoop.KoopmanPipeline(lifting_functions=[("split", split)], regressor=pykoop.Edmd())
+    pipeline.fit(np.column_stack([x, np.append(u, 0.0)]), n_inputs=1, episode_feature=False)
+    regressors = np.hstack([lift(x[:-1, None]), u[:, None]])
+    ours = regressors @ np.hstack([model.A, model.B]).T
+    theirs = regressors @ pipeline.regressor_.coef_
+    np.testing.assert_allclose(theirs, ours, atol=1e-6 * np.abs(ours).max())  # every lifted prediction
+    target = lift(x[1:, None])
+    assert np.linalg.norm(target - ours) <= np.linalg.norm(target - theirs) * (1 + 1e-12)  # SVD: optimal
+    np.testing.assert_allclose(model.one_step(x[:-1, None], u[:, None])[:, 0], x[1:], atol=1e-3)
+
+
 def test_known_nonlinear_system_is_exact_in_its_koopman_invariant_lift(rng):
     """x1+ = a x1, x2+ = b x2 + c x1^2 is linear in [x1, x2, x1^2]: EDMD must find it exactly."""
     a, b, c = 0.9, 0.5, 0.3
