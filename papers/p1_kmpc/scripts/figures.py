@@ -82,7 +82,8 @@ def fig10(runs, out):
         ax[row, 0].plot(i, tr.r[:-1, 0], "k--", label="objective (eq. 30)")
         ax[row, 0].plot(i, tr.y[1:, 0], ".-", color=COLOR[m], ms=3, label=LABEL[m])
         ax[row, 0].set(ylabel="angle [rad]")
-        ax[row, 0].legend(loc="upper right")
+        ax[row, 0].margins(y=0.35)  # headroom for the legend above the curves
+        ax[row, 0].legend(loc="upper center", ncols=2, fontsize=7)
         ax[row, 1].plot(i, np.abs(ex.tracking_errors(tr)), ".-", color=COLOR[m], ms=3)
         ax[row, 1].set(ylabel="|error| [rad]")
     for a in ax[-1]:

@@ -84,12 +84,20 @@ def main(smk):
     )
 
     errs = {m: ex.target_errors(cfg, runs[f"targets_{m}"]) for m in ex.TARGET_METHODS}
-    rows = [{"row": m, **{f"max_{k}_error": float(v.max()) for k, v in e.items()}} for m, e in errs.items()]
+    rows = [
+        {
+            "row": m,
+            **{f"max_{k}_error": float(v.max()) for k, v in e.items()},
+            **{f"mean_{k}_error": float(v.mean()) for k, v in e.items()},  # not in the paper: context
+        }
+        for m, e in errs.items()
+    ]
     rows.append(
         {
             "row": "reduction_pct",
             **{
-                f"max_{k}_error": float(100 * (1 - errs["kmpc"][k].max() / errs["method1"][k].max()))
+                f"{stat}_{k}_error": float(100 * (1 - fn(errs["kmpc"][k]) / fn(errs["method1"][k])))
+                for stat, fn in (("max", np.max), ("mean", np.mean))
                 for k in ("angle", "x", "y")
             },
         }
