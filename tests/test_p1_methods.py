@@ -48,3 +48,11 @@ def test_kmpc_command_forgets_the_measured_angle_but_the_first_input_does_not(cf
         assert np.ptp(commands) < 1e-6
         first_inputs = [first.step([r + dy], [r])[0] for dy in (-0.15, 0.15)]
         assert abs(first_inputs[1] - first_inputs[0]) > 1e-3
+
+
+def test_an_inverse_that_knows_the_loop_and_sees_the_tube_tracks_to_the_camera_noise(cfg):
+    """The bound in the ablation table: the loop's branches from the plant's equations, chosen by the
+    measured side, put the tube on the cosine to within a few camera-noise levels (~2e-3 rad)."""
+    errors = np.abs(ex.tracking_errors(ex.run_cosine(cfg, "branch_oracle", "slack")))
+    assert errors.mean() < 5e-3
+    assert np.abs(ex.tracking_errors(ex.run_cosine(cfg, "method1", "slack"))).mean() > 10 * errors.mean()

@@ -85,3 +85,15 @@ def test_inverse_map_table_matches_the_analysis_the_figure_draws(results):
     for row in ex.inverse_map_summary(maps):
         got = float(table[row["row"]]["rms_from_loop_midline_rad"])
         assert got == pytest.approx(row["rms_from_loop_midline_rad"], rel=1e-3)
+
+
+def test_ablation_table_has_both_data_sets_every_method_and_the_bound(results):
+    rows = {r["row"]: r for r in read_table(results / "tables" / "ablation_excitation.csv")}
+    methods = ("nn", "kmpc", "kmpc_first_input")
+    expected = {f"{d}_{m}" for d in ("eq29_sweep", "random_steps") for m in methods}
+    assert set(rows) == expected | {"plant_branches_oracle"}
+    table2 = {r["row"]: r for r in read_table(results / "tables" / "table2_angle_error.csv")}
+    for m in ("nn", "kmpc"):  # the sweep rows are the default runs of Table II
+        assert float(rows[f"eq29_sweep_{m}"]["mean_abs_error_rad"]) == pytest.approx(
+            float(table2[f"slack_{m}"]["mean_abs_error_rad"]), rel=1e-9
+        )

@@ -2,7 +2,8 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 title: p1_kmpc config
 type: object
 additionalProperties: false
-required: [seed, plant, identification, validation_tight, nn, mpc, verification, cosine, targets, selective]
+required: [seed, plant, identification, validation_tight, nn, mpc, verification, cosine, targets, selective,
+  excitation_ablation]
 $defs:
   pos: {type: number, exclusiveMinimum: 0}
   nonneg: {type: number, minimum: 0}
@@ -106,3 +107,9 @@ properties:
     required: [slack_tolerance]
     properties:
       slack_tolerance: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+  excitation_ablation:
+    type: object
+    additionalProperties: false
+    required: [random_steps]
+    properties:
+      random_steps: {type: integer, minimum: 30}

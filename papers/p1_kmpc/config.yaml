@@ -55,3 +55,6 @@ targets:                           # Sec. IV-E, Fig. 11
 
 selective:                         # Fig. 4
   slack_tolerance: 0.1             # slack when |phi(u_max)| < 0.9 |Method 1's phi(u_max)|
+
+excitation_ablation:               # not in the paper: is it the data? K-MPC and the NN identified from
+  random_steps: 400                # motor angles drawn uniformly in +-u_max instead of the eq. (29) sweep

@@ -50,6 +50,15 @@ def collect_sweep(cfg: dict, wire_state: str) -> dict[str, np.ndarray]:
     return {"u": u, "measured": measured, "mean": measured.mean(axis=0), "true": true}
 
 
+def collect_random_steps(cfg: dict) -> dict[str, np.ndarray]:
+    """The excitation ablation (not in the paper): ``random_steps`` motor angles drawn uniformly in
+    +-u_max, one measurement after each; the same keys as ``collect_sweep``, so the same fits apply."""
+    n, u_max = cfg["excitation_ablation"]["random_steps"], cfg["mpc"]["u_max_rad"]
+    u = rng_for(cfg["seed"], "random_steps_input").uniform(-u_max, u_max, n)
+    traj = run_open_loop(make_plant(cfg["plant"], "slack"), u, rng_for(cfg["seed"], "random_steps"))
+    return {"u": u, "mean": traj.y[1:, 0]}
+
+
 def identification_pairs(sweep: dict) -> tuple[np.ndarray, np.ndarray]:
     """x[k] (angle after command k) and the command u[k+1] that moves it to x[k+1]: 80 snapshot pairs."""
     return sweep["mean"], sweep["u"][1:]
@@ -141,7 +150,11 @@ def controller_for(cfg: dict, method: str, kmpc_model=None, nn=None):
         return kmpc(cfg, kmpc_model)
     if method == "kmpc_first_input":
         return kmpc_first_input(kmpc_model, cfg["mpc"])
-    raise ValueError(f"unknown method {method!r}; allowed: method1, nn, kmpc, kmpc_first_input")
+    if method == "branch_oracle":
+        return BranchOracle(make_plant(cfg["plant"], "slack"), cfg["mpc"]["u_max_rad"])
+    raise ValueError(
+        f"unknown method {method!r}; allowed: method1, nn, kmpc, kmpc_first_input, branch_oracle"
+    )
 
 
 def run_cosine(cfg: dict, method: str, wire_state: str, kmpc_model=None, nn=None) -> Trajectory:
@@ -201,6 +214,24 @@ def run_selective(cfg: dict, wire_state: str) -> tuple[Trajectory, SelectiveCont
     plant = make_plant(cfg["plant"], wire_state)
     traj = run_closed_loop(plant, ctl, ref, len(ref) - 1, rng_for(cfg["seed"], f"selective_{wire_state}"))
     return traj, ctl
+
+
+class BranchOracle:
+    """A bound, not a method: the motor angle on the loop branch that reaches r from the measured side,
+    computed from the plant's own equations (``motor_angle_on_branch``), within +-u_max. What a
+    controller that knows the hysteresis and uses the measurement could at best do."""
+
+    def __init__(self, plant, u_max: float):
+        self.plant, self.u_max = plant, float(u_max)
+
+    def reset(self) -> None:
+        pass
+
+    def step(self, y, r) -> np.ndarray:
+        y0, r0 = float(np.asarray(y).reshape(-1)[0]), float(np.asarray(r).reshape(-1)[0])
+        direction = 1 if r0 < y0 else -1  # phi must fall: the motor turns up
+        u = self.plant.motor_angle_on_branch(r0, direction)
+        return np.array([np.clip(u, -self.u_max, self.u_max)])
 
 
 def inverse_maps(cfg: dict, model: KoopmanPredictor, net, offset_rad: float = 0.1, points: int = 41):

@@ -75,6 +75,14 @@ show_figure(RES, "fig10s_inverse_maps")
 show_table(RES, "inverse_maps")
 
 # %% [markdown]
+# Is it the data? Both models identified again from random motor steps, and a bound: the inverse that
+# knows the plant's branches and picks one from the measured side. The measurement carries what is
+# needed; a predictor affine in u (a lift of x alone) cannot express the friction's stick band.
+
+# %%
+show_table(RES, "ablation_excitation")
+
+# %% [markdown]
 # ## The selective scheme (Fig. 4)
 
 # %%

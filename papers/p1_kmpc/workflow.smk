@@ -22,7 +22,7 @@ P1_FIGURES = [
     "fig11_random_targets",
     "fig10s_inverse_maps",
 ]
-P1_TABLES = ["identification", "table2_angle_error", "fig6_tight_validation", "fig8_fig9_kmpc", "fig11_targets", "selective_scheme", "inverse_maps", "seed_sweep", "seed_sweep_summary"]
+P1_TABLES = ["identification", "table2_angle_error", "fig6_tight_validation", "fig8_fig9_kmpc", "fig11_targets", "selective_scheme", "inverse_maps", "seed_sweep", "seed_sweep_summary", "ablation_excitation"]
 FIGURES["p1_kmpc"] = [f"{P1R}/figures/{fig}.png" for fig in P1_FIGURES]
 
 
@@ -101,7 +101,7 @@ rule p1_tables:
         nn=rules.p1_identify.output.nn,
         data=f"{P1R}/data/sweep_slack.npz",
     output:
-        [f"{P1R}/tables/{t}.{ext}" for t in P1_TABLES[1:-2] for ext in ("csv", "md")],
+        [f"{P1R}/tables/{t}.{ext}" for t in P1_TABLES[1:-3] for ext in ("csv", "md")],
         analysis=f"{P1R}/runs/analysis.npz",
     params:
         cfg=P1,
@@ -132,6 +132,22 @@ rule p1_seeds:
         "../../environment.yml"
     script:
         "scripts/seeds.py"
+
+
+rule p1_ablation:
+    output:
+        table=f"{P1R}/tables/ablation_excitation.csv",
+        table_md=f"{P1R}/tables/ablation_excitation.md",
+    params:
+        cfg=P1,
+    log:
+        f"{P1R}/logs/ablation.log",
+    benchmark:
+        f"{P1R}/benchmarks/ablation.tsv"
+    conda:
+        "../../environment.yml"
+    script:
+        "scripts/ablation.py"
 
 
 rule p1_figures:
