@@ -2,7 +2,7 @@
 # recordings and results/REPORT.md. Each paper's rules live in papers/<paper>/workflow.smk.
 # Change a parameter: edit papers/<paper>/config.yaml, or `snakemake all --config p3_dc_motor='{seed: 4}'`.
 
-from common.config import ConfigError, load_paper_config
+from common.config import ConfigError, load_paper_config, typed
 from common.workflow import pin_threads
 
 pin_threads()  # inherited by every job: one BLAS thread each (DESIGN.md, "Speed")
@@ -17,7 +17,7 @@ PAPERS = {
 _unknown = sorted(set(config) - set(PAPERS))
 if _unknown:
     raise ConfigError(f"unknown top-level config key(s) {_unknown}; allowed: {sorted(PAPERS)}")
-CFG = {name: load_paper_config(f"papers/{name}", config.get(name)) for name in PAPERS}
+CFG = {name: load_paper_config(f"papers/{name}", typed(config.get(name))) for name in PAPERS}
 FIGURES = {}  # paper -> its figure PNGs; each workflow.smk fills in its own, the report links them
 
 

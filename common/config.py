@@ -24,6 +24,18 @@ def deep_merge(base: dict, override: dict) -> dict:
     return out
 
 
+def typed(value):
+    """Command-line overrides with their YAML types: snakemake's ``--config`` parses a nested value with
+    YAML's BaseLoader, which leaves every scalar a string (``p1_kmpc='{seed: 4}'`` gives seed '4')."""
+    if isinstance(value, dict):
+        return {k: typed(v) for k, v in value.items()}
+    if isinstance(value, list):
+        return [typed(v) for v in value]
+    if isinstance(value, str):
+        return yaml.safe_load(value) if value.strip() else value
+    return value
+
+
 def _allowed(error: jsonschema.ValidationError) -> str:
     s = error.schema
     if error.validator == "additionalProperties":

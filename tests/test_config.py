@@ -5,7 +5,7 @@ import sys
 
 import pytest
 
-from common.config import ConfigError, load_paper_config
+from common.config import ConfigError, load_paper_config, typed
 
 
 def test_the_shipped_config_is_valid(repo):
@@ -29,11 +29,29 @@ def test_bad_values_name_the_key(repo, override, key):
     assert key in str(err.value)
 
 
-def test_snakemake_refuses_a_bad_config_before_any_job(repo):
-    out = subprocess.run(
-        [sys.executable, "-m", "snakemake", "-n", "all", "--config", "p3_dc_motor={mpc: {horizon: -1}}"],
+def dry_run(repo, *config):
+    return subprocess.run(
+        [sys.executable, "-m", "snakemake", "-n", "all", "--config", *config],
         cwd=repo, capture_output=True, text=True,
     )  # fmt: skip
+
+
+def test_snakemake_refuses_a_bad_config_before_any_job(repo):
+    out = dry_run(repo, "p3_dc_motor={mpc: {horizon: -1}}")
     assert out.returncode != 0
-    assert "p3_dc_motor.mpc.horizon" in out.stdout + out.stderr
-    assert "Job stats" not in out.stdout + out.stderr
+    text = out.stdout + out.stderr
+    assert "p3_dc_motor.mpc.horizon: -1 is less than the minimum of 1" in text  # a number, not '-1'
+    assert "Job stats" not in text
+
+
+def test_snakemake_takes_the_readme_seed_override_with_its_type(repo):
+    out = dry_run(repo, "p1_kmpc={seed: 4}", "p3_dc_motor={mpc: {Q: 2.5, horizon: 12}}")
+    assert out.returncode == 0, out.stdout + out.stderr
+
+
+def test_command_line_scalars_get_their_yaml_types():
+    from snakemake.cli import parse_config
+
+    raw = parse_config(["p1_kmpc={seed: 4, mpc: {R: 0.5, polish: false}, tags: [a, 2]}"])["p1_kmpc"]
+    assert raw["seed"] == "4"  # what snakemake hands over
+    assert typed(raw) == {"seed": 4, "mpc": {"R": 0.5, "polish": False}, "tags": ["a", 2]}
