@@ -91,7 +91,7 @@ def test_ablation_table_has_both_data_sets_every_method_and_the_bound(results):
     rows = {r["row"]: r for r in read_table(results / "tables" / "ablation_excitation.csv")}
     methods = ("nn", "kmpc", "kmpc_first_input")
     expected = {f"{d}_{m}" for d in ("eq29_sweep", "random_steps") for m in methods}
-    assert set(rows) == expected | {"plant_branches_oracle"}
+    assert set(rows) == expected | {"plant_equations_branch_oracle"}
     table2 = {r["row"]: r for r in read_table(results / "tables" / "table2_angle_error.csv")}
     for m in ("nn", "kmpc"):  # the sweep rows are the default runs of Table II
         assert float(rows[f"eq29_sweep_{m}"]["mean_abs_error_rad"]) == pytest.approx(

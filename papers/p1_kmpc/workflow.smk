@@ -7,6 +7,8 @@ P1_RUNS = [
     "cosine_method1",
     "cosine_nn",
     "cosine_kmpc",
+    "cosine_kmpc_first_input",  # ablation (README): the plain receding-horizon KMPC
+    "cosine_branch_oracle",  # bound (README): the inverse that knows the loop's branches
     "targets_method1",
     "targets_kmpc",
     "selective_tight",
@@ -135,6 +137,9 @@ rule p1_seeds:
 
 
 rule p1_ablation:
+    input:
+        runs=expand(f"{P1R}/runs/cosine_{{m}}.npz", m=["nn", "kmpc", "kmpc_first_input", "branch_oracle"]),
+        identification=rules.p1_identify.output.table,
     output:
         table=f"{P1R}/tables/ablation_excitation.csv",
         table_md=f"{P1R}/tables/ablation_excitation.md",

@@ -1,42 +1,37 @@
 """Rule p1_ablation: is it the data? K-MPC (both ways of turning a solve into a command) and the NN,
-identified from the eq. (29) sweep and from random motor steps, on the slack cosine of Fig. 10; and,
-as a bound, the inverse that knows the loop's branches and uses the measurement (``BranchOracle``)."""
+identified from the eq. (29) sweep (the recorded default runs) and from random motor steps (identified
+and run here), on the slack cosine of Fig. 10; and, as a bound, the recorded run of the inverse that
+knows the loop's branches and uses the measurement (``BranchOracle``)."""
 
 from pathlib import Path
 
-from common.tables import write_table
+from common.simulate import Trajectory
+from common.tables import read_table, write_table
 from common.workflow import rule_logger, stage
 from papers.p1_kmpc import experiments as ex
 
-DATA = {"eq29_sweep": lambda cfg: ex.collect_sweep(cfg, "slack"), "random_steps": ex.collect_random_steps}
 METHODS = ("nn", "kmpc", "kmpc_first_input")
+
+
+def row(data: str, method: str, pairs: int, ridge: float, run: Trajectory) -> dict:
+    return {"row": f"{data}_{method}", "data": data, "method": method, "snapshot_pairs": pairs,
+            "koopman_ridge": ridge, **ex.error_stats(ex.tracking_errors(run))}  # fmt: skip
 
 
 def main(smk):
     log = rule_logger(smk)
     cfg = smk.params.cfg
-    rows = []
-    for name, collect in DATA.items():
-        with stage(log, f"identify from {name} and run the cosine"):
-            data = collect(cfg)
-            model, net = ex.fit_model(cfg, data), ex.fit_nn(cfg, data)
-            for m in METHODS:
-                run = ex.run_cosine(cfg, m, "slack", model, net)
-                rows.append(
-                    {
-                        "row": f"{name}_{m}",
-                        "data": name,
-                        "method": m,
-                        "snapshot_pairs": len(data["u"]) - 1,
-                        "koopman_ridge": float(model.ridge),
-                        **ex.error_stats(ex.tracking_errors(run)),
-                    }
-                )
-    oracle = ex.run_cosine(cfg, "branch_oracle", "slack")
-    rows.append(
-        {"row": "plant_branches_oracle", "data": "plant equations", "method": "branch_oracle",
-         "snapshot_pairs": 0, "koopman_ridge": float("nan"), **ex.error_stats(ex.tracking_errors(oracle))}
-    )  # fmt: skip
+    runs = {Path(p).stem.removeprefix("cosine_"): Trajectory.load(p) for p in smk.input.runs}
+    ident = {r["quantity"]: r["value"] for r in read_table(smk.input.identification)}
+    pairs, ridge = int(ident["snapshot pairs"]), float(ident["ridge chosen (smallest giving a stable A)"])
+    rows = [row("eq29_sweep", m, pairs, ridge, runs[m]) for m in METHODS]
+    with stage(log, "identify from random motor steps and run the cosine"):
+        data = ex.collect_random_steps(cfg)
+        model, net = ex.fit_model(cfg, data), ex.fit_nn(cfg, data)
+        for m in METHODS:
+            run = ex.run_cosine(cfg, m, "slack", model, net)
+            rows.append(row("random_steps", m, len(data["u"]) - 1, float(model.ridge), run))
+    rows.append(row("plant_equations", "branch_oracle", 0, float("nan"), runs["branch_oracle"]))
     for r in rows:
         log.info("%s: mean |error| %.4f rad", r["row"], r["mean_abs_error_rad"])
     write_table(
