@@ -1,34 +1,42 @@
 import numpy as np
 import pytest
 import torch
-from torch.func import functional_call, jacrev
+from torch.func import jacrev
 
-from common.nn import MLP, flatten, jacobian, train_lm, unflatten
+from common.lm import forward, jacobian, nguyen_widrow, train_lm
+from common.nn import FittedNet, input_jacobian
 
 
 def test_closed_form_jacobian_equals_autograd(rng):
-    net = MLP(3, 5, 2).double()
-    X = torch.from_numpy(rng.normal(size=(7, 3)))
-    w = flatten(net)
     shape = (3, 5, 2)
-    names = [n for n, _ in net.named_parameters()]
+    X = torch.from_numpy(rng.normal(size=(7, 3)))
+    w = nguyen_widrow(shape, rng)
+    auto = jacrev(lambda v: forward(v, X, shape)[0].reshape(-1))(w)
+    np.testing.assert_allclose(jacobian(w, X, shape).numpy(), auto.numpy(), atol=1e-12)
 
-    def f(v):
-        params = dict(zip(names, unflatten(v, shape), strict=True))
-        return functional_call(net, params, (X,)).reshape(-1)
 
-    np.testing.assert_allclose(jacobian(w, X, shape).numpy(), jacrev(f)(w).numpy(), atol=1e-12)
+def test_numpy_net_equals_the_torch_forward_pass_it_was_trained_with(rng):
+    X = rng.uniform(-1, 1, size=(50, 2))
+    fit = train_lm(X, np.sin(X[:, :1]) * X[:, 1:], 4, np.random.default_rng(1), max_epochs=5)
+    w = torch.from_numpy(np.concatenate([a.ravel() for a in (fit.W1, fit.b1, fit.W2, fit.b2)]))
+    torch_out = forward(w, torch.from_numpy(fit.x_map.forward(X)), fit.shape)[0].numpy()
+    np.testing.assert_allclose(fit.predict(X), fit.y_map.inverse(torch_out), atol=1e-13)
+
+
+def test_input_jacobian_equals_finite_differences(rng):
+    X = rng.uniform(-1, 1, size=(80, 3))
+    fit = train_lm(X, np.column_stack([X[:, 0] * X[:, 1], np.cos(X[:, 2])]), 6, rng, max_epochs=30)
+    x, h = np.array([0.2, -0.4, 0.1]), 1e-6
+    fd = np.column_stack([(fit.predict(x + h * e[None]) - fit.predict(x - h * e[None]))[0] / (2 * h)
+                          for e in np.eye(3)])  # fmt: skip
+    np.testing.assert_allclose(input_jacobian(fit, x), fd, atol=1e-7)
 
 
 def test_lm_fits_a_known_network_to_near_zero_error(rng):
     """Targets made by a 2-4-1 tanh net are fitted almost exactly by a 2-4-1 net."""
-    teacher = MLP(2, 4, 1)
-    with torch.no_grad():
-        for p in teacher.parameters():
-            p.copy_(torch.from_numpy(rng.normal(size=p.shape)))
+    W1, b1, W2, b2 = rng.normal(size=(4, 2)), rng.normal(size=4), rng.normal(size=(1, 4)), rng.normal(size=1)
     X = rng.uniform(-1, 1, size=(200, 2))
-    with torch.no_grad():
-        Y = teacher(torch.from_numpy(X)).numpy()
+    Y = np.tanh(X @ W1.T + b1) @ W2.T + b2
     fits = [train_lm(X, Y, 4, np.random.default_rng(s), max_epochs=500, val_fraction=0, test_fraction=0)
             for s in range(3)]  # fmt: skip
     best = min(float(np.mean((f.predict(X) - Y) ** 2)) for f in fits)
@@ -53,8 +61,6 @@ def test_validation_stop_keeps_the_best_validation_epoch(rng):
 
 
 def test_saved_net_predicts_the_same(tmp_path, rng):
-    from common.nn import FittedNet
-
     X = rng.uniform(-1, 1, size=(40, 2))
     fit = train_lm(X, X[:, :1] * X[:, 1:], 3, np.random.default_rng(0), max_epochs=20)
     fit.save(tmp_path / "n.json")

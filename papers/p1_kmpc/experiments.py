@@ -10,8 +10,8 @@ import numpy as np
 
 from common.kinematics import planar_arc_angle, planar_arc_tip
 from common.koopman import KoopmanPredictor
+from common.lm import train_lm
 from common.metrics import mean_abs_error, std_abs_error
-from common.nn import train_lm
 from common.simulate import Trajectory, run_closed_loop, run_open_loop
 from common.workflow import rng_for
 from papers.p1_kmpc.methods import (

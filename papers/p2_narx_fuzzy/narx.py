@@ -7,7 +7,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from common.nn import FittedNet, input_jacobian, train_lm
+from common.lm import train_lm
+from common.nn import FittedNet, input_jacobian
 
 
 def regressors(q: np.ndarray, x: np.ndarray, delays: int = 2) -> tuple[np.ndarray, np.ndarray]:
@@ -57,14 +58,6 @@ class NarxPlant:
 
     def __init__(self, net: FittedNet, dt: float, q0: np.ndarray, x0: np.ndarray):
         self.net, self.dt, self.q0, self.x0 = net, float(dt), np.asarray(q0, float), np.asarray(x0, float)
-        W1, b1 = net.net.hidden.weight.detach().numpy(), net.net.hidden.bias.detach().numpy()
-        W2, b2 = net.net.out.weight.detach().numpy(), net.net.out.bias.detach().numpy()
-        self._w = (W1, b1, W2, b2)
-
-    def _predict(self, phi: np.ndarray) -> np.ndarray:
-        W1, b1, W2, b2 = self._w
-        z = self.net.x_map.forward(phi)
-        return self.net.y_map.inverse(W2 @ np.tanh(W1 @ z + b1) + b2)
 
     def reset(self, rng) -> np.ndarray:
         self.q_hist = [self.q0.copy(), self.q0.copy()]
@@ -73,7 +66,7 @@ class NarxPlant:
 
     def step(self, q) -> np.ndarray:
         self.q_hist = [np.asarray(q, float), self.q_hist[0]]
-        x = self._predict(np.concatenate([*self.q_hist, *self.x_hist]))
+        x = self.net.predict(np.concatenate([*self.q_hist, *self.x_hist])[None, :])[0]
         self.x_hist = [x, self.x_hist[0]]
         return x
 

@@ -7,7 +7,8 @@ import time
 
 import numpy as np
 
-from common.nn import train_lm, train_mlp_momentum, train_separate_learning
+from common.lm import train_lm
+from common.nn import train_mlp_momentum, train_separate_learning
 from common.workflow import rng_for
 from papers.p4_bcm_hybrid.control import CascadedPI, HybridIK, arc_to_nn
 from papers.p4_bcm_hybrid.kinematics import arc_parameters, forward

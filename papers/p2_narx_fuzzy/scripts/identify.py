@@ -30,15 +30,15 @@ def main(smk):
                              "rmse_mm": float(q["rmse_mm"][i]), "R": float(q["R"][i])})  # fmt: skip
     np.savez(smk.output.estimates, **estimates)
     write_table(rows, Path(smk.output.fit).with_suffix(""), title="NARX fit: RMSE and regression R per axis")
-    n_in = net.net.hidden.in_features
+    n_in, n_hidden, n_out = net.shape
     structure = [
         {
             "row": "inputs",
             "value": n_in,
             "note": "2 delays of the 6 servo positions and of the 3 tip coordinates",
         },
-        {"row": "hidden_neurons", "value": net.net.hidden.out_features, "note": "tanh"},
-        {"row": "outputs", "value": net.net.out.out_features, "note": "x, y, z, linear"},
+        {"row": "hidden_neurons", "value": n_hidden, "note": "tanh"},
+        {"row": "outputs", "value": n_out, "note": "x, y, z, linear"},
         {
             "row": "training_samples",
             "value": len(training["x"]) - cfg["narx"]["delays"],

@@ -1,0 +1,138 @@
+"""MATLAB's ``trainlm`` for the fitting nets of ``common.nn``, in torch (float64, one thread).
+
+MATLAB's fitting networks, which p1 (and p2, p4) use: inputs and targets mapped to [-1, 1] per channel
+(``mapminmax``), one tanh hidden layer, a linear output layer, Nguyen-Widrow initial weights, random
+70/15/15 division into training/validation/test samples, and ``trainlm``: each epoch solves
+(J^T J + mu I) dw = -J^T e, mu starting at 1e-3, x0.1 after a step that lowers the error and x10 until
+one does, stopping at ``max_epochs``, ``mu > mu_max`` or after ``max_fail`` epochs in a row without a
+lower validation error (the weights of the best validation epoch are kept). No library ships this
+trainer for torch, so it is written here, with the Jacobian in closed form (``jacobian``; the tests
+check it against ``torch.func.jacrev``). Small problems run faster on one thread on 2 cores.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import torch
+
+from common.nn import FittedNet, MinMax, TrainingRecord, divide_random
+
+torch.set_num_threads(1)
+DTYPE = torch.float64
+
+
+def nguyen_widrow(shape: tuple[int, int, int], rng: np.random.Generator) -> torch.Tensor:
+    """Nguyen-Widrow initial hidden weights for inputs in [-1, 1], output weights and biases uniform in
+    [-1, 1]; returned as the weight vector [W1, b1, W2, b2] that ``jacobian`` uses."""
+    n_in, n_hidden, n_out = shape
+    beta = 0.7 * n_hidden ** (1.0 / n_in)
+    W = rng.uniform(-1, 1, size=(n_hidden, n_in))
+    W *= beta / np.linalg.norm(W, axis=1, keepdims=True)
+    b = beta * np.linspace(-1, 1, n_hidden) * np.sign(W[:, 0]) if n_hidden > 1 else np.zeros(1)
+    W2 = rng.uniform(-1, 1, size=(n_out, n_hidden))
+    b2 = rng.uniform(-1, 1, size=n_out)
+    return torch.from_numpy(np.concatenate([W.ravel(), b, W2.ravel(), b2]))
+
+
+def unflatten(w: torch.Tensor, shape: tuple[int, int, int]):
+    n_in, n_h, n_out = shape
+    sizes = [n_h * n_in, n_h, n_out * n_h, n_out]
+    W1, b1, W2, b2 = torch.split(w, sizes)
+    return W1.view(n_h, n_in), b1, W2.view(n_out, n_h), b2
+
+
+def forward(w: torch.Tensor, X: torch.Tensor, shape):
+    """Outputs (n, K) and hidden activations (n, H) of the net with weight vector w."""
+    W1, b1, W2, b2 = unflatten(w, shape)
+    h = torch.tanh(X @ W1.T + b1)
+    return h @ W2.T + b2, h
+
+
+def jacobian(w: torch.Tensor, X: torch.Tensor, shape) -> torch.Tensor:
+    """d vec(outputs) / d w, shape (n K, P), for y = W2 tanh(W1 x + b1) + b2 (closed form)."""
+    W2 = unflatten(w, shape)[2]
+    n, K = X.shape[0], shape[2]
+    _, h = forward(w, X, shape)
+    a = 1.0 - h**2  # tanh'
+    db1 = W2[None, :, :] * a[:, None, :]  # (n, K, H)
+    dW1 = db1[..., None] * X[:, None, None, :]  # (n, K, H, I)
+    eye = torch.eye(K, dtype=w.dtype)
+    dW2 = eye[None, :, :, None] * h[:, None, None, :]  # (n, K, K, H)
+    db2 = eye.expand(n, K, K)
+    return torch.cat([t.reshape(n * K, -1) for t in (dW1, db1, dW2, db2)], dim=1)
+
+
+def train_lm(
+    X: np.ndarray,
+    Y: np.ndarray,
+    n_hidden: int,
+    rng: np.random.Generator,
+    max_epochs: int = 1000,
+    mu: float = 1e-3,
+    mu_dec: float = 0.1,
+    mu_inc: float = 10.0,
+    mu_max: float = 1e10,
+    max_fail: int = 6,
+    goal: float = 0.0,
+    min_grad: float = 1e-7,
+    val_fraction: float = 0.15,
+    test_fraction: float = 0.15,
+) -> FittedNet:
+    """Fit Y ~ net(X) (rows are samples) by Levenberg-Marquardt on the normalised MSE (``trainlm``)."""
+    X = np.atleast_2d(np.asarray(X, float).T).T
+    Y = np.atleast_2d(np.asarray(Y, float).T).T
+    x_map, y_map = MinMax.fit(X), MinMax.fit(Y)
+    Xn, Yn = torch.from_numpy(x_map.forward(X)), torch.from_numpy(y_map.forward(Y))
+    tr, va, _ = divide_random(len(X), rng, val_fraction, test_fraction)
+    shape = (X.shape[1], n_hidden, Y.shape[1])
+    w = nguyen_widrow(shape, rng)
+
+    def residual(w, idx):
+        return (forward(w, Xn[idx], shape)[0] - Yn[idx]).reshape(-1)
+
+    def mse(w, idx):
+        return float(torch.mean(residual(w, idx) ** 2))
+
+    record = TrainingRecord()
+    has_val = len(va) > 0
+    best_w, best_val, fails = w.clone(), mse(w, va) if has_val else np.inf, 0
+    err = mse(w, tr)
+    eye = torch.eye(len(w), dtype=DTYPE)
+    for epoch in range(1, max_epochs + 1):
+        e = residual(w, tr)
+        J = jacobian(w, Xn[tr], shape)
+        JtJ, g = J.T @ J, J.T @ e
+        if float(torch.linalg.norm(g)) < min_grad:
+            record.stop_reason = "minimum gradient"
+            break
+        while mu <= mu_max:
+            step = torch.linalg.solve(JtJ + mu * eye, -g)
+            new_err = mse(w + step, tr)
+            if new_err < err:
+                w, err, mu = w + step, new_err, mu * mu_dec
+                break
+            mu *= mu_inc
+        else:
+            record.stop_reason = "mu reached its maximum"
+            break
+        record.train_mse.append(err)
+        record.epochs = epoch
+        if has_val:
+            v = mse(w, va)
+            record.val_mse.append(v)
+            if v < best_val:
+                best_w, best_val, fails, record.best_epoch = w.clone(), v, 0, epoch
+            else:
+                fails += 1
+                if fails >= max_fail:
+                    record.stop_reason = "validation stop"
+                    break
+        else:
+            best_w, record.best_epoch = w.clone(), epoch
+        if err <= goal:
+            record.stop_reason = "performance goal met"
+            break
+    else:
+        record.stop_reason = "maximum epochs"
+    W1, b1, W2, b2 = (t.numpy().copy() for t in unflatten(best_w, shape))
+    return FittedNet(W1, b1, W2, b2, x_map, y_map, record)
