@@ -10,7 +10,6 @@ import numpy as np
 
 from common.kinematics import planar_arc_angle, planar_arc_tip
 from common.koopman import KoopmanPredictor
-from common.lm import train_lm
 from common.metrics import mean_abs_error, std_abs_error
 from common.simulate import Trajectory, run_closed_loop, run_open_loop
 from common.workflow import rng_for
@@ -66,6 +65,8 @@ def identification_pairs(sweep: dict) -> tuple[np.ndarray, np.ndarray]:
 
 def fit_nn(cfg: dict, sweep: dict):
     """Sec. IV-D: 80 samples, angle in, motor angle out, 10 hidden neurons, Levenberg-Marquardt."""
+    from common.lm import train_lm  # torch: imported by the rules that train, not by every rule
+
     c = cfg["nn"]
     x, u = sweep["mean"][1:], sweep["u"][1:]
     return train_lm(

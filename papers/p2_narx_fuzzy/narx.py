@@ -7,7 +7,6 @@ from __future__ import annotations
 
 import numpy as np
 
-from common.lm import train_lm
 from common.nn import FittedNet, input_jacobian
 
 
@@ -22,6 +21,8 @@ def regressors(q: np.ndarray, x: np.ndarray, delays: int = 2) -> tuple[np.ndarra
 
 def fit_narx(q, x, hidden: int, rng, **lm) -> FittedNet:
     """Series-parallel training (Sec. 3.3): 2 delays of the 6 inputs and 3 outputs = 18 inputs."""
+    from common.lm import train_lm  # torch: imported by the rules that train, not by every rule
+
     phi, target = regressors(np.asarray(q, float), np.asarray(x, float))
     return train_lm(phi, target, hidden, rng, **lm)
 

@@ -7,7 +7,6 @@ import time
 
 import numpy as np
 
-from common.lm import train_lm
 from common.nn import train_mlp_momentum, train_separate_learning
 from common.workflow import rng_for
 from papers.p4_bcm_hybrid.control import CascadedPI, HybridIK, arc_to_nn
@@ -160,6 +159,8 @@ def fit_models(cfg: dict, train: dict, val: dict, sizes: dict[str, int]) -> dict
             X_val=va[name][0],
             T_val=va[name][1],
         )
+    from common.lm import train_lm  # torch: imported by the rules that train, not by every rule
+
     lm = dict(max_epochs=c["lm_epochs"])
     nets["pressure"] = train_lm(
         train["lengths"], train["pressure"], c["lm_hidden"], rng_for(cfg["seed"], "nn_p"), **lm
