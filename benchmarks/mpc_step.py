@@ -79,9 +79,22 @@ def p1_problems():
     model = ex.fit_model(cfg, ex.collect_sweep(cfg, "slack"))
     controller = ex.kmpc(cfg, model)
     problems = record_solves(controller.mpc)
+    command_times, step = [], controller.step
+
+    def timed_step(y, r):
+        t0 = time.perf_counter()
+        u = step(y, r)
+        command_times.append(time.perf_counter() - t0)
+        return u
+
+    controller.step = timed_step
     ref = ex.cosine_reference(cfg)
     run_closed_loop(
         make_plant(cfg["plant"], "slack"), controller, ref, len(ref) - 1, rng_for(cfg["seed"], "bench")
+    )
+    print(
+        f"one K-MPC command ({cfg['verification']['receding_steps']} receding QPs on the model, lifts "
+        f"included): median {1e3 * np.median(command_times):.2f} ms over {len(command_times)} commands"
     )
     return controller.mpc, problems, lambda: ex.kmpc(cfg, model).mpc
 

@@ -69,6 +69,16 @@ class Trigonometric(Term):
         return {"frequency": self.frequency}
 
 
+def _legendre_floats(x: float, order: int) -> list[float]:
+    """P_1(x)..P_order(x) by the three-term recurrence in numpy's ``legvander``, the same operations in the
+    same order on Python floats, so the values are identical."""
+    previous, current, out = 1.0, x, [x]
+    for i in range(2, order + 1):
+        previous, current = current, (current * x * (2 * i - 1) - previous * (i - 1)) / i
+        out.append(current)
+    return out
+
+
 class Legendre(Term):
     """Legendre polynomials P_1..P_order of the state min-max normalised to [-1, 1] on the fit data.
 
@@ -102,6 +112,8 @@ class Legendre(Term):
         xi = self.normalise(X)
         if self.clip:
             xi = np.clip(xi, -1.0, 1.0)
+        if xi.shape[0] == 1:  # one state, as in a control step: floats, ~20x faster than legvander on it
+            return np.array([_legendre_floats(float(x), self.order) for x in xi[0]]).reshape(1, -1)
         return np.hstack([npleg.legvander(xi[:, j], self.order)[:, 1:] for j in range(X.shape[1])])
 
     def params(self):

@@ -96,6 +96,15 @@ def test_legendre_order_28_is_well_conditioned_on_minmax_normalised_one_sided_da
     assert xi.min() == pytest.approx(-1.0) and xi.max() == pytest.approx(1.0)
 
 
+def test_one_state_lift_equals_the_batch_lift_bit_for_bit(rng):
+    """The float path for a single state (control steps) gives exactly what legvander gives in a batch."""
+    X = rng.uniform(-2, 2, size=(50, 2))
+    lift = Legendre(28).fit(X[:40])  # the last rows lie partly outside: clipped
+    batch = lift(X)
+    for k in range(len(X)):
+        np.testing.assert_array_equal(lift(X[k : k + 1]), batch[k : k + 1])
+
+
 def test_legendre_first_polynomials_are_the_closed_forms():
     leg = Legendre(3, lo=[-1.0], hi=[1.0])
     x = np.linspace(-1, 1, 7)[:, None]
