@@ -170,12 +170,14 @@ class Dictionary:
 
 @dataclass
 class KoopmanPredictor:
-    """Linear predictor z+ = A z + B u, x = C z on the lifted state z = g(x)."""
+    """Linear predictor z+ = A z + B u, x = C z on the lifted state z = g(x); ``ridge`` is the
+    regularisation it was fitted with."""
 
     A: np.ndarray
     B: np.ndarray
     C: np.ndarray
     lift: Dictionary
+    ridge: float = 0.0
 
     @property
     def eigenvalues(self) -> np.ndarray:
@@ -208,12 +210,13 @@ class KoopmanPredictor:
             "B": self.B.tolist(),
             "C": self.C.tolist(),
             "lift": self.lift.spec(),
+            "ridge": self.ridge,
         }
 
     @classmethod
     def from_dict(cls, d: dict) -> KoopmanPredictor:
         A, B, C = (np.array(d[k], float) for k in "ABC")
-        return cls(A, B, C, Dictionary.from_spec(d["lift"]))
+        return cls(A, B, C, Dictionary.from_spec(d["lift"]), float(d["ridge"]))
 
     def save(self, path: str | Path) -> None:
         Path(path).write_text(json.dumps(self.to_dict(), indent=1))
@@ -250,7 +253,7 @@ def edmd_with_input(
     p = Zx.shape[1]
     n = X.shape[1]
     C = np.hstack([np.eye(n), np.zeros((n, p - n))])
-    return KoopmanPredictor(A=K[:, :p], B=K[:, p:], C=C, lift=lift)
+    return KoopmanPredictor(A=K[:, :p], B=K[:, p:], C=C, lift=lift, ridge=float(ridge))
 
 
 class LiftedState:

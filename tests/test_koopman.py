@@ -117,11 +117,12 @@ def test_predictor_round_trips_through_json(tmp_path, rng):
     X = rng.uniform(0, 3, size=(50, 1))
     Y = 0.8 * X + 0.1 * X**2
     model = edmd_with_input(
-        X, Y, rng.normal(size=(50, 1)), Dictionary.from_spec([{"kind": "legendre", "order": 4}])
+        X, Y, rng.normal(size=(50, 1)), Dictionary.from_spec([{"kind": "legendre", "order": 4}]), ridge=1e-6
     )
     model.save(tmp_path / "m.json")
     back = KoopmanPredictor.load(tmp_path / "m.json")
     np.testing.assert_array_equal(back.A, model.A)
+    assert back.ridge == model.ridge == 1e-6
     np.testing.assert_array_equal(back.lift(X), model.lift(X))
     np.testing.assert_array_equal(LiftedState(back.lift)([1.5]), model.lift_state([1.5]))
 

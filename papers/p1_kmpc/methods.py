@@ -61,7 +61,6 @@ def fit_kmpc_model(x: np.ndarray, u: np.ndarray, legendre_order: int, ridge_grid
         lift = Dictionary.from_spec([{"kind": "legendre", "order": legendre_order}])
         model = edmd_with_input(x[:-1], x[1:], u, lift, ridge=ridge)
         if np.abs(model.eigenvalues).max() < 1.0:
-            model.ridge = ridge
             return model
     raise ValueError(f"no ridge in {sorted(ridge_grid)} gives a stable Koopman predictor; extend ridge_grid")
 
