@@ -168,6 +168,15 @@ def run_cosine(cfg: dict, method: str, wire_state: str, kmpc_model=None, nn=None
     )
 
 
+def identify_and_run_cosine(cfg: dict, data: dict, methods) -> tuple[KoopmanPredictor, object, dict]:
+    """Table II's recipe on any identification data (``collect_sweep`` or ``collect_random_steps``): the
+    K-MPC predictor and the NN fitted on ``data``, then the slack cosine run with each of ``methods``;
+    returns the predictor, the net and each method's ``error_stats``."""
+    model, net = fit_model(cfg, data), fit_nn(cfg, data)
+    stats = {m: error_stats(tracking_errors(run_cosine(cfg, m, "slack", model, net))) for m in methods}
+    return model, net, stats
+
+
 def random_targets(cfg: dict) -> dict[str, np.ndarray]:
     """Sec. IV-E: 21 random distal positions (on the arc's workspace) and their angles by eq. (3)."""
     t = cfg["targets"]
@@ -256,10 +265,11 @@ def inverse_maps(cfg: dict, model: KoopmanPredictor, net, offset_rad: float = 0.
         "nn": np.array([nn.step(None, [x])[0] for x in r]),
         "kmpc_from_above": np.array([k.step([x + offset_rad], [x])[0] for x in r]),
         "kmpc_from_below": np.array([k.step([x - offset_rad], [x])[0] for x in r]),
+        "offset_rad": np.float64(offset_rad),
     }
 
 
-def inverse_map_summary(maps: dict[str, np.ndarray], offset_rad: float = 0.1) -> list[dict]:
+def inverse_map_summary(maps: dict[str, np.ndarray]) -> list[dict]:
     """Per method: how much its command moves with the measured angle, and its RMS distance (motor rad)
     from the loop's midline, beside the loop's half width: the distance to the branch the motor needs."""
     mid = (maps["branch_rising"] + maps["branch_falling"]) / 2
@@ -279,7 +289,7 @@ def inverse_map_summary(maps: dict[str, np.ndarray], offset_rad: float = 0.1) ->
             {
                 "row": m,
                 "command_change_per_rad_of_measured_angle": round(  # to 1e-6: the solver's eps is 1e-8
-                    float(np.mean(np.abs(above - below)) / (2 * offset_rad)), 6
+                    float(np.mean(np.abs(above - below)) / (2 * maps["offset_rad"])), 6
                 ),
                 "rms_from_loop_midline_rad": rms(command - mid),
             }

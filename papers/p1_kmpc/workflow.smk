@@ -139,7 +139,8 @@ rule p1_seeds:
 rule p1_ablation:
     input:
         runs=expand(f"{P1R}/runs/cosine_{{m}}.npz", m=["nn", "kmpc", "kmpc_first_input", "branch_oracle"]),
-        identification=rules.p1_identify.output.table,
+        kmpc=rules.p1_identify.output.kmpc,
+        data=f"{P1R}/data/sweep_slack.npz",
     output:
         table=f"{P1R}/tables/ablation_excitation.csv",
         table_md=f"{P1R}/tables/ablation_excitation.md",

@@ -102,10 +102,11 @@ def fig10s(sweeps, analysis, out):
     ax.plot(r, analysis["inverse_branch_falling"], "k--", lw=1.0, label="loop: motor turning down (plant)")
     ax.plot(r, analysis["inverse_method1"], color=COLOR["method1"], label=LABEL["method1"])
     ax.plot(r, analysis["inverse_nn"], color=COLOR["nn"], label=LABEL["nn"])
+    offset = float(analysis["inverse_offset_rad"])
     ax.plot(r, analysis["inverse_kmpc_from_above"], color=COLOR["kmpc"], lw=2.5, alpha=0.5,
-            label="K-MPC, tube measured 0.1 rad above r")  # fmt: skip
+            label=f"K-MPC, tube measured {offset:g} rad above r")  # fmt: skip
     ax.plot(r, analysis["inverse_kmpc_from_below"], ":", color="k", lw=1.2,
-            label="K-MPC, tube measured 0.1 rad below r")  # fmt: skip
+            label=f"K-MPC, tube measured {offset:g} rad below r")  # fmt: skip
     ax.set(xlabel="reference deformation angle r [rad]", ylabel="commanded motor angle ΔM [rad]",
            title="Fig. 10 (supplement): each method's command against the slack loop")  # fmt: skip
     ax.legend(fontsize=7)

@@ -13,14 +13,8 @@ METHODS = (*ex.COSINE_METHODS, "kmpc_first_input")
 
 
 def seed_row(cfg: dict) -> dict:
-    sweep = ex.collect_sweep(cfg, "slack")
-    model, net = ex.fit_model(cfg, sweep), ex.fit_nn(cfg, sweep)
-    err = {
-        m: ex.error_stats(ex.tracking_errors(ex.run_cosine(cfg, m, "slack", model, net)))[
-            "mean_abs_error_rad"
-        ]
-        for m in METHODS
-    }
+    model, net, stats = ex.identify_and_run_cosine(cfg, ex.collect_sweep(cfg, "slack"), METHODS)
+    err = {m: s["mean_abs_error_rad"] for m, s in stats.items()}
     summary = {r["row"]: r for r in ex.inverse_map_summary(ex.inverse_maps(cfg, model, net))}
     return {
         "seed": cfg["seed"],
