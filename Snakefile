@@ -2,10 +2,13 @@
 # recordings and results/REPORT.md. Each paper's rules live in papers/<paper>/workflow.smk.
 # Change a parameter: edit papers/<paper>/config.yaml, or `snakemake all --config p3_dc_motor='{seed: 4}'`.
 
-from common.config import ConfigError, load_paper_config, typed
-from common.workflow import pin_threads
+from snakemake.utils import min_version
 
-pin_threads()  # inherited by every job: one BLAS thread each (DESIGN.md, "Speed")
+from common.config import ConfigError, load_paper_config, typed
+from common.workflow import code_inputs, pin_threads, sections
+
+min_version("9.0")
+pin_threads()  # inherited by every job: one BLAS thread each (docs/ARCHITECTURE.md, "Speed")
 
 PAPERS = {
     "p1_kmpc": "Koopman MPC with Legendre lifting and a selective scheme for a slack-wire continuum manipulator",
@@ -42,6 +45,7 @@ rule report:
         expand("results/{paper}/comparison.csv", paper=PAPERS),
         expand("results/{paper}/claims.csv", paper=PAPERS),
         [png for pngs in FIGURES.values() for png in pngs],
+        code=code_inputs("scripts/report.py"),
     output:
         report="results/REPORT.md",
     params:

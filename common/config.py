@@ -7,6 +7,7 @@ names the key and what it allows.
 from __future__ import annotations
 
 import copy
+import re
 from pathlib import Path
 
 import jsonschema
@@ -15,6 +16,31 @@ import yaml
 
 class ConfigError(ValueError):
     pass
+
+
+class Yaml12Loader(yaml.SafeLoader):
+    """PyYAML's safe loader with YAML 1.2's numbers: PyYAML resolves floats by YAML 1.1, where an
+    exponent needs a sign and a dot (``1.0e6`` and ``1e-3`` stay strings); YAML 1.2's core schema, and
+    every user, reads them as numbers."""
+
+
+Yaml12Loader.add_implicit_resolver(
+    "tag:yaml.org,2002:float",
+    re.compile(
+        r"""^(?:[-+]?(?:[0-9][0-9_]*)\.[0-9_]*(?:[eE][-+]?[0-9]+)?
+        |[-+]?(?:[0-9][0-9_]*)(?:[eE][-+]?[0-9]+)
+        |\.[0-9_]+(?:[eE][-+]?[0-9]+)?
+        |[-+]?\.(?:inf|Inf|INF)
+        |\.(?:nan|NaN|NAN))$""",
+        re.X,
+    ),
+    list("-+0123456789."),
+)
+
+
+def load_yaml(text: str):
+    """YAML text with YAML 1.2 numbers (``Yaml12Loader``)."""
+    return yaml.load(text, Loader=Yaml12Loader)
 
 
 def deep_merge(base: dict, override: dict) -> dict:
@@ -32,7 +58,7 @@ def typed(value):
     if isinstance(value, list):
         return [typed(v) for v in value]
     if isinstance(value, str):
-        return yaml.safe_load(value) if value.strip() else value
+        return load_yaml(value) if value.strip() else value
     return value
 
 
@@ -65,7 +91,7 @@ def validate(cfg: dict, schema: dict, name: str) -> None:
 def load_paper_config(paper_dir: str | Path, overrides: dict | None = None) -> dict:
     """``paper_dir``/config.yaml merged with ``overrides`` and validated by ``config.schema.yaml``."""
     paper_dir = Path(paper_dir)
-    cfg = deep_merge(yaml.safe_load((paper_dir / "config.yaml").read_text()), overrides or {})
-    schema = yaml.safe_load((paper_dir / "config.schema.yaml").read_text())
+    cfg = deep_merge(load_yaml((paper_dir / "config.yaml").read_text()), overrides or {})
+    schema = load_yaml((paper_dir / "config.schema.yaml").read_text())
     validate(cfg, schema, paper_dir.name)
     return cfg

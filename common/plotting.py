@@ -39,5 +39,24 @@ def save_figure(fig, png_path: str | Path) -> None:
     png_path = Path(png_path)
     png_path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(png_path, metadata={"Software": None})
+    fig.set_layout_engine("none")  # the layout is drawn: keep it for the PDF rather than solve it again
     fig.savefig(png_path.with_suffix(".pdf"), metadata={"CreationDate": None, "Producer": None})
     plt.close(fig)
+
+
+def draw_figures(functions: dict, pngs: list[str], data, log) -> None:
+    """Draw each figure of ``pngs`` (a figure rule's PNG outputs, named ``<figure>.png``) with the function
+    of the same name in ``functions`` (a figure script's ``globals()``) from ``data``, saving its PNG and
+    PDF, and log progress and time as it goes."""
+    import time
+
+    stems = [Path(p).stem for p in pngs]
+    missing = sorted(set(stems) - set(functions))
+    if missing:
+        raise KeyError(f"no function draws figure(s) {missing}")
+    t0 = time.perf_counter()
+    for i, (stem, png) in enumerate(zip(stems, pngs, strict=True), 1):
+        t = time.perf_counter()
+        functions[stem](data, png)
+        log.info("[%d/%d] %s in %.2f s (%.1f s elapsed)", i, len(stems), stem, time.perf_counter() - t,
+                 time.perf_counter() - t0)  # fmt: skip

@@ -8,12 +8,39 @@ import sys
 import time
 from contextlib import contextmanager
 
+#: The SIMD level every job computes at on x86-64, whatever the machine offers: OpenBLAS, numpy's
+#: dispatched loops, MKL (inside torch) and ATen each pick kernels by CPU, and kernels of different width
+#: sum in a different order, so the same code gave tables differing in the 4th digit between an AVX2
+#: and a wider machine (README, "Identical results on every machine"). AVX2 (x86-64-v3) is the widest
+#: level all the machines this project runs on share.
+X86_V3_PINS = {
+    "OPENBLAS_CORETYPE": "Haswell",  # OpenBLAS's AVX2 kernels (it reports Haswell on AVX2 AMD too)
+    "NPY_DISABLE_CPU_FEATURES": "X86_V4 AVX512_ICL AVX512_SPR",  # numpy: no AVX-512 loops
+    "MKL_CBWR": "AVX2",  # MKL's conditional numerical reproducibility at AVX2
+    "ATEN_CPU_CAPABILITY": "avx2",  # torch's own vectorised kernels
+}
+
+
+def _has_avx2() -> bool:
+    try:
+        with open("/proc/cpuinfo") as f:
+            return any(line.startswith("flags") and " avx2" in line for line in f)
+    except OSError:
+        return False
+
 
 def pin_threads() -> None:
-    """One BLAS / OpenMP / torch thread per job: on 2 cores small problems run faster so, and Snakemake
-    runs jobs in parallel. Must run before numpy is imported to reach BLAS."""
+    """One BLAS / OpenMP thread per job (on 2 cores small problems run faster so, and Snakemake runs
+    jobs in parallel) and, on x86-64 with AVX2, the kernels of ``X86_V3_PINS``, so that tables and
+    figures are the same on every machine. Must run before numpy is imported to reach its libraries;
+    the Snakefile calls it, so every job inherits it. A variable already set is left as it is."""
+    import platform
+
     for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
         os.environ.setdefault(var, "1")
+    if platform.machine() == "x86_64" and _has_avx2():
+        for var, value in X86_V3_PINS.items():
+            os.environ.setdefault(var, value)
 
 
 def rule_logger(smk) -> logging.Logger:
@@ -47,3 +74,48 @@ def rng_for(seed: int, name: str):
     import numpy as np
 
     return np.random.default_rng([int(seed), zlib.crc32(name.encode())])
+
+
+def sections(cfg: dict, *keys: str) -> dict:
+    """The parts of a paper's config a rule reads, passed as the rule's params: a change elsewhere in the
+    config does not rerun it, and a section its code reads but the rule did not declare is a KeyError."""
+    return {k: cfg[k] for k in keys}
+
+
+def code_inputs(*scripts: str, root: str | os.PathLike = ".") -> list[str]:
+    """The project modules a rule runs: its ``scripts`` and every ``common`` / ``papers`` module they
+    import, followed transitively (imports inside functions included), as paths relative to ``root``.
+
+    Declared as a rule's inputs, so that editing library code reruns exactly the rules that run it
+    (Snakemake's own triggers watch a rule's script, not the modules the script imports).
+    """
+    import ast
+    from pathlib import Path
+
+    root = Path(root)
+    seen: set[Path] = set()
+    todo = [Path(s) for s in scripts]
+
+    def module_file(name: str) -> Path | None:
+        if name.split(".")[0] not in ("common", "papers"):
+            return None
+        base = Path(*name.split("."))
+        for candidate in (base.with_suffix(".py"), base / "__init__.py"):
+            if (root / candidate).is_file():
+                return candidate
+        return None
+
+    while todo:
+        path = todo.pop()
+        if path in seen:
+            continue
+        seen.add(path)
+        for node in ast.walk(ast.parse((root / path).read_text(), str(path))):
+            if isinstance(node, ast.Import):
+                names = [a.name for a in node.names]
+            elif isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
+                names = [node.module, *(f"{node.module}.{a.name}" for a in node.names)]
+            else:
+                continue
+            todo += [f for f in map(module_file, names) if f is not None and f not in seen]
+    return sorted(str(p) for p in seen)

@@ -10,7 +10,8 @@ from common.compare import DEVIATES, REPRODUCED, SAME_ORDER
 from common.recording import read_scalars
 from common.simulate import Trajectory
 from common.tables import read_table
-from papers.p3_dc_motor.experiments import PREDICTORS, closed_loop_metrics, open_loop_errors
+from papers.p3_dc_motor.experiments import closed_loop_metrics, open_loop_errors
+from papers.p3_dc_motor.registry import PREDICTORS
 
 
 @pytest.fixture

@@ -308,3 +308,38 @@ def error_stats(errors: np.ndarray) -> dict[str, float]:
     """Table II: mean and standard deviation of the absolute angle error."""
     e = errors[np.isfinite(errors)]
     return {"mean_abs_error_rad": mean_abs_error(e, 0.0), "std_abs_error_rad": std_abs_error(e, 0.0)}
+
+
+SEED_ROW_METHODS = (*COSINE_METHODS, "kmpc_first_input")
+ORDERINGS = ("kmpc_lt_nn_lt_method1", "kmpc_lt_method1", "first_input_lt_nn_lt_method1")
+
+
+def seed_row(cfg: dict) -> dict:
+    """Table II's slack recipe at ``cfg['seed']``: the sweep, both fits, the cosine with each method, and
+    whether the paper's ordering holds; with the K-MPC command's dependence on the measured angle."""
+    model, net, stats = identify_and_run_cosine(cfg, collect_sweep(cfg, "slack"), SEED_ROW_METHODS)
+    err = {m: s["mean_abs_error_rad"] for m, s in stats.items()}
+    summary = {r["row"]: r for r in inverse_map_summary(inverse_maps(cfg, model, net))}
+    return {
+        "seed": cfg["seed"],
+        "ridge": float(model.ridge),
+        **{f"{m}_mean_abs_error_rad": v for m, v in err.items()},
+        "kmpc_command_change_per_rad_measured": summary["kmpc"]["command_change_per_rad_of_measured_angle"],
+        "kmpc_lt_nn_lt_method1": bool(err["kmpc"] < err["nn"] < err["method1"]),
+        "kmpc_lt_method1": bool(err["kmpc"] < err["method1"]),
+        "first_input_lt_nn_lt_method1": bool(err["kmpc_first_input"] < err["nn"] < err["method1"]),
+    }
+
+
+def seed_summary(rows: list[dict]) -> list[dict]:
+    """For each ordering: does it hold at the default seed (the first row), and at how many others."""
+    others = rows[1:]
+    return [
+        {
+            "row": key,
+            "default_seed_holding": int(rows[0][key]),
+            "other_seeds_holding": sum(r[key] for r in others),
+            "other_seeds": len(others),
+        }
+        for key in ORDERINGS
+    ]

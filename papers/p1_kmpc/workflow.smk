@@ -1,52 +1,37 @@
-# Paper 1 (slack-wire continuum manipulator, Legendre K-MPC): collect -> identify -> runs -> tables, figures -> compare.
+# Paper 1 (slack-wire continuum manipulator, Legendre K-MPC):
+# collect -> identify -> runs, analysis -> tables, figures; seed rows -> seed tables; all -> compare.
+# Runs, tables and figures are named once, in papers/p1_kmpc/registry.py.
+
+from papers.p1_kmpc import registry as p1
 
 P1 = CFG["p1_kmpc"]
 P1R = "results/p1_kmpc"
-P1_RUNS = [
-    "fig6_tight_method1",
-    "cosine_method1",
-    "cosine_nn",
-    "cosine_kmpc",
-    "cosine_kmpc_first_input",  # ablation (README): the plain receding-horizon KMPC
-    "cosine_branch_oracle",  # bound (README): the inverse that knows the loop's branches
-    "targets_method1",
-    "targets_kmpc",
-    "selective_tight",
-    "selective_slack",
-]
-P1_FIGURES = [
-    "fig04_selective_scheme",
-    "fig06_tight_validation",
-    "fig07_identification_data",
-    "fig08_one_step_prediction",
-    "fig09_mpc_verification",
-    "fig10_cosine_comparison",
-    "fig11_random_targets",
-    "fig10s_inverse_maps",
-]
-P1_TABLES = ["identification", "table2_angle_error", "fig6_tight_validation", "fig8_fig9_kmpc", "fig11_targets", "selective_scheme", "inverse_maps", "seed_sweep", "seed_sweep_summary", "ablation_excitation"]
-FIGURES["p1_kmpc"] = [f"{P1R}/figures/{fig}.png" for fig in P1_FIGURES]
-
-
-wildcard_constraints:
-    experiment="|".join(P1_RUNS),
-    state="tight|slack",
+P1_SEEDS = list(range(P1["seed"], P1["seed"] + p1.EXTRA_SEEDS + 1))
+FIGURES["p1_kmpc"] = [f"{P1R}/figures/{fig}.png" for fig in p1.FIGURES]
+P1_TABLE_FILES = {  # rule -> the CSV and Markdown files of its tables
+    writer: [f"{P1R}/tables/{t}.{ext}" for t in p1.tables_of(writer) for ext in ("csv", "md")]
+    for writer in ("identify", "tables", "ablation")
+}
 
 
 rule p1_all:
     input:
-        expand(f"{P1R}/figures/{{fig}}.{{ext}}", fig=P1_FIGURES, ext=["png", "pdf"]),
-        expand(f"{P1R}/tables/{{t}}.{{ext}}", t=P1_TABLES, ext=["csv", "md"]),
-        expand(f"{P1R}/recordings/{{e}}.rrd", e=P1_RUNS),
+        expand(f"{P1R}/figures/{{fig}}.{{ext}}", fig=p1.FIGURES, ext=["png", "pdf"]),
+        expand(f"{P1R}/tables/{{t}}.{{ext}}", t=p1.TABLES, ext=["csv", "md"]),
+        expand(f"{P1R}/recordings/{{e}}.rrd", e=p1.RUNS),
         f"{P1R}/comparison.csv",
         f"{P1R}/claims.csv",
 
 
 rule p1_collect:
+    input:
+        code=code_inputs("papers/p1_kmpc/scripts/collect.py"),
     output:
         data=f"{P1R}/data/sweep_{{state}}.npz",
+    wildcard_constraints:
+        state="tight|slack",
     params:
-        cfg={k: P1[k] for k in ("seed", "plant", "identification")},
+        cfg=sections(P1, "seed", "plant", "identification"),
     log:
         f"{P1R}/logs/collect_{{state}}.log",
     benchmark:
@@ -60,13 +45,13 @@ rule p1_collect:
 rule p1_identify:
     input:
         data=f"{P1R}/data/sweep_slack.npz",
+        code=code_inputs("papers/p1_kmpc/scripts/identify.py"),
     output:
         kmpc=f"{P1R}/models/kmpc.json",
         nn=f"{P1R}/models/nn.json",
-        table=f"{P1R}/tables/identification.csv",
-        table_md=f"{P1R}/tables/identification.md",
+        tables=P1_TABLE_FILES["identify"],
     params:
-        cfg={k: P1[k] for k in ("seed", "identification", "nn")},
+        cfg=sections(P1, "seed", "identification", "nn"),
     log:
         f"{P1R}/logs/identify.log",
     benchmark:
@@ -79,13 +64,15 @@ rule p1_identify:
 
 rule p1_run:
     input:
-        kmpc=rules.p1_identify.output.kmpc,
-        nn=rules.p1_identify.output.nn,
+        unpack(lambda wc: {m: f"{P1R}/models/{m}.json" for m in p1.RUNS[wc.experiment].models}),
+        code=code_inputs("papers/p1_kmpc/scripts/run.py"),
     output:
         run=f"{P1R}/runs/{{experiment}}.npz",
         rrd=f"{P1R}/recordings/{{experiment}}.rrd",
+    wildcard_constraints:
+        experiment="|".join(p1.RUNS),
     params:
-        cfg=P1,
+        cfg=lambda wc: sections(P1, *p1.RUNS[wc.experiment].sections),
     log:
         f"{P1R}/logs/run_{{experiment}}.log",
     benchmark:
@@ -96,17 +83,35 @@ rule p1_run:
         "scripts/run.py"
 
 
-rule p1_tables:
+rule p1_analysis:
     input:
-        runs=expand(f"{P1R}/runs/{{e}}.npz", e=P1_RUNS),
         kmpc=rules.p1_identify.output.kmpc,
         nn=rules.p1_identify.output.nn,
         data=f"{P1R}/data/sweep_slack.npz",
+        code=code_inputs("papers/p1_kmpc/scripts/analysis.py"),
     output:
-        [f"{P1R}/tables/{t}.{ext}" for t in P1_TABLES[1:-3] for ext in ("csv", "md")],
         analysis=f"{P1R}/runs/analysis.npz",
     params:
-        cfg=P1,
+        cfg=sections(P1, "plant", "mpc", "verification", "cosine"),
+    log:
+        f"{P1R}/logs/analysis.log",
+    benchmark:
+        f"{P1R}/benchmarks/analysis.tsv"
+    conda:
+        "../../environment.yml"
+    script:
+        "scripts/analysis.py"
+
+
+rule p1_tables:
+    input:
+        runs=expand(f"{P1R}/runs/{{e}}.npz", e=p1.RUNS),
+        analysis=rules.p1_analysis.output.analysis,
+        code=code_inputs("papers/p1_kmpc/scripts/tables.py"),
+    output:
+        P1_TABLE_FILES["tables"],
+    params:
+        cfg=sections(P1, "plant"),
     log:
         f"{P1R}/logs/tables.log",
     benchmark:
@@ -117,15 +122,34 @@ rule p1_tables:
         "scripts/tables.py"
 
 
+rule p1_seed_row:
+    input:
+        code=code_inputs("papers/p1_kmpc/scripts/seed_row.py"),
+    output:
+        row=f"{P1R}/runs/seeds/seed_{{seed}}.json",
+    wildcard_constraints:
+        seed=r"\d+",
+    params:
+        cfg=sections(P1, "plant", "identification", "nn", "mpc", "verification", "cosine"),
+    log:
+        f"{P1R}/logs/seed_{{seed}}.log",
+    benchmark:
+        f"{P1R}/benchmarks/seed_{{seed}}.tsv"
+    conda:
+        "../../environment.yml"
+    script:
+        "scripts/seed_row.py"
+
+
 rule p1_seeds:
+    input:
+        rows=expand(f"{P1R}/runs/seeds/seed_{{seed}}.json", seed=P1_SEEDS),
+        code=code_inputs("papers/p1_kmpc/scripts/seeds.py"),
     output:
         table=f"{P1R}/tables/seed_sweep.csv",
         table_md=f"{P1R}/tables/seed_sweep.md",
         summary=f"{P1R}/tables/seed_sweep_summary.csv",
         summary_md=f"{P1R}/tables/seed_sweep_summary.md",
-    params:
-        cfg=P1,
-        extra_seeds=10,
     log:
         f"{P1R}/logs/seeds.log",
     benchmark:
@@ -141,11 +165,12 @@ rule p1_ablation:
         runs=expand(f"{P1R}/runs/cosine_{{m}}.npz", m=["nn", "kmpc", "kmpc_first_input", "branch_oracle"]),
         kmpc=rules.p1_identify.output.kmpc,
         data=f"{P1R}/data/sweep_slack.npz",
+        code=code_inputs("papers/p1_kmpc/scripts/ablation.py"),
     output:
-        table=f"{P1R}/tables/ablation_excitation.csv",
-        table_md=f"{P1R}/tables/ablation_excitation.md",
+        P1_TABLE_FILES["ablation"],
     params:
-        cfg=P1,
+        cfg=sections(P1, "seed", "plant", "identification", "nn", "mpc", "verification", "cosine",
+                     "excitation_ablation"),
     log:
         f"{P1R}/logs/ablation.log",
     benchmark:
@@ -158,13 +183,16 @@ rule p1_ablation:
 
 rule p1_figures:
     input:
-        runs=expand(f"{P1R}/runs/{{e}}.npz", e=P1_RUNS),
+        runs=expand(f"{P1R}/runs/{{e}}.npz", e=p1.RUNS),
         sweeps=expand(f"{P1R}/data/sweep_{{s}}.npz", s=["slack", "tight"]),
-        analysis=rules.p1_tables.output.analysis,
+        analysis=rules.p1_analysis.output.analysis,
+        code=code_inputs("papers/p1_kmpc/scripts/figures.py"),
     output:
-        expand(f"{P1R}/figures/{{fig}}.{{ext}}", fig=P1_FIGURES, ext=["png", "pdf"]),
+        png=[report(f"{P1R}/figures/{fig}.png", caption="../../report/figure.rst", category="p1_kmpc",
+                    labels={"figure": fig, "caption": caption}) for fig, caption in p1.FIGURES.items()],
+        pdf=[f"{P1R}/figures/{fig}.pdf" for fig in p1.FIGURES],
     params:
-        cfg=P1,
+        cfg=sections(P1, "plant", "verification", "targets"),
     log:
         f"{P1R}/logs/figures.log",
     benchmark:
@@ -178,7 +206,8 @@ rule p1_figures:
 rule p1_compare:
     input:
         published="papers/p1_kmpc/published.yaml",
-        tables=[f"{P1R}/tables/{t}.csv" for t in P1_TABLES],
+        tables=[f"{P1R}/tables/{t}.csv" for t in p1.TABLES],
+        code=code_inputs("scripts/compare.py"),
     output:
         comparison=f"{P1R}/comparison.csv",
         comparison_md=f"{P1R}/comparison.md",

@@ -12,9 +12,6 @@ from papers.p2_narx_fuzzy.fuzzy import TaskSpacePID
 from papers.p2_narx_fuzzy.narx import NarxPlant, fit_narx, free_run, one_step, static_gain
 from papers.p2_narx_fuzzy.plant import ArmParameters, TendonArm
 
-TARGETS = ("near", "far")
-GAINS = ("fuzzy", "fixed")
-
 
 def make_arm(cfg: dict) -> TendonArm:
     c = dict(cfg["plant"])

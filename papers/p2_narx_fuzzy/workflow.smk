@@ -1,42 +1,31 @@
 # Paper 2 (tendon arm, NARX + fuzzy PID): collect -> identify -> control runs -> tables, figures -> compare.
+# Runs, tables and figures are named once, in papers/p2_narx_fuzzy/registry.py.
+
+from papers.p2_narx_fuzzy import registry as p2
 
 P2 = CFG["p2_narx_fuzzy"]
 P2R = "results/p2_narx_fuzzy"
-P2_RUNS = [f"control_{p}_{t}_{g}" for p in ("narx", "arm") for t in ("near", "far") for g in ("fuzzy", "fixed")]
-P2_FIGURES = [
-    "fig04_excitation",
-    "fig05_workspace",
-    "fig10_narx_x",
-    "fig11_narx_y",
-    "fig12_narx_z",
-    "fig13_control_near",
-    "fig14_control_far",
-]
-P2_TABLES = ["table2_narx_structure", "narx_fit", "control_response"]
-FIGURES["p2_narx_fuzzy"] = [f"{P2R}/figures/{fig}.png" for fig in P2_FIGURES]
-
-
-wildcard_constraints:
-    record="training|validation",
-    plant="narx|arm",
-    target="near|far",
-    gains="fuzzy|fixed",
+FIGURES["p2_narx_fuzzy"] = [f"{P2R}/figures/{fig}.png" for fig in p2.FIGURES]
 
 
 rule p2_all:
     input:
-        expand(f"{P2R}/figures/{{fig}}.{{ext}}", fig=P2_FIGURES, ext=["png", "pdf"]),
-        expand(f"{P2R}/tables/{{t}}.{{ext}}", t=P2_TABLES, ext=["csv", "md"]),
-        expand(f"{P2R}/recordings/{{r}}.rrd", r=P2_RUNS),
+        expand(f"{P2R}/figures/{{fig}}.{{ext}}", fig=p2.FIGURES, ext=["png", "pdf"]),
+        expand(f"{P2R}/tables/{{t}}.{{ext}}", t=p2.TABLES, ext=["csv", "md"]),
+        expand(f"{P2R}/recordings/{{r}}.rrd", r=p2.RUNS),
         f"{P2R}/comparison.csv",
         f"{P2R}/claims.csv",
 
 
 rule p2_collect:
+    input:
+        code=code_inputs("papers/p2_narx_fuzzy/scripts/collect.py"),
     output:
         data=f"{P2R}/data/{{record}}.npz",
+    wildcard_constraints:
+        record="training|validation",
     params:
-        cfg={k: P2[k] for k in ("seed", "plant", "excitation")},
+        cfg=sections(P2, "seed", "plant", "excitation"),
     log:
         f"{P2R}/logs/collect_{{record}}.log",
     benchmark:
@@ -51,6 +40,7 @@ rule p2_identify:
     input:
         training=f"{P2R}/data/training.npz",
         validation=f"{P2R}/data/validation.npz",
+        code=code_inputs("papers/p2_narx_fuzzy/scripts/identify.py"),
     output:
         model=f"{P2R}/models/narx.json",
         estimates=f"{P2R}/runs/narx_estimates.npz",
@@ -59,7 +49,7 @@ rule p2_identify:
         table2=f"{P2R}/tables/table2_narx_structure.csv",
         table2_md=f"{P2R}/tables/table2_narx_structure.md",
     params:
-        cfg={k: P2[k] for k in ("seed", "plant", "narx")},
+        cfg=sections(P2, "seed", "plant", "narx"),
     log:
         f"{P2R}/logs/identify.log",
     benchmark:
@@ -73,11 +63,16 @@ rule p2_identify:
 rule p2_control:
     input:
         model=rules.p2_identify.output.model,
+        code=code_inputs("papers/p2_narx_fuzzy/scripts/control.py"),
     output:
         run=f"{P2R}/runs/control_{{plant}}_{{target}}_{{gains}}.npz",
         rrd=f"{P2R}/recordings/control_{{plant}}_{{target}}_{{gains}}.rrd",
+    wildcard_constraints:
+        plant="|".join(p2.PLANTS),
+        target="|".join(p2.TARGETS),
+        gains="|".join(p2.GAINS),
     params:
-        cfg=P2,
+        cfg=sections(P2, "seed", "plant", "excitation", "control"),
     log:
         f"{P2R}/logs/control_{{plant}}_{{target}}_{{gains}}.log",
     benchmark:
@@ -90,12 +85,13 @@ rule p2_control:
 
 rule p2_tables:
     input:
-        runs=expand(f"{P2R}/runs/{{r}}.npz", r=P2_RUNS),
+        runs=expand(f"{P2R}/runs/{{r}}.npz", r=p2.RUNS),
+        code=code_inputs("papers/p2_narx_fuzzy/scripts/tables.py"),
     output:
         table=f"{P2R}/tables/control_response.csv",
         table_md=f"{P2R}/tables/control_response.md",
     params:
-        cfg=P2,
+        cfg=sections(P2, "control"),
     log:
         f"{P2R}/logs/tables.log",
     benchmark:
@@ -110,11 +106,14 @@ rule p2_figures:
     input:
         training=f"{P2R}/data/training.npz",
         estimates=rules.p2_identify.output.estimates,
-        runs=expand(f"{P2R}/runs/{{r}}.npz", r=P2_RUNS),
+        runs=expand(f"{P2R}/runs/{{r}}.npz", r=p2.RUNS),
+        code=code_inputs("papers/p2_narx_fuzzy/scripts/figures.py"),
     output:
-        expand(f"{P2R}/figures/{{fig}}.{{ext}}", fig=P2_FIGURES, ext=["png", "pdf"]),
+        png=[report(f"{P2R}/figures/{fig}.png", caption="../../report/figure.rst", category="p2_narx_fuzzy",
+                    labels={"figure": fig, "caption": caption}) for fig, caption in p2.FIGURES.items()],
+        pdf=[f"{P2R}/figures/{fig}.pdf" for fig in p2.FIGURES],
     params:
-        cfg=P2,
+        cfg=sections(P2, "plant", "control"),
     log:
         f"{P2R}/logs/figures.log",
     benchmark:
@@ -128,7 +127,8 @@ rule p2_figures:
 rule p2_compare:
     input:
         published="papers/p2_narx_fuzzy/published.yaml",
-        tables=[f"{P2R}/tables/{t}.csv" for t in P2_TABLES],
+        tables=[f"{P2R}/tables/{t}.csv" for t in p2.TABLES],
+        code=code_inputs("scripts/compare.py"),
     output:
         comparison=f"{P2R}/comparison.csv",
         comparison_md=f"{P2R}/comparison.md",

@@ -13,8 +13,6 @@ from common.workflow import rng_for
 from papers.p3_dc_motor.plant import make_plant
 from papers.p3_dc_motor.predictors import load_predictor
 
-PREDICTORS = ("Koopman_1", "Koopman_2", "Koopman_3", "TF")
-
 
 def n_samples(duration_s: float, dt: float) -> int:
     return int(round(duration_s / dt))

@@ -1,28 +1,18 @@
 # Paper 3 (DC motor, Koopman MPC): collect -> identify -> open loop / MPC runs -> figures, tables -> compare.
+# Predictors, tables and figures are named once, in papers/p3_dc_motor/registry.py.
+
+from papers.p3_dc_motor import registry as p3
 
 P3 = CFG["p3_dc_motor"]
 P3R = "results/p3_dc_motor"
-P3_PREDICTORS = ["Koopman_1", "Koopman_2", "Koopman_3", "TF"]
-P3_FIGURES = [
-    "fig07_step_response_data",
-    "fig08_open_loop_prediction",
-    "fig09_open_loop_error",
-    "fig10_mpc_tracking",
-    "fig11_mpc_input",
-]
-
-FIGURES["p3_dc_motor"] = [f"{P3R}/figures/{fig}.png" for fig in P3_FIGURES]
-
-
-wildcard_constraints:
-    predictor="|".join(P3_PREDICTORS),
+FIGURES["p3_dc_motor"] = [f"{P3R}/figures/{fig}.png" for fig in p3.FIGURES]
 
 
 rule p3_all:
     input:
-        expand(f"{P3R}/figures/{{fig}}.{{ext}}", fig=P3_FIGURES, ext=["png", "pdf"]),
-        expand(f"{P3R}/tables/{{t}}.{{ext}}", t=["table1_observables", "tf_model", "open_loop_rmse", "table2_closed_loop"], ext=["csv", "md"]),
-        expand(f"{P3R}/recordings/mpc_{{p}}.rrd", p=P3_PREDICTORS),
+        expand(f"{P3R}/figures/{{fig}}.{{ext}}", fig=p3.FIGURES, ext=["png", "pdf"]),
+        expand(f"{P3R}/tables/{{t}}.{{ext}}", t=p3.TABLES, ext=["csv", "md"]),
+        expand(f"{P3R}/recordings/mpc_{{p}}.rrd", p=p3.PREDICTORS),
         f"{P3R}/recordings/step_response.rrd",
         f"{P3R}/recordings/open_loop.rrd",
         f"{P3R}/comparison.csv",
@@ -30,6 +20,8 @@ rule p3_all:
 
 
 rule p3_collect:
+    input:
+        code=code_inputs("papers/p3_dc_motor/scripts/collect.py"),
     output:
         data=f"{P3R}/data/step_response.npz",
         rrd=f"{P3R}/recordings/step_response.rrd",
@@ -48,8 +40,9 @@ rule p3_collect:
 rule p3_identify:
     input:
         data=rules.p3_collect.output.data,
+        code=code_inputs("papers/p3_dc_motor/scripts/identify.py"),
     output:
-        models=expand(f"{P3R}/models/{{p}}.json", p=P3_PREDICTORS),
+        models=expand(f"{P3R}/models/{{p}}.json", p=p3.PREDICTORS),
         table1=f"{P3R}/tables/table1_observables.csv",
         table1_md=f"{P3R}/tables/table1_observables.md",
         tf_table=f"{P3R}/tables/tf_model.csv",
@@ -70,6 +63,7 @@ rule p3_open_loop:
     input:
         data=rules.p3_collect.output.data,
         models=rules.p3_identify.output.models,
+        code=code_inputs("papers/p3_dc_motor/scripts/open_loop.py"),
     output:
         run=f"{P3R}/runs/open_loop.npz",
         table=f"{P3R}/tables/open_loop_rmse.csv",
@@ -90,9 +84,12 @@ rule p3_open_loop:
 rule p3_mpc:
     input:
         model=f"{P3R}/models/{{predictor}}.json",
+        code=code_inputs("papers/p3_dc_motor/scripts/mpc.py"),
     output:
         run=f"{P3R}/runs/mpc_{{predictor}}.npz",
         rrd=f"{P3R}/recordings/mpc_{{predictor}}.rrd",
+    wildcard_constraints:
+        predictor="|".join(p3.PREDICTORS),
     params:
         cfg={k: P3[k] for k in ("seed", "plant", "mpc")},
     log:
@@ -107,7 +104,8 @@ rule p3_mpc:
 
 rule p3_table2:
     input:
-        runs=expand(f"{P3R}/runs/mpc_{{p}}.npz", p=P3_PREDICTORS),
+        runs=expand(f"{P3R}/runs/mpc_{{p}}.npz", p=p3.PREDICTORS),
+        code=code_inputs("papers/p3_dc_motor/scripts/table2.py"),
     output:
         table=f"{P3R}/tables/table2_closed_loop.csv",
         table_md=f"{P3R}/tables/table2_closed_loop.md",
@@ -127,10 +125,12 @@ rule p3_figures:
     input:
         data=rules.p3_collect.output.data,
         open_loop=rules.p3_open_loop.output.run,
-        runs=expand(f"{P3R}/runs/mpc_{{p}}.npz", p=P3_PREDICTORS),
+        runs=expand(f"{P3R}/runs/mpc_{{p}}.npz", p=p3.PREDICTORS),
+        code=code_inputs("papers/p3_dc_motor/scripts/figures.py"),
     output:
-        expand(f"{P3R}/figures/{{fig}}.png", fig=P3_FIGURES),
-        expand(f"{P3R}/figures/{{fig}}.pdf", fig=P3_FIGURES),
+        png=[report(f"{P3R}/figures/{fig}.png", caption="../../report/figure.rst", category="p3_dc_motor",
+                    labels={"figure": fig, "caption": caption}) for fig, caption in p3.FIGURES.items()],
+        pdf=[f"{P3R}/figures/{fig}.pdf" for fig in p3.FIGURES],
     log:
         f"{P3R}/logs/figures.log",
     benchmark:
@@ -145,6 +145,7 @@ rule p3_compare:
     input:
         published="papers/p3_dc_motor/published.yaml",
         tables=[rules.p3_open_loop.output.table, rules.p3_table2.output.table],
+        code=code_inputs("scripts/compare.py"),
     output:
         comparison=f"{P3R}/comparison.csv",
         comparison_md=f"{P3R}/comparison.md",

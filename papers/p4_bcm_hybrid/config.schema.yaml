@@ -80,9 +80,8 @@ properties:
   paths:
     type: object
     additionalProperties: false
-    required: [update_hz, circle, double_circle, lissajous]
+    required: [circle, double_circle, lissajous]
     properties:
-      update_hz: {type: array, items: {$ref: "#/$defs/pos"}}
       circle:
         type: object
         additionalProperties: false

@@ -45,8 +45,7 @@ controller:                          # Sec. IV-B, V-B
   block_diagonal_jacobian: false     # the paper's block-diagonal J drifts in the common mode here (README)
   k0: 0.02                           # base gains K_P0 = K_I0 / 10 = k0 J^-1: critical damping with the pressure lag
 
-paths:
-  update_hz: [0.5, 0.33, 0.2]        # Sec. VI-A (the runs are listed in workflow.smk)
+paths:                               # Sec. VI; the runs and their update rates are named in registry.py
   circle: {radius_mm: 115.0, z_mm: 165.0, step_deg: 10}
   double_circle: {diameter1_mm: 46.0, diameter2_mm: 25.5, touch_x_mm: 86.0, z_mm: 200.0, step_deg: 15}
   lissajous: {points: 193, A1: 0.0, B1: 100.0, A2: 100.0, B2: -200.0, a: 2.0, b: 1.0, delta: 1.5707963, z_mm: 180.0}

@@ -6,8 +6,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from common.nn import FittedNet, SigmoidNet, input_jacobian
+from common.nn import FittedNet, input_jacobian
 from papers.p4_bcm_hybrid.kinematics import bellow_lengths
+from papers.p4_bcm_hybrid.networks import SigmoidNet
 
 
 def arc_to_nn(arc: np.ndarray) -> np.ndarray:

@@ -4,16 +4,17 @@ from __future__ import annotations
 
 import itertools
 import time
+from pathlib import Path
 
 import numpy as np
 
-from common.nn import train_mlp_momentum, train_separate_learning
+from common.nn import FittedNet
 from common.workflow import rng_for
 from papers.p4_bcm_hybrid.control import CascadedPI, HybridIK, arc_to_nn
 from papers.p4_bcm_hybrid.kinematics import arc_parameters, forward
+from papers.p4_bcm_hybrid.networks import SigmoidNet, train_mlp_momentum, train_separate_learning
 from papers.p4_bcm_hybrid.plant import PneumaticTrunk, TrunkParameters
-
-NETWORKS = ("NN1", "NN2", "NN3")
+from papers.p4_bcm_hybrid.registry import ALGORITHMS, LM_NETWORKS, NETWORKS
 
 
 def make_trunk(cfg: dict) -> PneumaticTrunk:
@@ -93,44 +94,42 @@ def network_data(cfg: dict, data: dict) -> dict[str, tuple[np.ndarray, np.ndarra
     }
 
 
-def table1(cfg: dict, train: dict, val: dict) -> list[dict]:
-    """Table 1: SL and MLP trainings of the three networks over hidden sizes (96 in all), with times."""
+def hidden_sizes(cfg: dict) -> range:
+    """Table 1's hidden-layer sizes: 2, 4, ..., 32."""
     c = cfg["networks"]
-    tr, va = network_data(cfg, train), network_data(cfg, val)
+    return range(c["hidden_min"], c["hidden_max"] + 1, c["hidden_step"])
+
+
+def table1_trainings(cfg: dict, train: dict, val: dict, name: str, algo: str, progress=None) -> list[dict]:
+    """Table 1 for one network and one algorithm: a training at each hidden size (its own random stream,
+    so any split of the 96 trainings into jobs gives the same rows), with its MSEs and its time.
+    ``progress(done, total, row)`` is called after each training."""
+    c = cfg["networks"]
+    (X, T), (Xv, Tv) = network_data(cfg, train)[name], network_data(cfg, val)[name]
+    sizes = hidden_sizes(cfg)
     rows = []
-    for name in NETWORKS:
-        (X, T), (Xv, Tv) = tr[name], va[name]
-        for h in range(c["hidden_min"], c["hidden_max"] + 1, c["hidden_step"]):
-            for algo in ("SL", "MLP"):
-                rng = rng_for(cfg["seed"], f"{name}_{algo}_{h}")
-                t0 = time.perf_counter()
-                if algo == "SL":
-                    _, info = train_separate_learning(
-                        X, T, h, rng, lam=c["sl_lambda"], iterations=c["sl_iterations"], X_val=Xv, T_val=Tv
-                    )
-                else:
-                    _, info = train_mlp_momentum(
-                        X,
-                        T,
-                        h,
-                        rng,
-                        learning_rate=c["mlp_learning_rate"],
-                        momentum=c["mlp_momentum"],
-                        epochs=c["mlp_epochs"],
-                        X_val=Xv,
-                        T_val=Tv,
-                    )
-                rows.append(
-                    {
-                        "network": name,
-                        "algorithm": algo,
-                        "hidden": h,
-                        "train_mse": info["train_mse"],
-                        "val_mse": info["val_mse"],
-                        "time_s": time.perf_counter() - t0,
-                    }
-                )
+    for h in sizes:
+        rng = rng_for(cfg["seed"], f"{name}_{algo}_{h}")
+        t0 = time.perf_counter()
+        if algo == "SL":
+            _, info = train_separate_learning(
+                X, T, h, rng, lam=c["sl_lambda"], iterations=c["sl_iterations"], X_val=Xv, T_val=Tv
+            )
+        else:
+            _, info = train_mlp_momentum(X, T, h, rng, learning_rate=c["mlp_learning_rate"],
+                                         momentum=c["mlp_momentum"], epochs=c["mlp_epochs"], X_val=Xv,
+                                         T_val=Tv)  # fmt: skip
+        rows.append({"network": name, "algorithm": algo, "hidden": h, "train_mse": info["train_mse"],
+                     "val_mse": info["val_mse"], "time_s": time.perf_counter() - t0})  # fmt: skip
+        if progress:
+            progress(len(rows), len(sizes), rows[-1])
     return rows
+
+
+def table1_order(rows: list[dict]) -> list[dict]:
+    """Table 1's rows in the paper's order: network, then hidden size, then SL before MLP."""
+    return sorted(rows, key=lambda r: (NETWORKS.index(r["network"]), r["hidden"],
+                                       ALGORITHMS.index(r["algorithm"])))  # fmt: skip
 
 
 def best_sizes(rows: list[dict]) -> dict[tuple[str, str], dict]:
@@ -143,32 +142,39 @@ def best_sizes(rows: list[dict]) -> dict[tuple[str, str], dict]:
     return best
 
 
-def fit_models(cfg: dict, train: dict, val: dict, sizes: dict[str, int]) -> dict:
-    """The hybrid IK's three SL networks at their best sizes, and the LM networks lengths -> pressures
-    (the nominal P0 of Sec. IV-B) and pressures -> lengths (the Jacobian of eq. 21)."""
+def table1_summary(rows: list[dict]) -> list[dict]:
+    """Table 1: the best size per network and algorithm, MSEs in units of 1e-5 as the paper prints them."""
+    best = best_sizes(rows)
+    return [
+        {"row": f"{name}_{algo}", "network": name, "algorithm": algo, "hidden": best[(name, algo)]["hidden"],
+         "train_mse_1e5": 1e5 * best[(name, algo)]["train_mse"],
+         "val_mse_1e5": 1e5 * best[(name, algo)]["val_mse"]}
+        for name in NETWORKS for algo in ALGORITHMS
+    ]  # fmt: skip
+
+
+def fit_sl_network(cfg: dict, train: dict, val: dict, name: str, size: int):
+    """One of the hybrid IK's three SL networks, at its best size from Table 1."""
     c = cfg["networks"]
-    tr, va = network_data(cfg, train), network_data(cfg, val)
-    nets = {}
-    for name in NETWORKS:
-        nets[name], _ = train_separate_learning(
-            *tr[name],
-            sizes[name],
-            rng_for(cfg["seed"], f"{name}_final"),
-            lam=c["sl_lambda"],
-            iterations=c["sl_iterations"],
-            X_val=va[name][0],
-            T_val=va[name][1],
-        )
+    (X, T), (Xv, Tv) = network_data(cfg, train)[name], network_data(cfg, val)[name]
+    net, _ = train_separate_learning(X, T, size, rng_for(cfg["seed"], f"{name}_final"), lam=c["sl_lambda"],
+                                     iterations=c["sl_iterations"], X_val=Xv, T_val=Tv)  # fmt: skip
+    return net
+
+
+LM_STREAMS = {"pressure": "nn_p", "forward": "nn_f"}
+
+
+def fit_lm_network(cfg: dict, train: dict, which: str):
+    """The LM networks lengths -> pressures (``pressure``: the nominal P0 of Sec. IV-B) and pressures ->
+    lengths (``forward``: the Jacobian of eq. 21), MATLAB's ``trainlm``."""
     from common.lm import train_lm  # torch: imported by the rules that train, not by every rule
 
-    lm = dict(max_epochs=c["lm_epochs"])
-    nets["pressure"] = train_lm(
-        train["lengths"], train["pressure"], c["lm_hidden"], rng_for(cfg["seed"], "nn_p"), **lm
-    )
-    nets["forward"] = train_lm(
-        train["pressure"], train["lengths"], c["lm_hidden"], rng_for(cfg["seed"], "nn_f"), **lm
-    )
-    return nets
+    c = cfg["networks"]
+    X, Y = train["lengths"], train["pressure"]
+    if which == "forward":
+        X, Y = Y, X
+    return train_lm(X, Y, c["lm_hidden"], rng_for(cfg["seed"], LM_STREAMS[which]), max_epochs=c["lm_epochs"])
 
 
 def hybrid_ik(cfg: dict, nets: dict) -> HybridIK:
@@ -322,3 +328,19 @@ def lissajous_error(run: dict, A: float, B: float) -> np.ndarray:
     """Eq. (49): |e_n| = sqrt(((x_d - x_a) / A)^2 + ((y_d - y_a) / B)^2)."""
     d = run["targets"] - run["tips"]
     return np.hypot(d[:, 0] / A, d[:, 1] / B)
+
+
+def load_networks(model_dir: str | Path) -> dict:
+    """The networks the hybrid IK and the cascaded PI run, from ``model_dir``/<name>.json."""
+    model_dir = Path(model_dir)
+    nets = {n: SigmoidNet.load(model_dir / f"{n}.json") for n in NETWORKS}
+    return nets | {n: FittedNet.load(model_dir / f"{n}.json") for n in LM_NETWORKS}
+
+
+def table2_rows(cited: list[dict], acc: dict[str, float]) -> list[dict]:
+    """Table 2: the paper's transcribed rows, and this project's FK and IK accuracy beside them."""
+    rows = [{"row": c["work"], "source": "p4 Table 2 (transcribed)", "robot": c["robot"], "model": c["model"],
+             "fk_mm": c["fk_mm"], "ik_mm": c["ik_mm"]} for c in cited]  # fmt: skip
+    rows.append({"row": "present_project", "source": "this workflow", "robot": "simulated PBHA",
+                 "model": "hybrid: PCC + SL-NN", "fk_mm": acc["fk_mm"], "ik_mm": acc["ik_mm"]})  # fmt: skip
+    return rows

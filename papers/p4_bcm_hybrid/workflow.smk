@@ -1,40 +1,34 @@
-# Paper 4 (pneumatic trunk, hybrid IK + cascaded PI): data -> networks -> paths -> tables, figures -> compare.
+# Paper 4 (pneumatic trunk, hybrid IK + cascaded PI): data -> Table 1 trainings -> networks -> paths ->
+# tables, figures -> compare. Networks, runs, tables and figures are named once, in
+# papers/p4_bcm_hybrid/registry.py.
+
+from papers.p4_bcm_hybrid import registry as p4
 
 P4 = CFG["p4_bcm_hybrid"]
 P4R = "results/p4_bcm_hybrid"
-P4_RUNS = [
-    "circle_open_0.33", "circle_closed_0.5", "circle_closed_0.33", "circle_closed_0.2",
-    "double_open_0.33", "double_closed_0.5", "double_closed_0.33",
-    "lissajous_open_0.33", "lissajous_closed_0.5", "lissajous_closed_0.33",
-]  # fmt: skip
-P4_FIGURES = ["fig04_clusters", "fig12_workspace", "fig13_circle", "fig14_circle_xy", "fig15_lengths",
-              "fig16_17_double_circle", "fig18_20_lissajous"]  # fmt: skip
-P4_TABLES = ["table1_networks", "table1_all_trainings", "table2_accuracy", "path_errors", "update_rate_reductions"]
-FIGURES["p4_bcm_hybrid"] = [f"{P4R}/figures/{fig}.png" for fig in P4_FIGURES]
-
-
-wildcard_constraints:
-    path="circle|double|lissajous",
-    loop="open|closed",
-    hz="0.5|0.33|0.2",
+P4_MODELS = [f"{P4R}/models/{n}.json" for n in (*p4.NETWORKS, *p4.LM_NETWORKS)]
+P4_PATH_KEYS = {"circle": "circle", "double": "double_circle", "lissajous": "lissajous"}
+FIGURES["p4_bcm_hybrid"] = [f"{P4R}/figures/{fig}.png" for fig in p4.FIGURES]
 
 
 rule p4_all:
     input:
-        expand(f"{P4R}/figures/{{fig}}.{{ext}}", fig=P4_FIGURES, ext=["png", "pdf"]),
-        expand(f"{P4R}/tables/{{t}}.{{ext}}", t=P4_TABLES, ext=["csv", "md"]),
-        expand(f"{P4R}/recordings/{{r}}.rrd", r=P4_RUNS),
+        expand(f"{P4R}/figures/{{fig}}.{{ext}}", fig=p4.FIGURES, ext=["png", "pdf"]),
+        expand(f"{P4R}/tables/{{t}}.{{ext}}", t=p4.TABLES, ext=["csv", "md"]),
+        expand(f"{P4R}/recordings/{{r}}.rrd", r=p4.RUNS),
         f"{P4R}/comparison.csv",
         f"{P4R}/claims.csv",
 
 
 rule p4_data:
+    input:
+        code=code_inputs("papers/p4_bcm_hybrid/scripts/data.py"),
     output:
         factorial=f"{P4R}/data/factorial.npz",
         validation=f"{P4R}/data/validation.npz",
         clusters=f"{P4R}/data/clusters.npz",
     params:
-        cfg={k: P4[k] for k in ("seed", "plant", "data")},
+        cfg=sections(P4, "seed", "plant", "data"),
     log:
         f"{P4R}/logs/data.log",
     benchmark:
@@ -45,41 +39,126 @@ rule p4_data:
         "scripts/data.py"
 
 
-rule p4_networks:
+rule p4_table1_training:
     input:
         factorial=rules.p4_data.output.factorial,
         validation=rules.p4_data.output.validation,
+        code=code_inputs("papers/p4_bcm_hybrid/scripts/table1_training.py"),
     output:
-        models=directory(f"{P4R}/models"),
-        all_runs=f"{P4R}/tables/table1_all_trainings.csv",
-        all_runs_md=f"{P4R}/tables/table1_all_trainings.md",
-        times=f"{P4R}/benchmarks/table1_times.csv",
-        times_md=f"{P4R}/benchmarks/table1_times.md",
-        table1=f"{P4R}/tables/table1_networks.csv",
-        table1_md=f"{P4R}/tables/table1_networks.md",
-        table2=f"{P4R}/tables/table2_accuracy.csv",
-        table2_md=f"{P4R}/tables/table2_accuracy.md",
+        rows=f"{P4R}/runs/table1/{{network}}_{{algorithm}}.json",
+    wildcard_constraints:
+        network="|".join(p4.NETWORKS),
+        algorithm="|".join(p4.ALGORITHMS),
     params:
-        cfg={k: P4[k] for k in ("seed", "plant", "networks")},
-        table2_cited=P4["table2_cited"],
+        cfg=sections(P4, "seed", "plant", "networks"),
     log:
-        f"{P4R}/logs/networks.log",
+        f"{P4R}/logs/table1_{{network}}_{{algorithm}}.log",
     benchmark:
-        f"{P4R}/benchmarks/networks.tsv"
+        f"{P4R}/benchmarks/table1_{{network}}_{{algorithm}}.tsv"
     conda:
         "../../environment.yml"
     script:
-        "scripts/networks.py"
+        "scripts/table1_training.py"
+
+
+rule p4_table1:
+    input:
+        rows=expand(f"{P4R}/runs/table1/{{n}}_{{a}}.json", n=p4.NETWORKS, a=p4.ALGORITHMS),
+        code=code_inputs("papers/p4_bcm_hybrid/scripts/table1.py"),
+    output:
+        all_runs=f"{P4R}/tables/table1_all_trainings.csv",
+        all_runs_md=f"{P4R}/tables/table1_all_trainings.md",
+        table1=f"{P4R}/tables/table1_networks.csv",
+        table1_md=f"{P4R}/tables/table1_networks.md",
+        times=f"{P4R}/benchmarks/table1_times.csv",
+        times_md=f"{P4R}/benchmarks/table1_times.md",
+        sizes=f"{P4R}/runs/table1/best_sl_sizes.json",
+    log:
+        f"{P4R}/logs/table1.log",
+    benchmark:
+        f"{P4R}/benchmarks/table1.tsv"
+    conda:
+        "../../environment.yml"
+    script:
+        "scripts/table1.py"
+
+
+rule p4_sl_network:
+    input:
+        factorial=rules.p4_data.output.factorial,
+        validation=rules.p4_data.output.validation,
+        sizes=rules.p4_table1.output.sizes,
+        code=code_inputs("papers/p4_bcm_hybrid/scripts/sl_network.py"),
+    output:
+        model=f"{P4R}/models/{{network}}.json",
+    wildcard_constraints:
+        network="|".join(p4.NETWORKS),
+    params:
+        cfg=sections(P4, "seed", "plant", "networks"),
+    log:
+        f"{P4R}/logs/sl_network_{{network}}.log",
+    benchmark:
+        f"{P4R}/benchmarks/sl_network_{{network}}.tsv"
+    conda:
+        "../../environment.yml"
+    script:
+        "scripts/sl_network.py"
+
+
+rule p4_lm_network:
+    input:
+        factorial=rules.p4_data.output.factorial,
+        code=code_inputs("papers/p4_bcm_hybrid/scripts/lm_network.py"),
+    output:
+        model=f"{P4R}/models/{{lm}}.json",
+    wildcard_constraints:
+        lm="|".join(p4.LM_NETWORKS),
+    params:
+        cfg=sections(P4, "seed", "networks"),
+    log:
+        f"{P4R}/logs/lm_network_{{lm}}.log",
+    benchmark:
+        f"{P4R}/benchmarks/lm_network_{{lm}}.tsv"
+    conda:
+        "../../environment.yml"
+    script:
+        "scripts/lm_network.py"
+
+
+rule p4_accuracy:
+    input:
+        models=P4_MODELS,
+        validation=rules.p4_data.output.validation,
+        code=code_inputs("papers/p4_bcm_hybrid/scripts/accuracy.py"),
+    output:
+        table2=f"{P4R}/tables/table2_accuracy.csv",
+        table2_md=f"{P4R}/tables/table2_accuracy.md",
+    params:
+        cfg=sections(P4, "plant", "table2_cited"),
+    log:
+        f"{P4R}/logs/accuracy.log",
+    benchmark:
+        f"{P4R}/benchmarks/accuracy.tsv"
+    conda:
+        "../../environment.yml"
+    script:
+        "scripts/accuracy.py"
 
 
 rule p4_path:
     input:
-        models=rules.p4_networks.output.models,
+        models=P4_MODELS,
+        code=code_inputs("papers/p4_bcm_hybrid/scripts/path.py"),
     output:
         run=f"{P4R}/runs/{{path}}_{{loop}}_{{hz}}.npz",
         rrd=f"{P4R}/recordings/{{path}}_{{loop}}_{{hz}}.rrd",
+    wildcard_constraints:
+        path="|".join(P4_PATH_KEYS),
+        loop="open|closed",
+        hz=r"\d+(\.\d+)?",
     params:
-        cfg=P4,
+        cfg=lambda wc: sections(P4, "seed", "plant", "controller")
+        | {"paths": sections(P4["paths"], P4_PATH_KEYS[wc.path])},
     log:
         f"{P4R}/logs/path_{{path}}_{{loop}}_{{hz}}.log",
     benchmark:
@@ -92,14 +171,15 @@ rule p4_path:
 
 rule p4_tables:
     input:
-        runs=expand(f"{P4R}/runs/{{r}}.npz", r=P4_RUNS),
+        runs=expand(f"{P4R}/runs/{{r}}.npz", r=p4.RUNS),
+        code=code_inputs("papers/p4_bcm_hybrid/scripts/tables.py"),
     output:
         errors=f"{P4R}/tables/path_errors.csv",
         errors_md=f"{P4R}/tables/path_errors.md",
         reductions=f"{P4R}/tables/update_rate_reductions.csv",
         reductions_md=f"{P4R}/tables/update_rate_reductions.md",
     params:
-        cfg=P4,
+        cfg=sections(P4, "paths"),
     log:
         f"{P4R}/logs/tables.log",
     benchmark:
@@ -112,13 +192,16 @@ rule p4_tables:
 
 rule p4_figures:
     input:
-        runs=expand(f"{P4R}/runs/{{r}}.npz", r=P4_RUNS),
+        runs=expand(f"{P4R}/runs/{{r}}.npz", r=p4.RUNS),
         clusters=rules.p4_data.output.clusters,
         factorial=rules.p4_data.output.factorial,
+        code=code_inputs("papers/p4_bcm_hybrid/scripts/figures.py"),
     output:
-        expand(f"{P4R}/figures/{{fig}}.{{ext}}", fig=P4_FIGURES, ext=["png", "pdf"]),
+        png=[report(f"{P4R}/figures/{fig}.png", caption="../../report/figure.rst", category="p4_bcm_hybrid",
+                    labels={"figure": fig, "caption": caption}) for fig, caption in p4.FIGURES.items()],
+        pdf=[f"{P4R}/figures/{fig}.pdf" for fig in p4.FIGURES],
     params:
-        cfg=P4,
+        cfg=sections(P4, "paths"),
     log:
         f"{P4R}/logs/figures.log",
     benchmark:
@@ -132,7 +215,8 @@ rule p4_figures:
 rule p4_compare:
     input:
         published="papers/p4_bcm_hybrid/published.yaml",
-        tables=[f"{P4R}/tables/{t}.csv" for t in P4_TABLES],
+        tables=[f"{P4R}/tables/{t}.csv" for t in p4.TABLES],
+        code=code_inputs("scripts/compare.py"),
     output:
         comparison=f"{P4R}/comparison.csv",
         comparison_md=f"{P4R}/comparison.md",

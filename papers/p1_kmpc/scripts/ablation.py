@@ -12,6 +12,7 @@ from common.simulate import Trajectory
 from common.tables import write_table
 from common.workflow import rule_logger, stage
 from papers.p1_kmpc import experiments as ex
+from papers.p1_kmpc.registry import TABLES
 
 METHODS = ("nn", "kmpc", "kmpc_first_input")
 
@@ -41,8 +42,8 @@ def main(smk):
         log.info("%s: mean |error| %.4f rad", r["row"], r["mean_abs_error_rad"])
     write_table(
         rows,
-        Path(smk.output.table).with_suffix(""),
-        title="Excitation ablation (not in the paper): slack cosine, sweep or random-step data",
+        Path(smk.output[0]).with_suffix(""),
+        title=TABLES["ablation_excitation"].title,
     )
 
 

@@ -1,10 +1,12 @@
-"""Rule p1_figures: Figs. 6-11 of p1, and the selective scheme's runs (Fig. 4's controller)."""
+"""Rule p1_figures: Figs. 4 and 6-11 of p1. One function per figure, named
+after its file (``registry.FIGURES``); each draws from ``d`` (config sections, runs, sweeps, analysis)."""
 
 from pathlib import Path
+from types import SimpleNamespace
 
 import numpy as np
 
-from common.plotting import new_figure, save_figure
+from common.plotting import draw_figures, new_figure, save_figure
 from common.simulate import Trajectory
 from common.workflow import rule_logger
 from papers.p1_kmpc import experiments as ex
@@ -13,8 +15,8 @@ LABEL = {"method1": "Method 1", "nn": "neural network", "kmpc": "K-MPC"}
 COLOR = {"method1": "C0", "nn": "C1", "kmpc": "C2"}
 
 
-def fig06(cfg, run, out):
-    e = ex.tight_validation_errors(cfg, run)
+def fig06_tight_validation(d, out):
+    e = ex.tight_validation_errors(d.cfg, d.runs["fig6_tight_method1"])
     fig, ax = new_figure(2, 2, figsize=(8.0, 5.6))
     ax[0, 0].plot(e["motor"], e["theory"], "k-", label="theoretical (Method 1)")
     ax[0, 0].plot(e["motor"], e["measured"], "C0.", label="experimental (camera)")
@@ -32,9 +34,9 @@ def fig06(cfg, run, out):
     save_figure(fig, out)
 
 
-def fig07(sweeps, out):
+def fig07_identification_data(d, out):
     fig, ax = new_figure()
-    slack, tight = sweeps["slack"], sweeps["tight"]
+    slack, tight = d.sweeps["slack"], d.sweeps["tight"]
     for rep in slack["measured"]:
         ax.plot(slack["u"], rep, color="C1", alpha=0.15, lw=0.8)
     ax.plot(slack["u"], slack["mean"], "C1.-", label="slack wires, mean of 9 sweeps (identification data)")
@@ -45,7 +47,8 @@ def fig07(sweeps, out):
     save_figure(fig, out)
 
 
-def fig08(analysis, out):
+def fig08_one_step_prediction(d, out):
+    analysis = d.analysis
     fig, (a, b) = new_figure(2, 1, sharex=True, figsize=(6.4, 4.8))
     k = np.arange(len(analysis["one_step_measured"]))
     a.plot(k, analysis["one_step_measured"], "k.-", ms=3, label="measured")
@@ -57,7 +60,8 @@ def fig08(analysis, out):
     save_figure(fig, out)
 
 
-def fig09(cfg, analysis, out):
+def fig09_mpc_verification(d, out):
+    cfg, analysis = d.cfg, d.analysis
     v = cfg["verification"]
     target_u = cfg["plant"]["wire_states"]["slack"]["slack_from_pair"]["motor_angle_rad"]
     fig, (a, b) = new_figure(2, 1, sharex=True, figsize=(6.4, 4.8))
@@ -74,10 +78,10 @@ def fig09(cfg, analysis, out):
     save_figure(fig, out)
 
 
-def fig10(runs, out):
+def fig10_cosine_comparison(d, out):
     fig, ax = new_figure(3, 2, sharex=True, figsize=(8.0, 6.6))
     for row, m in enumerate(ex.COSINE_METHODS):
-        tr = runs[f"cosine_{m}"]
+        tr = d.runs[f"cosine_{m}"]
         i = np.arange(1, len(tr.t))
         ax[row, 0].plot(i, tr.r[:-1, 0], "k--", label="objective (eq. 30)")
         ax[row, 0].plot(i, tr.y[1:, 0], ".-", color=COLOR[m], ms=3, label=LABEL[m])
@@ -92,11 +96,12 @@ def fig10(runs, out):
     save_figure(fig, out)
 
 
-def fig10s(sweeps, analysis, out):
+def fig10s_inverse_maps(d, out):
     """Supplement to Fig. 10: the three methods' commands over the slack loop (why K-MPC and the NN tie)."""
     fig, ax = new_figure()
+    analysis = d.analysis
     r = analysis["inverse_reference"]
-    slack = sweeps["slack"]
+    slack = d.sweeps["slack"]
     ax.plot(slack["mean"], slack["u"], ".", color="0.6", ms=4, label="identification data (Fig. 7)")
     ax.plot(r, analysis["inverse_branch_rising"], "k-", lw=1.0, label="loop: motor turning up (plant)")
     ax.plot(r, analysis["inverse_branch_falling"], "k--", lw=1.0, label="loop: motor turning down (plant)")
@@ -113,7 +118,8 @@ def fig10s(sweeps, analysis, out):
     save_figure(fig, out)
 
 
-def fig11(cfg, runs, out):
+def fig11_random_targets(d, out):
+    cfg, runs = d.cfg, d.runs
     fig, ax = new_figure(2, 2, figsize=(8.0, 5.6))
     errs = {m: ex.target_errors(cfg, runs[f"targets_{m}"]) for m in ex.TARGET_METHODS}
     i = np.arange(1, cfg["targets"]["count"] + 1)
@@ -134,10 +140,10 @@ def fig11(cfg, runs, out):
     save_figure(fig, out)
 
 
-def fig04(runs, out):
+def fig04_selective_scheme(d, out):
     fig, ax = new_figure(2, 1, sharex=False, figsize=(6.4, 5.0))
     for a, state in zip(ax, ("tight", "slack"), strict=True):
-        tr = runs[f"selective_{state}"]
+        tr = d.runs[f"selective_{state}"]
         k = np.arange(len(tr.t))
         a.plot(k, tr.y[:, 0], "C0-", lw=0.8, label="measured angle")
         a.plot(k[:-1], tr.r[:-1, 0], "k--", lw=0.8, label="reference")
@@ -152,20 +158,13 @@ def fig04(runs, out):
 
 def main(smk):
     log = rule_logger(smk)
-    cfg = smk.params.cfg
-    out = {Path(p).stem: Path(p) for p in smk.output if p.endswith(".png")}
-    runs = {Path(p).stem: Trajectory.load(p) for p in smk.input.runs}
-    sweeps = {Path(p).stem.split("_")[1]: dict(np.load(p)) for p in smk.input.sweeps}
-    analysis = dict(np.load(smk.input.analysis))
-    fig04(runs, out["fig04_selective_scheme"])
-    fig06(cfg, runs["fig6_tight_method1"], out["fig06_tight_validation"])
-    fig07(sweeps, out["fig07_identification_data"])
-    fig08(analysis, out["fig08_one_step_prediction"])
-    fig09(cfg, analysis, out["fig09_mpc_verification"])
-    fig10(runs, out["fig10_cosine_comparison"])
-    fig10s(sweeps, analysis, out["fig10s_inverse_maps"])
-    fig11(cfg, runs, out["fig11_random_targets"])
-    log.info("wrote %d figures", len(out))
+    data = SimpleNamespace(
+        cfg=smk.params.cfg,
+        runs={Path(p).stem: Trajectory.load(p) for p in smk.input.runs},
+        sweeps={Path(p).stem.removeprefix("sweep_"): dict(np.load(p)) for p in smk.input.sweeps},
+        analysis=dict(np.load(smk.input.analysis)),
+    )
+    draw_figures(globals(), smk.output.png, data, log)
 
 
 if "snakemake" in globals():

@@ -7,6 +7,7 @@ import numpy as np
 from common.tables import write_table
 from common.workflow import rule_logger, stage
 from papers.p1_kmpc.experiments import fit_model, fit_nn, identification_pairs
+from papers.p1_kmpc.registry import TABLES
 
 
 def main(smk):
@@ -38,7 +39,7 @@ def main(smk):
     for r in rows:
         log.info("%s: %s", r["quantity"], r["value"])
     write_table(
-        rows, Path(smk.output.table).with_suffix(""), title="Identification summary (Sec. IV-C, IV-D)"
+        rows, Path(smk.output.tables[0]).with_suffix(""), title=TABLES["identification"].title
     )
 
 

@@ -8,27 +8,28 @@ from common.nn import FittedNet
 from common.recording import log_backbones, log_series, open_recording, send_blueprint
 from common.workflow import rule_logger, stage
 from papers.p1_kmpc import experiments as ex
+from papers.p1_kmpc.registry import RUNS
 
 
-def run(cfg, name, model, net):
-    kind, method = name.split("_", 1)
-    if kind == "fig6":
+def run(cfg, spec, model, net):
+    """The experiment a ``registry.Run`` names; the selective scheme also returns its controller."""
+    if spec.kind == "fig6":
         return ex.validate_tight(cfg), None
-    if kind == "cosine":
-        return ex.run_cosine(cfg, method, "slack", model, net), None
-    if kind == "targets":
-        return ex.run_targets(cfg, method, model), None
-    traj, ctl = ex.run_selective(cfg, method)
-    return traj, ctl
+    if spec.kind == "cosine":
+        return ex.run_cosine(cfg, spec.method, "slack", model, net), None
+    if spec.kind == "targets":
+        return ex.run_targets(cfg, spec.method, model), None
+    return ex.run_selective(cfg, spec.method)
 
 
 def main(smk):
     log = rule_logger(smk)
     cfg, name = smk.params.cfg, smk.wildcards.experiment
-    model = KoopmanPredictor.load(smk.input.kmpc)
-    net = FittedNet.load(smk.input.nn)
+    spec = RUNS[name]
+    model = KoopmanPredictor.load(smk.input.kmpc) if "kmpc" in spec.models else None
+    net = FittedNet.load(smk.input.nn) if "nn" in spec.models else None
     with stage(log, name):
-        traj, ctl = run(cfg, name, model, net)
+        traj, ctl = run(cfg, spec, model, net)
     if ctl is not None:
         traj.extras["mode_is_kmpc"] = np.array([m == "kmpc" for m in ctl.modes] + [False], float)
         log.info("selective scheme: wires judged %s; modes used: %s", "slack" if ctl.wires_slack else "tight",
@@ -41,8 +42,7 @@ def main(smk):
             "mean |angle error| %.4f rad over %d commands", np.nanmean(np.abs(err)), np.isfinite(err).sum()
         )
     rec = open_recording(smk.output.rrd, "p1_kmpc")
-    experiment, controller = name.split("_", 1)
-    base = f"/{experiment}/{controller}"
+    base = "/" + name.replace("_", "/", 1)  # /<experiment>/<controller>
     log_series(rec, f"{base}/angle_rad", traj.t, traj.y, "measured angle [rad]")
     log_series(rec, f"{base}/true_angle_rad", traj.t, traj.extras["phi_rad"], "true angle [rad]")
     if closed_loop:

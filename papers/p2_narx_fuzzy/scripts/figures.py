@@ -1,17 +1,20 @@
-"""Rule p2_figures: Figs. 4, 5 and 10-14 of p2."""
+"""Rule p2_figures: Figs. 4, 5 and 10-14 of p2. One function per figure,
+named after its file (``registry.FIGURES``); each draws from ``d`` (config sections, records, runs)."""
 
 from pathlib import Path
+from types import SimpleNamespace
 
 import numpy as np
 
-from common.plotting import new_figure, save_figure
+from common.plotting import draw_figures, new_figure, save_figure
 from common.simulate import Trajectory
 from common.workflow import rule_logger
 
 
-def fig04(training, out):
+def fig04_excitation(d, out):
+    training = d.training
     fig, ax = new_figure(figsize=(7.2, 3.8))
-    t = np.arange(len(training["q"])) * 0.05
+    t = np.arange(len(training["q"])) * d.cfg["plant"]["sample_time_s"]
     for i in range(6):
         ax.plot(t, training["q"][:, i], lw=0.8, label=f"servo {i + 1}")
     ax.set(
@@ -23,7 +26,8 @@ def fig04(training, out):
     save_figure(fig, out)
 
 
-def fig05(training, cfg, out):
+def fig05_workspace(d, out):
+    training, cfg = d.training, d.cfg
     fig = new_figure(figsize=(6.0, 5.0))[0]
     fig.clf()
     ax = fig.add_subplot(projection="3d")
@@ -41,14 +45,15 @@ def fig05(training, cfg, out):
     save_figure(fig, out)
 
 
-def fig_axis(est, axis, out, number):
+def narx_axis(est, axis, out, number, dt):
+    """Figs. 10-12: measured against estimated, the regression and the error, for one axis."""
     i = "xyz".index(axis)
     m, fr, os_ = (
         est["validation_measured"][:, i],
         est["validation_free_run"][:, i],
         est["validation_one_step"][:, i],
     )
-    t = np.arange(len(m)) * 0.05
+    t = np.arange(len(m)) * dt
     fig, ax = new_figure(1, 3, figsize=(10.0, 3.4), gridspec_kw={"width_ratios": [2.2, 1, 1.6]})
     ax[0].plot(t, m, "k", lw=1.0, label="measured (validation)")
     ax[0].plot(t, fr, "C1", lw=0.8, label="NARX, free run")
@@ -69,7 +74,8 @@ def fig_axis(est, axis, out, number):
     save_figure(fig, out)
 
 
-def fig_control(runs, target, out, number):
+def control_response(runs, target, out, number, dt):
+    """Figs. 13, 14: both PIDs on the NARX model and on the arm, x, y, z against iterations."""
     fig, ax = new_figure(3, 2, sharex=True, figsize=(9.0, 6.4))
     for col, plant in enumerate(("narx", "arm")):
         for gains, style in (("fuzzy", "C2-"), ("fixed", "C0--")):
@@ -81,27 +87,42 @@ def fig_control(runs, target, out, number):
                     ax[row, col].plot(k, tr.r[:, row], "k:", lw=1.0, label="reference")
                 ax[row, col].set_ylabel(f"{axis} [mm]")
         ax[0, col].set_title("on the identified NARX model" if plant == "narx" else "on the simulated arm")
-        ax[-1, col].set_xlabel("iteration (0.05 s)")
+        ax[-1, col].set_xlabel(f"iteration ({dt:g} s)")
     ax[0, 0].legend(fontsize=7)
     where = "near the trained workspace" if target == "near" else "far from the trained workspace"
     fig.suptitle(f"Fig. {number}: controller response for the target {where}")
     save_figure(fig, out)
 
 
+def fig10_narx_x(d, out):
+    narx_axis(d.estimates, "x", out, 10, d.cfg["plant"]["sample_time_s"])
+
+
+def fig11_narx_y(d, out):
+    narx_axis(d.estimates, "y", out, 11, d.cfg["plant"]["sample_time_s"])
+
+
+def fig12_narx_z(d, out):
+    narx_axis(d.estimates, "z", out, 12, d.cfg["plant"]["sample_time_s"])
+
+
+def fig13_control_near(d, out):
+    control_response(d.runs, "near", out, 13, d.cfg["plant"]["sample_time_s"])
+
+
+def fig14_control_far(d, out):
+    control_response(d.runs, "far", out, 14, d.cfg["plant"]["sample_time_s"])
+
+
 def main(smk):
     log = rule_logger(smk)
-    cfg = smk.params.cfg
-    out = {Path(p).stem: Path(p) for p in smk.output if p.endswith(".png")}
-    training = dict(np.load(smk.input.training))
-    est = dict(np.load(smk.input.estimates))
-    runs = {"_".join(Path(p).stem.split("_")[1:]): Trajectory.load(p) for p in smk.input.runs}
-    fig04(training, out["fig04_excitation"])
-    fig05(training, cfg, out["fig05_workspace"])
-    for axis, number in (("x", 10), ("y", 11), ("z", 12)):
-        fig_axis(est, axis, out[f"fig{number}_narx_{axis}"], number)
-    fig_control(runs, "near", out["fig13_control_near"], 13)
-    fig_control(runs, "far", out["fig14_control_far"], 14)
-    log.info("wrote %d figures", len(out))
+    data = SimpleNamespace(
+        cfg=smk.params.cfg,
+        training=dict(np.load(smk.input.training)),
+        estimates=dict(np.load(smk.input.estimates)),
+        runs={Path(p).stem.removeprefix("control_"): Trajectory.load(p) for p in smk.input.runs},
+    )
+    draw_figures(globals(), smk.output.png, data, log)
 
 
 if "snakemake" in globals():

@@ -8,6 +8,7 @@ import numpy as np
 from common.tables import write_table
 from common.workflow import rule_logger, stage
 from papers.p2_narx_fuzzy.experiments import fit_quality, train, validate
+from papers.p2_narx_fuzzy.registry import TABLES
 
 
 def main(smk):
@@ -29,7 +30,7 @@ def main(smk):
                 rows.append({"row": f"{name}_{mode}_{axis}", "record": name, "mode": mode, "axis": axis,
                              "rmse_mm": float(q["rmse_mm"][i]), "R": float(q["R"][i])})  # fmt: skip
     np.savez(smk.output.estimates, **estimates)
-    write_table(rows, Path(smk.output.fit).with_suffix(""), title="NARX fit: RMSE and regression R per axis")
+    write_table(rows, Path(smk.output.fit).with_suffix(""), title=TABLES["narx_fit"])
     n_in, n_hidden, n_out = net.shape
     structure = [
         {
@@ -47,7 +48,7 @@ def main(smk):
         {"row": "sample_time_s", "value": cfg["plant"]["sample_time_s"], "note": ""},
         {"row": "epochs", "value": net.record.epochs, "note": net.record.stop_reason},
     ]
-    write_table(structure, Path(smk.output.table2).with_suffix(""), title="Table II: the NARX network")
+    write_table(structure, Path(smk.output.table2).with_suffix(""), title=TABLES["table2_narx_structure"])
 
 
 if "snakemake" in globals():

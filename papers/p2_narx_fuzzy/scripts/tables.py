@@ -6,6 +6,7 @@ from common.simulate import Trajectory
 from common.tables import write_table
 from common.workflow import rule_logger
 from papers.p2_narx_fuzzy.experiments import response_metrics
+from papers.p2_narx_fuzzy.registry import TABLES
 
 
 def main(smk):
@@ -19,7 +20,7 @@ def main(smk):
         rows.append({"row": f"{plant}_{target}_{gains}", "plant": plant, "target": target, "gains": gains,
                      **m, "settled_within_200": settled})  # fmt: skip
         log.info("%s", rows[-1])
-    write_table(rows, Path(smk.output.table).with_suffix(""), title="Figs. 13, 14: closed-loop responses")
+    write_table(rows, Path(smk.output.table).with_suffix(""), title=TABLES["control_response"])
 
 
 if "snakemake" in globals():

@@ -1,18 +1,21 @@
-"""Rule p3_figures: Figs. 7-11 of p3 from the workflow's data and runs."""
+"""Rule p3_figures: Figs. 7-11 of p3. One function per figure, named after
+its file (``registry.FIGURES``); each draws from ``d`` (the step data, the open-loop run, the MPC runs)."""
 
 from pathlib import Path
+from types import SimpleNamespace
 
 import numpy as np
 
-from common.plotting import new_figure, save_figure
+from common.plotting import draw_figures, new_figure, save_figure
 from common.simulate import Trajectory
 from common.workflow import rule_logger
-from papers.p3_dc_motor.experiments import PREDICTORS
+from papers.p3_dc_motor.registry import PREDICTORS
 
 STYLE = {"Koopman_1": "C0", "Koopman_2": "C1", "Koopman_3": "C2", "TF": "C3"}
 
 
-def fig07(data: Trajectory, out: Path) -> None:
+def fig07_step_response_data(d, out: Path) -> None:
+    data = d.step
     fig, (ax_u, ax_y) = new_figure(2, 1, sharex=True, figsize=(6.4, 4.6))
     t_u = np.concatenate([[-0.5, 0.0], data.t[1:-1]])  # 0 V before the step at t = 0
     u = np.concatenate([[0.0], data.u[:-1, 0]])
@@ -28,7 +31,8 @@ def fig07(data: Trajectory, out: Path) -> None:
     save_figure(fig, out)
 
 
-def fig08_09(run, out08: Path, out09: Path) -> None:
+def fig08_open_loop_prediction(d, out: Path) -> None:
+    run = d.open_loop
     t, y = run["t"], run["y"]
     fig, (ax, zoom) = new_figure(1, 2, figsize=(8.0, 3.8), gridspec_kw={"width_ratios": [3, 2]})
     for a in (ax, zoom):
@@ -39,7 +43,12 @@ def fig08_09(run, out08: Path, out09: Path) -> None:
     zoom.set(xlim=(0, 1.5), title="first 1.5 s")
     ax.set_title("Fig. 8: open-loop predicted responses vs the true response")
     ax.legend(loc="lower right")
-    save_figure(fig, out08)
+    save_figure(fig, out)
+
+
+def fig09_open_loop_error(d, out: Path) -> None:
+    run = d.open_loop
+    t, y = run["t"], run["y"]
     fig, ax = new_figure()
     for name in PREDICTORS:
         ax.plot(t, y - run[name], color=STYLE[name], label=name)
@@ -50,10 +59,11 @@ def fig08_09(run, out08: Path, out09: Path) -> None:
         title="Fig. 9: open-loop prediction error",
     )
     ax.legend()
-    save_figure(fig, out09)
+    save_figure(fig, out)
 
 
-def fig10_11(runs: dict[str, Trajectory], out10: Path, out11: Path) -> None:
+def fig10_mpc_tracking(d, out: Path) -> None:
+    runs = d.runs
     fig, ax = new_figure()
     any_run = next(iter(runs.values()))
     ax.plot(any_run.t, any_run.r[:, 0], "k--", label="reference")
@@ -65,25 +75,30 @@ def fig10_11(runs: dict[str, Trajectory], out10: Path, out11: Path) -> None:
         title="Fig. 10: MPC-based tracking of angular velocity",
     )
     ax.legend(loc="lower right")
-    save_figure(fig, out10)
+    save_figure(fig, out)
+
+
+def fig11_mpc_input(d, out: Path) -> None:
+    runs = d.runs
     fig, ax = new_figure()
     for name, tr in runs.items():
         ax.step(tr.t[:-1], tr.u[:-1, 0], where="post", color=STYLE[name], label=name)
     ax.set(xlabel="time [s]", ylabel="input voltage [V]", title="Fig. 11: closed-loop input voltage")
     ax.set_ylim(-0.3, 12.3)
     ax.legend()
-    save_figure(fig, out11)
+    save_figure(fig, out)
 
 
 def main(smk):
     log = rule_logger(smk)
-    out = {Path(p).stem: Path(p) for p in smk.output if p.endswith(".png")}
-    fig07(Trajectory.load(smk.input.data), out["fig07_step_response_data"])
     with np.load(smk.input.open_loop) as run:
-        fig08_09(dict(run), out["fig08_open_loop_prediction"], out["fig09_open_loop_error"])
-    runs = {name: Trajectory.load(p) for name, p in zip(PREDICTORS, smk.input.runs, strict=True)}
-    fig10_11(runs, out["fig10_mpc_tracking"], out["fig11_mpc_input"])
-    log.info("wrote %d figures", len(out))
+        open_loop = dict(run)
+    data = SimpleNamespace(
+        step=Trajectory.load(smk.input.data),
+        open_loop=open_loop,
+        runs={name: Trajectory.load(p) for name, p in zip(PREDICTORS, smk.input.runs, strict=True)},
+    )
+    draw_figures(globals(), smk.output.png, data, log)
 
 
 if "snakemake" in globals():

@@ -8,6 +8,7 @@ from common.simulate import Trajectory
 from common.tables import write_table
 from common.workflow import rule_logger, stage
 from papers.p3_dc_motor.predictors import fit_koopman, fit_tf
+from papers.p3_dc_motor.registry import TABLES
 
 
 def lift_formula(spec: list[dict]) -> str:
@@ -46,13 +47,13 @@ def main(smk):
         tfp = fit_tf(y, u, cfg["plant"]["sample_time_s"])
     tfp.save(models_dir / "TF.json")
     log.info("TF: num %s den %s poles %s", tfp.tf.num, tfp.tf.den, tfp.tf.poles)
-    write_table(table1, Path(smk.output.table1).with_suffix(""), title="Table I: observable functions")
+    write_table(table1, Path(smk.output.table1).with_suffix(""), title=TABLES["table1_observables"])
     b0, (_, a1, a0) = tfp.tf.num[0], tfp.tf.den
     poles = tfp.tf.poles
     write_table(
         [{"model": "TF", "b0": b0, "a1": a1, "a0": a0, "dc_gain_rpm_per_v": tfp.tf.dc_gain,
           "pole_1": float(poles[0].real), "pole_2": float(poles[1].real)}],
-        Path(smk.output.tf_table).with_suffix(""), title="TF = b0 / (s^2 + a1 s + a0), tfest(data, 2, 0)",
+        Path(smk.output.tf_table).with_suffix(""), title=TABLES["tf_model"],
     )  # fmt: skip
 
 

@@ -8,8 +8,9 @@ from common.recording import log_series, open_recording, send_blueprint
 from common.simulate import Trajectory
 from common.tables import write_table
 from common.workflow import rule_logger
-from papers.p3_dc_motor.experiments import PREDICTORS, open_loop_errors
+from papers.p3_dc_motor.experiments import open_loop_errors
 from papers.p3_dc_motor.predictors import load_predictor
+from papers.p3_dc_motor.registry import PREDICTORS, TABLES
 
 
 def main(smk):
@@ -24,7 +25,7 @@ def main(smk):
         rows.append({"predictor": name, **open_loop_errors(t, y, predictions[name], **vcfg)})
         log.info("%s: open-loop RMSE %.3f RPM", name, rows[-1]["rmse_rpm"])
     np.savez(smk.output.run, t=t, y=y, u=u, **predictions)
-    write_table(rows, Path(smk.output.table).with_suffix(""), title="Open-loop RMSE (Sec. IV), RPM")
+    write_table(rows, Path(smk.output.table).with_suffix(""), title=TABLES["open_loop_rmse"])
     rec = open_recording(smk.output.rrd, "p3_dc_motor")
     log_series(rec, "/open_loop/motor/speed_rpm", t, y, "motor (measured)")
     for name, pred in predictions.items():

@@ -5,7 +5,8 @@ from pathlib import Path
 from common.simulate import Trajectory
 from common.tables import write_table
 from common.workflow import rule_logger
-from papers.p3_dc_motor.experiments import PREDICTORS, closed_loop_metrics
+from papers.p3_dc_motor.experiments import closed_loop_metrics
+from papers.p3_dc_motor.registry import PREDICTORS, TABLES
 
 
 def main(smk):
@@ -17,7 +18,7 @@ def main(smk):
         )
         log.info("%s: %s", name, rows[-1])
     write_table(
-        rows, Path(smk.output.table).with_suffix(""), title="Table II: analysis of closed-loop response"
+        rows, Path(smk.output.table).with_suffix(""), title=TABLES["table2_closed_loop"]
     )
 
 

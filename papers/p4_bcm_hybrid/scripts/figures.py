@@ -1,17 +1,20 @@
-"""Rule p4_figures: Figs. 4, 12-20 of p4 (some of the paper's panels combined into one figure)."""
+"""Rule p4_figures: Figs. 4, 12-20 of p4 (some of the paper's panels combined
+into one figure). One function per figure, named after its file (``registry.FIGURES``)."""
 
 from pathlib import Path
+from types import SimpleNamespace
 
 import numpy as np
 
-from common.plotting import new_figure, save_figure
+from common.plotting import draw_figures, new_figure, save_figure
 from common.workflow import rule_logger
 from papers.p4_bcm_hybrid import experiments as ex
 
 RATE_STYLE = {"0.5": "C3", "0.33": "C2", "0.2": "C0"}
 
 
-def fig04(clusters, out):
+def fig04_clusters(d, out):
+    clusters = d.clusters
     fig, ax = new_figure()
     for i, tips in enumerate(clusters["tips"]):
         ax.plot(tips[:, 0], tips[:, 1], "o", mfc="none", label=f"P{i + 1}")
@@ -25,7 +28,8 @@ def fig04(clusters, out):
     save_figure(fig, out)
 
 
-def fig12(factorial, out):
+def fig12_workspace(d, out):
+    factorial = d.factorial
     fig = new_figure(figsize=(6.0, 5.0))[0]
     fig.clf()
     ax = fig.add_subplot(projection="3d")
@@ -40,7 +44,8 @@ def fig12(factorial, out):
     save_figure(fig, out)
 
 
-def fig13(runs, cfg, out):
+def fig13_circle(d, out):
+    runs, cfg = d.runs, d.cfg
     c = cfg["paths"]["circle"]
     fig, ax = new_figure(1, 3, figsize=(11.0, 3.8))
     desired = runs["circle_open_0.33"]["targets"]
@@ -68,7 +73,8 @@ def fig13(runs, cfg, out):
     save_figure(fig, out)
 
 
-def fig14(runs, out):
+def fig14_circle_xy(d, out):
+    runs = d.runs
     fig, ax = new_figure(2, 1, sharex=True, figsize=(6.4, 5.0))
     angle = np.arange(len(runs["circle_open_0.33"]["tips"])) * 10
     for k, a in enumerate(ax):
@@ -85,7 +91,8 @@ def fig14(runs, out):
     save_figure(fig, out)
 
 
-def fig15(runs, out):
+def fig15_lengths(d, out):
+    runs = d.runs
     fig, ax = new_figure(2, 3, sharex=True, figsize=(10.0, 5.0))
     for hz, style in (("0.33", "-"), ("0.5", "--")):
         run = runs[f"circle_closed_{hz}"]
@@ -104,7 +111,8 @@ def fig15(runs, out):
     save_figure(fig, out)
 
 
-def fig16_17(runs, cfg, out):
+def fig16_17_double_circle(d, out):
+    runs, cfg = d.runs, d.cfg
     path = ex.double_circle_path(cfg)
     fig, ax = new_figure(1, 3, figsize=(11.0, 3.8))
     d = path["targets"]
@@ -131,7 +139,8 @@ def fig16_17(runs, cfg, out):
     save_figure(fig, out)
 
 
-def fig18_20(runs, cfg, out):
+def fig18_20_lissajous(d, out):
+    runs, cfg = d.runs, d.cfg
     c = cfg["paths"]["lissajous"]
     path = ex.lissajous_path(cfg)
     fig, ax = new_figure(1, 3, figsize=(11.0, 3.8))
@@ -163,17 +172,13 @@ def fig18_20(runs, cfg, out):
 
 def main(smk):
     log = rule_logger(smk)
-    cfg = smk.params.cfg
-    out = {Path(p).stem: Path(p) for p in smk.output if p.endswith(".png")}
-    runs = {Path(p).stem: dict(np.load(p)) for p in smk.input.runs}
-    fig04(dict(np.load(smk.input.clusters)), out["fig04_clusters"])
-    fig12(dict(np.load(smk.input.factorial)), out["fig12_workspace"])
-    fig13(runs, cfg, out["fig13_circle"])
-    fig14(runs, out["fig14_circle_xy"])
-    fig15(runs, out["fig15_lengths"])
-    fig16_17(runs, cfg, out["fig16_17_double_circle"])
-    fig18_20(runs, cfg, out["fig18_20_lissajous"])
-    log.info("wrote %d figures", len(out))
+    data = SimpleNamespace(
+        cfg=smk.params.cfg,
+        runs={Path(p).stem: dict(np.load(p)) for p in smk.input.runs},
+        clusters=dict(np.load(smk.input.clusters)),
+        factorial=dict(np.load(smk.input.factorial)),
+    )
+    draw_figures(globals(), smk.output.png, data, log)
 
 
 if "snakemake" in globals():

@@ -1,29 +1,20 @@
 """Rule p4_path: one path (circle, double circle, Lissajous) open or closed loop at one update rate."""
 
-import json
 from pathlib import Path
 
 import numpy as np
 
-from common.nn import FittedNet, SigmoidNet
 from common.recording import log_backbones, log_series, open_recording, send_blueprint
 from common.workflow import rule_logger, stage
 from papers.p4_bcm_hybrid import experiments as ex
 from papers.p4_bcm_hybrid.kinematics import backbone
 
 
-def load_nets(models: Path) -> dict:
-    nets = {n: SigmoidNet.from_dict(json.loads((models / f"{n}.json").read_text())) for n in ex.NETWORKS}
-    nets["pressure"] = FittedNet.load(models / "pressure.json")
-    nets["forward"] = FittedNet.load(models / "forward.json")
-    return nets
-
-
 def main(smk):
     log = rule_logger(smk)
     cfg = smk.params.cfg
     path_name, loop, hz = smk.wildcards.path, smk.wildcards.loop, float(smk.wildcards.hz)
-    nets = load_nets(Path(smk.input.models))
+    nets = ex.load_networks(Path(smk.input.models[0]).parent)
     path = ex.PATHS[path_name](cfg)
     with stage(log, f"{path_name}, {loop} loop, {hz} Hz"):
         run = ex.run_path(cfg, nets, path, hz, loop == "closed", f"{path_name}_{loop}_{hz}")

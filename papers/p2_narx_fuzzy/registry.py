@@ -1,0 +1,29 @@
+"""p2's runs, tables and figures, named once: ``workflow.smk``, the rule scripts and the tests iterate
+over these."""
+
+from __future__ import annotations
+
+PLANTS = ("narx", "arm")  # the closed loop on the identified model, or on the simulated arm
+TARGETS = ("near", "far")
+GAINS = ("fuzzy", "fixed")
+
+#: the closed loops of Figs. 13 and 14: control_<plant>_<target>_<gains>
+RUNS = [f"control_{p}_{t}_{g}" for p in PLANTS for t in TARGETS for g in GAINS]
+
+#: the paper's figures, file stem -> caption
+FIGURES = {
+    "fig04_excitation": "Fig. 4: the multi-sine excitation (eq. 1) of the six servos.",
+    "fig05_workspace": "Fig. 5: the workspace the excitation covers, and the two targets of Sec. 5.",
+    "fig10_narx_x": "Fig. 10: the NARX model's x estimate on the fresh validation record.",
+    "fig11_narx_y": "Fig. 11: the NARX model's y estimate on the fresh validation record.",
+    "fig12_narx_z": "Fig. 12: the NARX model's z estimate on the fresh validation record.",
+    "fig13_control_near": "Fig. 13: fuzzy and fixed-gain PID for the target near the trained workspace.",
+    "fig14_control_far": "Fig. 14: fuzzy and fixed-gain PID for the target far from the trained workspace.",
+}
+
+#: result tables, file stem -> title
+TABLES = {
+    "table2_narx_structure": "Table II: the NARX network",
+    "narx_fit": "NARX fit: RMSE and regression R per axis",
+    "control_response": "Figs. 13, 14: closed-loop responses",
+}

@@ -1,0 +1,150 @@
+"""p4's sigmoid networks (eq. 8) and their two trainers: separate learning (SL, Sec. III-B) and the
+momentum-trained multilayer perceptron it is compared with (Table 1)."""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from common.nn import MinMax
+
+
+def _sigmoid(z):
+    return 1.0 / (1.0 + np.exp(-z))
+
+
+@dataclass
+class SigmoidNet:
+    """A three-layer network r = W2^T f1(W1^T p) (p4 eq. 8): sigmoid hidden layer, linear output, biases
+    as an appended constant input; inputs and outputs min-max normalised; outputs bounded to the
+    training range (p4 Sec. V-A: "the output must be bounded")."""
+
+    W1: np.ndarray
+    W2: np.ndarray
+    x_map: MinMax
+    y_map: MinMax
+
+    def hidden(self, Xn: np.ndarray) -> np.ndarray:
+        return _sigmoid(np.hstack([Xn, np.ones((len(Xn), 1))]) @ self.W1)
+
+    def forward_normalised(self, Xn: np.ndarray) -> np.ndarray:
+        H = self.hidden(Xn)
+        return np.hstack([H, np.ones((len(H), 1))]) @ self.W2
+
+    def predict(self, X: np.ndarray) -> np.ndarray:
+        X = np.atleast_2d(np.asarray(X, float))
+        Y = self.y_map.inverse(np.clip(self.forward_normalised(self.x_map.forward(X)), -1.0, 1.0))
+        return Y
+
+    def save(self, path: str | Path) -> None:
+        """JSON at full precision, like every model of the project (``FittedNet.save``)."""
+        d = {
+            "W1": self.W1.tolist(),
+            "W2": self.W2.tolist(),
+            "x_map": [self.x_map.lo.tolist(), self.x_map.hi.tolist()],
+            "y_map": [self.y_map.lo.tolist(), self.y_map.hi.tolist()],
+        }
+        Path(path).write_text(json.dumps(d))
+
+    @classmethod
+    def load(cls, path: str | Path) -> SigmoidNet:
+        d = json.loads(Path(path).read_text())
+        return cls(
+            np.array(d["W1"]),
+            np.array(d["W2"]),
+            MinMax(*map(np.array, d["x_map"])),
+            MinMax(*map(np.array, d["y_map"])),
+        )
+
+
+def _mse(net: SigmoidNet, Xn, Tn) -> float:
+    return float(np.mean((net.forward_normalised(Xn) - Tn) ** 2))
+
+
+def train_separate_learning(
+    X, T, n_hidden: int, rng, lam: float = 1e-3, iterations: int = 60, X_val=None, T_val=None
+) -> tuple[SigmoidNet, dict]:
+    """The layer-by-layer "separate learning" (SL) scheme p4 cites [48] and describes (Sec. III-B).
+
+    Inferred from p4's description (it does not spell the algorithm out): the network is split into the
+    hidden->output and input->hidden sub-networks, trained in turn. (1) H-O: with the hidden outputs H
+    fixed, W2 minimises ||[H 1] W2 - T||^2 + lambda ||W2||^2 (eq. 9's empirical risk with the penalty;
+    damped least squares). (2) The ideal hidden values H* minimise ||H* W2 - T||^2 + lambda ||H* - H||^2
+    per sample (a Newton step on the risk with respect to H), clipped into the sigmoid's range. (3) I-H:
+    W1 fits the pre-activations logit(H*) by damped least squares. Repeated ``iterations`` times; the
+    weights with the lowest validation (or training) MSE are kept. No random hidden targets, no
+    perturbation: "divide and conquer".
+    """
+    X, T = np.atleast_2d(np.asarray(X, float)), np.atleast_2d(np.asarray(T, float))
+    x_map, y_map = MinMax.fit(X), MinMax.fit(T)
+    Xn, Tn = x_map.forward(X), y_map.forward(T)
+    Xa = np.hstack([Xn, np.ones((len(Xn), 1))])
+    has_val = X_val is not None
+    Xv, Tv = (
+        (x_map.forward(np.atleast_2d(X_val)), y_map.forward(np.atleast_2d(T_val))) if has_val else (Xn, Tn)
+    )
+    W1 = rng.normal(0.0, 1.0 / np.sqrt(Xa.shape[1]), size=(Xa.shape[1], n_hidden))
+    eye_h = np.eye(n_hidden + 1)
+    eye_x = np.eye(Xa.shape[1])
+    best, best_mse, history = None, np.inf, []
+    for _ in range(iterations):
+        H = _sigmoid(Xa @ W1)
+        Ha = np.hstack([H, np.ones((len(H), 1))])
+        W2 = np.linalg.solve(Ha.T @ Ha + lam * eye_h, Ha.T @ Tn)
+        net = SigmoidNet(W1.copy(), W2, x_map, y_map)
+        v = _mse(net, Xv, Tv)
+        history.append((_mse(net, Xn, Tn), v))
+        if v < best_mse:
+            best, best_mse = net, v
+        Wh, b2 = W2[:-1], W2[-1]
+        H_star = np.linalg.solve(Wh @ Wh.T + lam * np.eye(n_hidden), (Wh @ (Tn - b2).T + lam * H.T)).T
+        H_star = np.clip(H_star, 1e-3, 1 - 1e-3)
+        W1 = np.linalg.solve(Xa.T @ Xa + lam * eye_x, Xa.T @ np.log(H_star / (1 - H_star)))
+    return best, {
+        "train_mse": _mse(best, Xn, Tn),
+        "val_mse": best_mse if has_val else np.nan,
+        "history": history,
+    }
+
+
+def train_mlp_momentum(
+    X,
+    T,
+    n_hidden: int,
+    rng,
+    learning_rate: float = 0.01,
+    momentum: float = 0.5,
+    epochs: int = 2000,
+    X_val=None,
+    T_val=None,
+) -> tuple[SigmoidNet, dict]:
+    """The plain multilayer-perceptron baseline: full-batch back-propagation with momentum (p4 Sec. V-A:
+    learning rate 0.01 and momentum 0.5 from its grid search) on the same network and normalisation."""
+    X, T = np.atleast_2d(np.asarray(X, float)), np.atleast_2d(np.asarray(T, float))
+    x_map, y_map = MinMax.fit(X), MinMax.fit(T)
+    Xn, Tn = x_map.forward(X), y_map.forward(T)
+    Xa = np.hstack([Xn, np.ones((len(Xn), 1))])
+    W1 = rng.normal(0.0, 1.0 / np.sqrt(Xa.shape[1]), size=(Xa.shape[1], n_hidden))
+    W2 = rng.normal(0.0, 1.0 / np.sqrt(n_hidden + 1), size=(n_hidden + 1, Tn.shape[1]))
+    v1, v2 = np.zeros_like(W1), np.zeros_like(W2)
+    n = len(Xn)
+    for _ in range(epochs):
+        H = _sigmoid(Xa @ W1)
+        Ha = np.hstack([H, np.ones((n, 1))])
+        err = Ha @ W2 - Tn
+        g2 = Ha.T @ err / n
+        g1 = Xa.T @ ((err @ W2[:-1].T) * H * (1 - H)) / n
+        v2 = momentum * v2 - learning_rate * g2
+        v1 = momentum * v1 - learning_rate * g1
+        W2, W1 = W2 + v2, W1 + v1
+    net = SigmoidNet(W1, W2, x_map, y_map)
+    has_val = X_val is not None
+    val = (
+        _mse(net, x_map.forward(np.atleast_2d(X_val)), y_map.forward(np.atleast_2d(T_val)))
+        if has_val
+        else np.nan
+    )
+    return net, {"train_mse": _mse(net, Xn, Tn), "val_mse": val}

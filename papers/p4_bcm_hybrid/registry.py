@@ -1,0 +1,35 @@
+"""p4's networks, runs, tables and figures, named once: ``workflow.smk``, the rule scripts and the tests
+iterate over these."""
+
+from __future__ import annotations
+
+NETWORKS = ("NN1", "NN2", "NN3")  # the hybrid IK's three networks (Fig. 8)
+ALGORITHMS = ("SL", "MLP")  # Table 1: separate learning against the momentum-trained MLP
+LM_NETWORKS = ("pressure", "forward")  # lengths -> pressures (P0, Sec. IV-B), pressures -> lengths (eq. 21)
+
+#: the path runs of Sec. VI: <path>_<loop>_<update rate in Hz>
+RUNS = [
+    "circle_open_0.33", "circle_closed_0.5", "circle_closed_0.33", "circle_closed_0.2",
+    "double_open_0.33", "double_closed_0.5", "double_closed_0.33",
+    "lissajous_open_0.33", "lissajous_closed_0.5", "lissajous_closed_0.33",
+]  # fmt: skip
+
+#: the paper's figures, file stem -> caption
+FIGURES = {
+    "fig04_clusters": "Fig. 4: tip positions of four pressure sets, each reached ten times (hysteresis).",
+    "fig12_workspace": "Fig. 12: the workspace of the 4^6 factorial design.",
+    "fig13_circle": "Fig. 13: the circle path, normalised radial error, open loop and three update rates.",
+    "fig14_circle_xy": "Fig. 14: the circle path in the x-y plane.",
+    "fig15_lengths": "Fig. 15: desired and measured bellow lengths along the circle.",
+    "fig16_17_double_circle": "Figs. 16-17: the double circle with base motion, path and error.",
+    "fig18_20_lissajous": "Figs. 18-20: the 1:2 Lissajous path with base motion, path and |e_n|.",
+}
+
+#: result tables, file stem -> title
+TABLES = {
+    "table1_networks": "Table 1: best size per network and algorithm",
+    "table1_all_trainings": "Table 1, every training (normalised MSE)",
+    "table2_accuracy": "Table 2: FK and IK accuracy (mean, mm): the paper's rows beside this project's",
+    "path_errors": "Path errors (Figs. 13, 17, 20)",
+    "update_rate_reductions": "Error reductions with slower updates (%)",
+}

@@ -1,0 +1,24 @@
+"""Rule p4_accuracy: Table 2, this project's FK and IK accuracy on the validation samples beside the
+paper's transcribed rows."""
+
+from pathlib import Path
+
+import numpy as np
+
+from common.tables import write_table
+from common.workflow import rule_logger
+from papers.p4_bcm_hybrid import experiments as ex
+from papers.p4_bcm_hybrid.registry import TABLES
+
+
+def main(smk):
+    log = rule_logger(smk)
+    nets = ex.load_networks(Path(smk.input.models[0]).parent)
+    acc = ex.accuracy(smk.params.cfg, nets, dict(np.load(smk.input.validation)))
+    log.info("FK %.2f mm, IK %.2f mm", acc["fk_mm"], acc["ik_mm"])
+    rows = ex.table2_rows(smk.params.cfg["table2_cited"], acc)
+    write_table(rows, Path(smk.output.table2).with_suffix(""), title=TABLES["table2_accuracy"])
+
+
+if "snakemake" in globals():
+    main(snakemake)  # noqa: F821
