@@ -1,4 +1,5 @@
-"""Published vs reproduced, row by row, with one verdict rule for all papers (DESIGN.md "Published numbers").
+"""Published vs reproduced, row by row, with one verdict rule for all papers (docs/ARCHITECTURE.md,
+"Published numbers").
 
 Each ``check`` row of ``published.yaml`` names where its reproduced value is read from:
 

@@ -1,4 +1,4 @@
-"""The two interfaces every paper's plant and controller implement (DESIGN.md, "Interfaces")."""
+"""The two interfaces every paper's plant and controller implement (docs/ARCHITECTURE.md, "Interfaces")."""
 
 from __future__ import annotations
 

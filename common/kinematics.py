@@ -57,12 +57,23 @@ def cc_transform(bend, length: float) -> np.ndarray:
     return T
 
 
-def pcc_backbone(bends, lengths, base=None, points_per_section: int = 12) -> np.ndarray:
-    """Points along a piecewise-constant-curvature robot (sections in series), (n, 3), base first."""
+def chained_backbone(segment_transform, segments, base=None, points_per_segment: int = 12) -> np.ndarray:
+    """Points along segments in series, (n, 3), base first: ``segment_transform(segment, f)`` is the 4x4
+    transform from a segment's base to the point at fraction f of it (f = 1: its head)."""
     T = np.eye(4) if base is None else np.asarray(base, float)
     pts = [T[:3, 3].copy()]
-    for bend, L in zip(bends, lengths, strict=True):
-        for f in np.linspace(0.0, 1.0, points_per_section + 1)[1:]:
-            pts.append((T @ cc_transform(np.asarray(bend) * f, L * f))[:3, 3])
-        T = T @ cc_transform(bend, L)
+    for segment in segments:
+        for f in np.linspace(0.0, 1.0, points_per_segment + 1)[1:]:
+            pts.append((T @ segment_transform(segment, f))[:3, 3])
+        T = T @ segment_transform(segment, 1.0)
     return np.array(pts)
+
+
+def pcc_backbone(bends, lengths, base=None, points_per_section: int = 12) -> np.ndarray:
+    """Points along a piecewise-constant-curvature robot of ``cc_transform`` sections, (n, 3), base first."""
+
+    def partial(section, f):
+        bend, length = section
+        return cc_transform(np.asarray(bend) * f, length * f)
+
+    return chained_backbone(partial, zip(bends, lengths, strict=True), base, points_per_section)

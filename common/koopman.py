@@ -1,4 +1,4 @@
-"""Koopman lifting dictionaries and EDMD with input (DESIGN.md, "Interfaces"; p3 eqs. 3, 5, 6).
+"""Koopman lifting dictionaries and EDMD with input (docs/ARCHITECTURE.md, "Interfaces"; p3 eqs. 3, 5, 6).
 
 Data convention: one sample per row. ``X`` is (m, n) states, ``U`` is (m, r) inputs, and ``Y`` is ``X``
 shifted one sample forward. Every dictionary starts with the state itself, so the output matrix is
@@ -82,7 +82,8 @@ def _legendre_floats(x: float, order: int) -> list[float]:
 class Legendre(Term):
     """Legendre polynomials P_1..P_order of the state min-max normalised to [-1, 1] on the fit data.
 
-    The normalisation is what keeps a high-order lift (order 28 in p1) full rank: see DESIGN.md, "EDMD".
+    The normalisation kept an order-28 lift full rank on one-sided data where x / max|x| lost rank (a
+    measurement on p1's sweep; p1's README reports the ranks).
     The basis only describes the data's interval: outside it P_28 grows like 10^k, so with ``clip`` the
     normalised argument is held to [-1, 1] (a state beyond the identified range is lifted as its edge).
     """

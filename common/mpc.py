@@ -1,4 +1,5 @@
-"""Linear MPC for z+ = A z + B u, y = C z + d with box bounds on u and y, on OSQP (DESIGN.md "MPC").
+"""Linear MPC for z+ = A z + B u, y = C z + d with box bounds on u and y, on OSQP (docs/ARCHITECTURE.md,
+"Interfaces").
 
 The problem (p3 eq. 4, p1 eq. 28), over a horizon of N steps from the current lifted state z0:
 

@@ -1,4 +1,4 @@
-"""Rerun recordings of runs (DESIGN.md "Rerun recordings"; rerun-sdk pinned to 0.41.0).
+"""Rerun recordings of runs (docs/ARCHITECTURE.md, "Recordings"; rerun-sdk pinned to 0.41.0).
 
 Entity paths are ``/<experiment>/<controller>/<signal>``; every series is on the timelines ``step``
 (sample index) and ``time`` (seconds as a duration). Open a file with ``rerun path/to/file.rrd``.

@@ -1,4 +1,4 @@
-"""One closed-loop simulator for any plant and any controller (DESIGN.md, "Interfaces")."""
+"""One closed-loop simulator for any plant and any controller (docs/ARCHITECTURE.md, "Interfaces")."""
 
 from __future__ import annotations
 

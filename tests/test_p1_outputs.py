@@ -2,10 +2,8 @@
 
 import numpy as np
 import pytest
-import yaml
 from rerun.chunk import RrdReader
 
-from common.compare import DEVIATES, REPRODUCED, SAME_ORDER
 from common.config import load_paper_config
 from common.recording import read_scalars
 from common.simulate import Trajectory
@@ -21,14 +19,6 @@ def results(results_of):
 @pytest.fixture
 def cfg(repo):
     return load_paper_config(repo / "papers" / "p1_kmpc")
-
-
-def test_every_check_row_has_a_verdict(repo, results):
-    published = yaml.safe_load((repo / "papers" / "p1_kmpc" / "published.yaml").read_text())
-    checks = {p["id"] for p in published["numbers"] if p["role"] == "check"}
-    rows = {r["id"]: r for r in read_table(results / "comparison.csv")}
-    assert checks <= set(rows)
-    assert all(rows[i]["verdict"] in (REPRODUCED, SAME_ORDER, DEVIATES) for i in checks)
 
 
 def test_table2_is_what_the_runs_give(results, cfg):

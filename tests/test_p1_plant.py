@@ -2,13 +2,18 @@
 that grows with slack and vanishes (to the friction band) when the wires are tight."""
 
 import dataclasses
+from pathlib import Path
 
 import numpy as np
 import pytest
 
+from common.config import load_paper_config
 from common.kinematics import planar_arc_angle, planar_arc_backbone, planar_arc_tip
 from papers.p1_kmpc.methods import sweep_signal
-from papers.p1_kmpc.plant import ManipulatorParameters, SlackWireManipulator
+from papers.p1_kmpc.plant import SlackWireManipulator, make_plant
+
+#: the configured plant with tight wires; tests vary one parameter of it
+TIGHT = make_plant(load_paper_config(Path(__file__).parents[1] / "papers" / "p1_kmpc")["plant"], "tight").p
 
 
 def test_cc_forward_then_inverse_kinematics_round_trips(rng):
@@ -27,7 +32,7 @@ def test_arc_has_the_given_length_and_a_tangent_turning_by_phi():
 
 def sweep_loop(slack_mm: float) -> float:
     """Largest difference between the down and the up branch of the true angle over the eq. 29 sweep."""
-    plant = SlackWireManipulator(dataclasses.replace(ManipulatorParameters(), slack_mm=slack_mm))
+    plant = SlackWireManipulator(dataclasses.replace(TIGHT, slack_mm=slack_mm))
     plant.reset(np.random.default_rng(0))
     u = sweep_signal() / (1000 * 180 / np.pi)
     phis = []
@@ -47,7 +52,7 @@ def test_loop_width_grows_with_slack_and_is_small_when_tight():
 
 
 def test_wires_never_push(rng):
-    plant = SlackWireManipulator(dataclasses.replace(ManipulatorParameters(), slack_mm=0.25))
+    plant = SlackWireManipulator(dataclasses.replace(TIGHT, slack_mm=0.25))
     plant.reset(rng)
     for u in rng.uniform(-0.35, 0.35, 300):
         plant.step(u)
@@ -57,14 +62,14 @@ def test_wires_never_push(rng):
 
 
 def test_the_notches_stop_the_bend():
-    plant = SlackWireManipulator(ManipulatorParameters())
+    plant = SlackWireManipulator(TIGHT)
     plant.reset(np.random.default_rng(0))
     plant.step(2.0)
-    assert plant.phi == pytest.approx(-ManipulatorParameters().bend_limit_rad)
+    assert plant.phi == pytest.approx(-TIGHT.bend_limit_rad)
 
 
 def test_camera_noise_comes_from_the_tip_position_only():
-    quiet = SlackWireManipulator(dataclasses.replace(ManipulatorParameters(), camera_noise_mm=0.0))
+    quiet = SlackWireManipulator(dataclasses.replace(TIGHT, camera_noise_mm=0.0))
     quiet.reset(np.random.default_rng(0))
     y = quiet.step(0.2)[0]
     assert y == pytest.approx(quiet.phi, abs=1e-12)
@@ -74,7 +79,7 @@ def test_camera_noise_comes_from_the_tip_position_only():
 @pytest.mark.parametrize("phi", [-0.4, -0.1, 0.05, 0.3])
 def test_the_loop_branches_are_where_the_driven_tube_comes_to_rest(phi, direction):
     """From 0.1 rad on the side the motor drives away from, the branch's motor angle stops the tube at phi."""
-    plant = SlackWireManipulator(dataclasses.replace(ManipulatorParameters(), slack_mm=0.23))
+    plant = SlackWireManipulator(dataclasses.replace(TIGHT, slack_mm=0.23))
     u = plant.motor_angle_on_branch(phi, direction)
     start = -(phi + 0.1 * direction)  # b = -phi; the motor turning up (+1) increases b
     assert plant.equilibrium(u, start) == pytest.approx(-phi, abs=1e-9)

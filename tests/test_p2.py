@@ -7,7 +7,7 @@ from common.config import load_paper_config
 from papers.p2_narx_fuzzy import experiments as ex
 from papers.p2_narx_fuzzy.fuzzy import ALPHA_RULES, CENTRES, KD_RULES, KP_RULES, TaskSpacePID, schedule
 from papers.p2_narx_fuzzy.narx import regressors
-from papers.p2_narx_fuzzy.plant import ArmParameters, TendonArm, equilibrium, tendon_geometry
+from papers.p2_narx_fuzzy.plant import equilibrium, make_plant, tendon_geometry
 
 
 @pytest.fixture
@@ -57,16 +57,16 @@ def test_pid_converges_on_a_simple_linear_plant():
     np.testing.assert_allclose(x, target, atol=1e-3)
 
 
-def test_tendons_never_push(rng):
-    arm = TendonArm(ArmParameters(), 0.05)
+def test_tendons_never_push(rng, cfg):
+    arm = make_plant(cfg["plant"])
     arm.reset(rng)
     for q in rng.uniform(-20, 150, size=(200, 6)):
         arm.step(q)
         assert np.all(arm.tensions() >= 0.0)
 
 
-def test_equilibrium_is_the_minimum_of_the_energy(rng):
-    p = ArmParameters()
+def test_equilibrium_is_the_minimum_of_the_energy(rng, cfg):
+    p = make_plant(cfg["plant"]).p
     G = tendon_geometry(p.tendon_radius_mm)
     K = np.diag(np.repeat(p.bending_stiffness - p.gravity_softening(), 2))
     pull = rng.uniform(-2, 8, 6)
@@ -79,8 +79,8 @@ def test_equilibrium_is_the_minimum_of_the_energy(rng):
         assert energy(u) <= energy(u + rng.normal(scale=1e-3, size=4)) + 1e-12
 
 
-def test_pulling_a_proximal_tendon_bends_the_arm_towards_it():
-    arm = TendonArm(ArmParameters(), 0.05)
+def test_pulling_a_proximal_tendon_bends_the_arm_towards_it(cfg):
+    arm = make_plant(cfg["plant"])
     arm.reset(np.random.default_rng(0))
     straight = arm.tip()
     for _ in range(100):

@@ -4,7 +4,6 @@ import numpy as np
 import pytest
 from rerun.chunk import RrdReader
 
-from common.compare import DEVIATES, REPRODUCED, SAME_ORDER
 from common.recording import read_scalars
 from common.simulate import Trajectory
 from common.tables import read_table
@@ -13,13 +12,6 @@ from common.tables import read_table
 @pytest.fixture
 def results(results_of):
     return results_of("p2_narx_fuzzy")
-
-
-def test_every_check_row_has_a_verdict(results):
-    checks = [
-        r for r in read_table(results / "comparison.csv") if not r["verdict"].startswith(("setting", "calib"))
-    ]
-    assert checks and all(r["verdict"] in (REPRODUCED, SAME_ORDER, DEVIATES) for r in checks)
 
 
 def test_regression_r_is_computed_from_the_estimates(results):

@@ -4,9 +4,7 @@ import json
 
 import numpy as np
 import pytest
-import yaml
 
-from common.compare import DEVIATES, REPRODUCED, SAME_ORDER
 from common.recording import read_scalars
 from common.simulate import Trajectory
 from common.tables import read_table
@@ -24,19 +22,6 @@ def cfg(repo):
     from common.config import load_paper_config
 
     return load_paper_config(repo / "papers" / "p3_dc_motor")
-
-
-def test_every_check_row_is_read_from_the_results_and_judged(repo, results):
-    published = yaml.safe_load((repo / "papers" / "p3_dc_motor" / "published.yaml").read_text())
-    checks = {p["id"]: p for p in published["numbers"] if p["role"] == "check"}
-    rows = {r["id"]: r for r in read_table(results / "comparison.csv")}
-    assert set(checks) <= set(rows)
-    for pid, p in checks.items():
-        where = p["reproduced"]
-        table = {r[next(iter(r))]: r for r in read_table(results / where["table"])}
-        ours = float(table[where["row"]][where["column"]])
-        assert float(rows[pid]["reproduced"]) == pytest.approx(ours, rel=1e-3, nan_ok=True)
-        assert rows[pid]["verdict"] in (REPRODUCED, SAME_ORDER, DEVIATES)
 
 
 def test_table2_is_what_the_closed_loop_runs_give(results, cfg):
@@ -81,21 +66,3 @@ def test_recordings_hold_the_runs(results):
         assert f"/mpc/{name}/true_speed_rpm" in scalars
     open_loop = read_scalars(results / "recordings" / "open_loop.rrd")
     assert {f"/open_loop/{n}/speed_rpm" for n in PREDICTORS} <= set(open_loop)
-
-
-def test_every_figure_exists_as_png_and_pdf(results):
-    for stem in ("fig07_step_response_data", "fig08_open_loop_prediction", "fig09_open_loop_error",
-                 "fig10_mpc_tracking", "fig11_mpc_input"):  # fmt: skip
-        for ext in ("png", "pdf"):
-            assert (results / "figures" / f"{stem}.{ext}").stat().st_size > 5000
-
-
-def test_report_summarises_paper_3(repo, results):
-    report = (repo / "results" / "REPORT.md").read_text()
-    assert "p3_dc_motor" in report and "reproduced" in report
-    n_checks = sum(
-        1
-        for r in read_table(results / "comparison.csv")
-        if r["verdict"] in (REPRODUCED, SAME_ORDER, DEVIATES)
-    )
-    assert f"{n_checks} published numbers checked" in report

@@ -1,13 +1,20 @@
 """Paper 4: kinematics (eq. 2 and its inverse, eq. 3 against Webster and Jones), the plant's physics
 (total length, hysteresis memory, saturation) and the PI's convergence on the linear model of eq. (25)."""
 
+import dataclasses
+from pathlib import Path
+
 import numpy as np
 import pytest
 
+from common.config import load_paper_config
 from common.kinematics import cc_transform
 from papers.p4_bcm_hybrid.control import CascadedPI, arc_to_nn, nn_to_arc
 from papers.p4_bcm_hybrid.kinematics import arc_parameters, bellow_lengths, forward, segment_transform
-from papers.p4_bcm_hybrid.plant import PneumaticTrunk, TrunkParameters, saturate
+from papers.p4_bcm_hybrid.plant import PneumaticTrunk, make_plant, saturate
+
+#: the configured trunk's parameters; tests vary one of them
+TRUNK = make_plant(load_paper_config(Path(__file__).parents[1] / "papers" / "p4_bcm_hybrid")["plant"]).p
 
 
 def random_arcs(rng, n):
@@ -40,7 +47,7 @@ def test_network_arc_coding_round_trips(rng):
 
 
 def test_the_central_wire_conserves_the_total_length(rng):
-    p = TrunkParameters()
+    p = TRUNK
     trunk = PneumaticTrunk(p, 0.05)
     trunk.reset(rng)
     for pressures in rng.uniform(0, 2, size=(50, 6)):
@@ -50,7 +57,7 @@ def test_the_central_wire_conserves_the_total_length(rng):
 
 
 def test_hysteresis_gives_different_lengths_for_the_same_pressure_from_different_histories():
-    p = TrunkParameters(length_noise_mm=0.0)
+    p = dataclasses.replace(TRUNK, length_noise_mm=0.0)
     target = np.full(6, 1.0)
     lengths = []
     for before in (np.zeros(6), np.full(6, 2.0)):

@@ -4,19 +4,12 @@ import numpy as np
 import pytest
 from rerun.chunk import RrdReader
 
-from common.compare import DEVIATES, REPRODUCED, SAME_ORDER
 from common.tables import read_table
 
 
 @pytest.fixture
 def results(results_of):
     return results_of("p4_bcm_hybrid")
-
-
-def test_every_check_row_has_a_verdict(results):
-    skip = ("setting", "calib", "machine-dependent")
-    checks = [r for r in read_table(results / "comparison.csv") if not r["verdict"].startswith(skip)]
-    assert len(checks) > 35 and all(r["verdict"] in (REPRODUCED, SAME_ORDER, DEVIATES) for r in checks)
 
 
 def test_table1_has_all_96_trainings(results):

@@ -3,14 +3,14 @@
 seed: 1  # camera noise, NN initialisation and data division, the 21 random targets
 
 plant:                             # see plant.py for the equations and README.md for every source
-  length_mm: 41.0                  # inferred from Fig. 6 / Fig. 11 (position error / angle error)
-  wire_offset_mm: 4.0              # r, inside the 8.8 mm bore (Sec. II)
-  reel_radius_mm: 6.0              # R1: +-pi/9 motor -> +-pi/6 bending limit when tight
-  wire_stiffness_n_per_mm: 100.0   # 0.45 mm steel rope over ~150 mm
-  bending_stiffness_nmm_per_rad: 40.0
+  length_mm: 41.0                  # inferred: Fig. 6 max displacement / max angle error = 1.0775 / 0.0526 = L |dP/dphi|
+  wire_offset_mm: 4.0              # r: wires inside the 8.8 mm bore (Sec. II), 0.4 mm from the wall
+  reel_radius_mm: 6.0              # R1: +-pi/9 of motor (Sec. IV-B) for the +-pi/6 bending limit: r/R1 = 2/3
+  wire_stiffness_n_per_mm: 100.0   # 0.45 mm steel rope, EA ~ 15 kN over a ~150 mm path
+  bending_stiffness_nmm_per_rad: 40.0  # notched Nitinol joint: ~20 N mm to bend 0.5 rad
   friction_torque_nmm: 10.0        # 0.25 rad of springback: Fig. 7's loop wide near zero, narrow at the ends
-  bend_limit_rad: 0.5236           # pi/6, Sec. IV-C
-  camera_noise_mm: 0.05
+  bend_limit_rad: 0.5236           # Sec. IV-C: "the limit deformation angle is about +-pi/6"
+  camera_noise_mm: 0.05            # tip-position noise: ~0.1 mm pixels, half-pixel edge accuracy
   wire_states:                     # one plant, two settings of its slack length
     tight: {slack_mm: 0.0}
     slack:                         # calibrated: the loading branch passes Fig. 9's data pair (role: calibration)

@@ -49,8 +49,9 @@ class NNInverse:
 def fit_kmpc_model(x: np.ndarray, u: np.ndarray, legendre_order: int, ridge_grid) -> KoopmanPredictor:
     """Eqs. (18), (26), (27): EDMD on the snapshot pairs (x[k], u[k]) -> x[k+1] with the Legendre lift.
 
-    The lift is [x, P_1(xi), ..., P_order(xi)] with xi the min-max normalised angle (DESIGN.md: x / max|x|
-    loses rank at order 28); the paper's overall factor e and the u / e block only rescale A and B.
+    The lift is [x, P_1(xi), ..., P_order(xi)] with xi the min-max normalised angle (x / max|x|
+    lost rank at order 28 on this one-sided sweep); the paper's overall factor e and the u / e block only
+    rescale A and B.
     80 pairs from one slow sweep leave [A B] ill-determined (u and x move together), and the plain fit's
     A is unstable; Sec. III-B allows regularisation and judges convergence by the eigenvalues, so the
     ridge is the smallest of ``ridge_grid`` whose A has all eigenvalues inside the unit circle.

@@ -36,19 +36,18 @@ from common.kinematics import planar_arc_angle, planar_arc_tip
 
 @dataclass(frozen=True)
 class ManipulatorParameters:
-    """Every parameter with its source; config.yaml's ``plant`` block overrides these."""
+    """The plant's parameters. Their values, units and sources are written once, in config.yaml's
+    ``plant`` block (its schema requires every one); ``make_plant`` builds the plant from it."""
 
-    length_mm: float = (
-        41.0  # inferred: Fig. 6 max displacement / max angle error = 1.0775 / 0.0526 = L |dP/dphi|
-    )
-    wire_offset_mm: float = 4.0  # r: wires inside the 8.8 mm bore (Sec. II), 0.4 mm from the wall
-    reel_radius_mm: float = 6.0  # R1: +-pi/9 of motor (Sec. IV-B) for the +-pi/6 bending limit: r/R1 = 2/3
-    wire_stiffness_n_per_mm: float = 100.0  # 0.45 mm steel rope, EA ~ 15 kN over a ~150 mm path
-    bending_stiffness_nmm_per_rad: float = 40.0  # notched Nitinol joint: ~20 N mm to bend 0.5 rad
-    friction_torque_nmm: float = 10.0  # tau_f = 0.25 rad x K_b: the loop of Fig. 7 is wide near zero
-    slack_mm: float = 0.0  # 0 = tight; the slack state's value is set in config (see README)
-    bend_limit_rad: float = np.pi / 6  # Sec. IV-C: "the limit deformation angle is about +-pi/6"
-    camera_noise_mm: float = 0.05  # tip-position noise: ~0.1 mm pixels, half-pixel edge accuracy
+    length_mm: float
+    wire_offset_mm: float
+    reel_radius_mm: float
+    wire_stiffness_n_per_mm: float
+    bending_stiffness_nmm_per_rad: float
+    friction_torque_nmm: float
+    bend_limit_rad: float
+    camera_noise_mm: float
+    slack_mm: float  # of the wire state, config.yaml's wire_states: 0 when tight
 
     def method1_gain(self) -> float:
         """phi / u of Method 1 (eq. 6 with i = 1): phi = -(R1 / r) u."""
@@ -136,14 +135,13 @@ class SlackWireManipulator:
 
 
 def make_plant(plant_cfg: dict, wire_state: str) -> SlackWireManipulator:
-    """The plant of config.yaml in its ``tight`` or ``slack`` wire state (one plant, two settings)."""
+    """The plant of config.yaml's ``plant`` block in its ``tight`` or ``slack`` wire state (one plant,
+    two settings of its slack length: given, or calibrated to pass a data pair)."""
     cfg = dict(plant_cfg)
-    states = cfg.pop("wire_states")
-    params = ManipulatorParameters(**cfg)
-    state = states[wire_state]
-    if "slack_mm" in state:
-        slack = state["slack_mm"]
-    else:
+    state = cfg.pop("wire_states")[wire_state]
+    params = ManipulatorParameters(**cfg, slack_mm=float(state.get("slack_mm", 0.0)))
+    if "slack_from_pair" in state:
         pair = state["slack_from_pair"]
         slack = params.slack_for_pair(pair["motor_angle_rad"], pair["deformation_rad"])
-    return SlackWireManipulator(replace(params, slack_mm=float(slack)))
+        params = replace(params, slack_mm=float(slack))
+    return SlackWireManipulator(params)

@@ -35,6 +35,9 @@ RUNS = {
     "selective_slack": Run("selective", "slack", (*_PLANT, "identification", "selective", "cosine", *_KMPC)),
 }
 
+#: every run writes one Rerun recording, named like it
+RECORDINGS = list(RUNS)
+
 #: Table II's slack row is rerun at the default seed and this many more (rule p1_seed_row, one per seed)
 EXTRA_SEEDS = 10
 

@@ -18,7 +18,7 @@ rule p1_all:
     input:
         expand(f"{P1R}/figures/{{fig}}.{{ext}}", fig=p1.FIGURES, ext=["png", "pdf"]),
         expand(f"{P1R}/tables/{{t}}.{{ext}}", t=p1.TABLES, ext=["csv", "md"]),
-        expand(f"{P1R}/recordings/{{e}}.rrd", e=p1.RUNS),
+        expand(f"{P1R}/recordings/{{r}}.rrd", r=p1.RECORDINGS),
         f"{P1R}/comparison.csv",
         f"{P1R}/claims.csv",
 

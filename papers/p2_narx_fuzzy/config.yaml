@@ -3,20 +3,20 @@ seed: 2  # excitation phases and frequencies, camera noise, NN initialisation an
 
 plant:                               # see plant.py; every value's source is in README.md
   sample_time_s: 0.05                # Sec. 3.3
-  section_length_mm: 296.5           # Table 1: 593 mm, two sections
+  section_length_mm: 296.5           # Table 1: 593 mm in two sections (equal split assumed)
   backbone_diameter_mm: 1.0          # Table 1
   youngs_modulus_gpa: 203.0          # Table 1
-  tendon_radius_mm: 15.0
-  tendon_stiffness_n_per_mm: 1.0
-  pretension_mm: 0.5
-  spool_radius_mm: 10.0
-  linear_mass_g_per_mm: 0.08
-  mode_frequency_hz: 2.5
-  mode_damping: 0.08
-  servo_speed_deg_s: 354.0           # AX-12A datasheet: 59 RPM
-  servo_resolution_deg: 0.29296875   # AX-12: 300 deg / 1024
-  servo_margin_units: 1
-  camera_noise_mm: 0.5
+  tendon_radius_mm: 15.0             # spacer radius: not given; a 30 mm spacer disc (assumed)
+  tendon_stiffness_n_per_mm: 1.0     # 0.5 mm nylon line (E ~ 3 GPa) over ~600 mm: EA / l
+  pretension_mm: 0.5                 # reel-in at the servos' zero, so that every tendon starts taut
+  spool_radius_mm: 10.0              # AX-12 horn spool (assumed)
+  linear_mass_g_per_mm: 0.08         # backbone 6 g/m + a ~2 g spacer every 30 mm (Table 1's spacing)
+  mode_frequency_hz: 2.5             # first bending mode of a 0.6 m tendon arm: order of Hz (assumed)
+  mode_damping: 0.08                 # lightly damped (steel backbone, little friction)
+  servo_speed_deg_s: 354.0           # AX-12A: 59 RPM no-load at 12 V
+  servo_resolution_deg: 0.29296875   # AX-12: 0..1023 over 300 deg
+  servo_margin_units: 1              # AX-12 compliance margin default
+  camera_noise_mm: 0.5               # A4tech PK7 at ~1 m: ~1.5 mm per pixel, 1/3 pixel triangulation
   base_x_mm: 40.0                    # the frame: see README ("Where the arm stands")
   base_y_mm: 150.0
   base_z_mm: -30.0

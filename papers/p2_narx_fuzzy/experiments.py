@@ -10,13 +10,7 @@ from common.simulate import Trajectory, run_closed_loop, run_open_loop
 from common.workflow import rng_for
 from papers.p2_narx_fuzzy.fuzzy import TaskSpacePID
 from papers.p2_narx_fuzzy.narx import NarxPlant, fit_narx, free_run, one_step, static_gain
-from papers.p2_narx_fuzzy.plant import ArmParameters, TendonArm
-
-
-def make_arm(cfg: dict) -> TendonArm:
-    c = dict(cfg["plant"])
-    dt = c.pop("sample_time_s")
-    return TendonArm(ArmParameters(**c), dt)
+from papers.p2_narx_fuzzy.plant import TendonArm, make_plant
 
 
 def multisine(cfg: dict, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -40,7 +34,7 @@ def multisine(cfg: dict, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarr
 def collect(cfg: dict, record: str) -> dict[str, np.ndarray]:
     """A multi-sine record on the arm (``record`` = 'training' or 'validation': independent draws)."""
     q, f, A = multisine(cfg, rng_for(cfg["seed"], f"excitation_{record}"))
-    traj = run_open_loop(make_arm(cfg), q[1:], rng_for(cfg["seed"], f"camera_{record}"))
+    traj = run_open_loop(make_plant(cfg["plant"]), q[1:], rng_for(cfg["seed"], f"camera_{record}"))
     # traj.y[k] is measured after q[k] (k >= 1) has been applied for one sample; q[0] is the start
     return {"q": q, "x": traj.y, "tip": traj.extras["tip_mm"], "frequencies_hz": f, "amplitudes_deg": A,
             "t": traj.t}  # fmt: skip
@@ -73,7 +67,7 @@ def fit_quality(measured: np.ndarray, estimated: np.ndarray) -> dict[str, np.nda
 
 def arm_at_home(cfg: dict) -> TendonArm:
     """The simulated arm settled at the servos' home goals (the excitation's centre)."""
-    arm = make_arm(cfg)
+    arm = make_plant(cfg["plant"])
     arm.reset(rng_for(cfg["seed"], "home"))
     for _ in range(40):
         arm.step(np.full(6, cfg["excitation"]["centre_deg"]))

@@ -4,7 +4,8 @@ For each axis, e and de/dt (normalised by their ranges and clipped to [-1, 1]) f
 NB..PB each; rule (i, j) proposes Kp' and Kd' in {S = 0, B = 1} and alpha in {2..5}; the outputs are the
 firing-weighted averages (product inference, singleton consequents, as Zhao et al.). Then
 Kp = Kp_min + (Kp_max - Kp_min) Kp', Kd likewise (eq. 6), Ki = Kp^2 / (alpha Kd) (eq. 9).
-scikit-fuzzy's Mamdani control API does not compute this (DESIGN.md), so it is written here in numpy.
+scikit-fuzzy's Mamdani control API does not compute this (its Kp' was off by up to 0.24 when tried),
+so it is written here in numpy.
 """
 
 from __future__ import annotations

@@ -35,25 +35,26 @@ DISTAL_DEG = (60.0, 180.0, 300.0)
 
 @dataclass(frozen=True)
 class ArmParameters:
-    """Every parameter with its source; config.yaml's ``plant`` block overrides these."""
+    """The plant's parameters. Their values, units and sources are written once, in config.yaml's
+    ``plant`` block (its schema requires every one); ``make_plant`` builds the plant from it."""
 
-    section_length_mm: float = 296.5  # Table 1: 593 mm in two sections (equal split assumed)
-    backbone_diameter_mm: float = 1.0  # Table 1
-    youngs_modulus_gpa: float = 203.0  # Table 1
-    tendon_radius_mm: float = 15.0  # spacer radius: not given; a 30 mm spacer disc (assumed)
-    tendon_stiffness_n_per_mm: float = 1.0  # 0.5 mm nylon line (E ~ 3 GPa) over ~600 mm: EA / l
-    pretension_mm: float = 0.5  # reel-in at the servos' zero, so that every tendon starts taut
-    spool_radius_mm: float = 10.0  # AX-12 horn spool (assumed)
-    linear_mass_g_per_mm: float = 0.08  # backbone 6 g/m + a ~2 g spacer every 30 mm (Table 1's spacing)
-    mode_frequency_hz: float = 2.5  # first bending mode of a 0.6 m tendon arm: order of Hz (assumed)
-    mode_damping: float = 0.08  # lightly damped (steel backbone, little friction)
-    servo_speed_deg_s: float = 354.0  # AX-12A: 59 RPM no-load at 12 V
-    servo_resolution_deg: float = 300.0 / 1024  # AX-12: 0..1023 over 300 deg
-    servo_margin_units: int = 1  # AX-12 compliance margin default
-    camera_noise_mm: float = 0.5  # A4tech PK7 at ~1 m: ~1.5 mm per pixel, 1/3 pixel triangulation
-    base_x_mm: float = 40.0  # the frame: see README
-    base_y_mm: float = 150.0
-    base_z_mm: float = -30.0
+    section_length_mm: float
+    backbone_diameter_mm: float
+    youngs_modulus_gpa: float
+    tendon_radius_mm: float
+    tendon_stiffness_n_per_mm: float
+    pretension_mm: float
+    spool_radius_mm: float
+    linear_mass_g_per_mm: float
+    mode_frequency_hz: float
+    mode_damping: float
+    servo_speed_deg_s: float
+    servo_resolution_deg: float
+    servo_margin_units: int
+    camera_noise_mm: float
+    base_x_mm: float
+    base_y_mm: float
+    base_z_mm: float
 
     @property
     def bending_stiffness(self) -> float:
@@ -163,3 +164,10 @@ class TendonArm:
     def true_state(self) -> dict[str, np.ndarray]:
         return {"tip_mm": self.tip(), "servo_deg": self.q.copy(), "bend_rad": self.mode[:4].copy(),
                 "tension_n": self.tensions()}  # fmt: skip
+
+
+def make_plant(plant_cfg: dict) -> TendonArm:
+    """The arm of config.yaml's ``plant`` block (units in the keys), sampled at ``sample_time_s``."""
+    c = dict(plant_cfg)
+    dt = c.pop("sample_time_s")
+    return TendonArm(ArmParameters(**c), dt)

@@ -10,6 +10,9 @@ GAINS = ("fuzzy", "fixed")
 #: the closed loops of Figs. 13 and 14: control_<plant>_<target>_<gains>
 RUNS = [f"control_{p}_{t}_{g}" for p in PLANTS for t in TARGETS for g in GAINS]
 
+#: every closed loop writes one Rerun recording, named like it
+RECORDINGS = list(RUNS)
+
 #: the paper's figures, file stem -> caption
 FIGURES = {
     "fig04_excitation": "Fig. 4: the multi-sine excitation (eq. 1) of the six servos.",

@@ -12,7 +12,7 @@ rule p2_all:
     input:
         expand(f"{P2R}/figures/{{fig}}.{{ext}}", fig=p2.FIGURES, ext=["png", "pdf"]),
         expand(f"{P2R}/tables/{{t}}.{{ext}}", t=p2.TABLES, ext=["csv", "md"]),
-        expand(f"{P2R}/recordings/{{r}}.rrd", r=p2.RUNS),
+        expand(f"{P2R}/recordings/{{r}}.rrd", r=p2.RECORDINGS),
         f"{P2R}/comparison.csv",
         f"{P2R}/claims.csv",
 

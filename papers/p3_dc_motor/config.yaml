@@ -6,18 +6,18 @@ plant:
   sample_time_s: 0.1           # p3 Sec. III-A
   count_window_samples: 1      # k of Sec. II-E, in samples: counts(t) - counts(t - k); not stated, one sample
   lowpass_time_constant_s: 0.1 # Sec. II-E names a low-pass filter, no constant: first order, one sample
-  rated_voltage_v: 12.0        # Sec. II-E rating
+  rated_voltage_v: 12.0        # p3 Sec. II-E: "rated at 12 V, 260 RPM"
   rated_speed_rpm: 260.0       # Sec. II-E rating (output shaft, no load)
-  gear_ratio: 160.0            # Sec. II-E
-  pulses_per_motor_rev: 3      # Sec. II-E (480 per output revolution = 3 x 160)
-  full_duty_voltage_v: 11.84   # Sec. III-A, measured at full duty
-  pwm_levels: 255              # Sec. III-A, 8-bit PWM
-  resistance_ohm: 16.0         # N20-class 12 V gear motor: stall about 0.75 A
-  inductance_h: 0.002          # same class: 1..3 mH
-  no_load_current_a: 0.07      # same class: 0.05..0.1 A
+  gear_ratio: 160.0            # p3 Sec. II-E
+  pulses_per_motor_rev: 3      # p3 Sec. II-E: 3 rising edges per encoder-disc revolution
+  full_duty_voltage_v: 11.84   # p3 Sec. III-A: multimeter at full duty
+  pwm_levels: 255              # p3 Sec. III-A: 8-bit PWM, 0..255
+  resistance_ohm: 16.0         # 12 V micro gear motors (N20 class) stall near 0.75 A: R = 12 / 0.75
+  inductance_h: 0.002          # same class, 1..3 mH; L/R = 0.13 ms, far below the 0.1 s sampling
+  no_load_current_a: 0.07      # same class' datasheets: 0.05..0.1 A no-load at 12 V
   coulomb_share: 0.5           # no-load friction split evenly into Coulomb and viscous (no source: assumed)
-  mechanical_time_constant_s: 0.03  # micro-motor datasheets: 10..40 ms
-  substep_s: 0.001             # integration sub-step
+  mechanical_time_constant_s: 0.03  # micro-motor datasheets: 10..40 ms; sets J
+  substep_s: 0.001             # integration sub-step (exact for the linear part)
 
 collect:                       # Sec. III-A: 10 s step at full duty, 100 samples
   duration_s: 10.0

@@ -30,20 +30,21 @@ RPM_PER_RAD_S = 60.0 / (2.0 * np.pi)
 
 @dataclass(frozen=True)
 class MotorParameters:
-    """Every parameter with its source; the defaults are overridden by config.yaml's ``plant`` block."""
+    """The plant's parameters. Their values, units and sources are written once, in config.yaml's
+    ``plant`` block (its schema requires every one); ``make_plant`` builds the plant from it."""
 
-    rated_voltage_v: float = 12.0  # p3 Sec. II-E: "rated at 12 V, 260 RPM"
-    rated_speed_rpm: float = 260.0  # p3 Sec. II-E, output shaft, no load
-    gear_ratio: float = 160.0  # p3 Sec. II-E
-    pulses_per_motor_rev: int = 3  # p3 Sec. II-E: 3 rising edges per encoder-disc revolution
-    full_duty_voltage_v: float = 11.84  # p3 Sec. III-A: multimeter at full duty
-    pwm_levels: int = 255  # p3 Sec. III-A: 8-bit PWM, 0..255
-    resistance_ohm: float = 16.0  # 12 V micro gear motors (N20 class) stall near 0.75 A: R = 12 / 0.75
-    inductance_h: float = 2.0e-3  # same class, 1..3 mH; L/R = 0.13 ms, far below the 0.1 s sampling
-    no_load_current_a: float = 0.07  # same class' datasheets: 0.05..0.1 A no-load at 12 V
-    coulomb_share: float = 0.5  # share of the no-load friction torque that is Coulomb (rest viscous)
-    mechanical_time_constant_s: float = 0.03  # micro-motor datasheets: 10..40 ms; sets J
-    substep_s: float = 1.0e-3  # integration sub-step (exact for the linear part)
+    rated_voltage_v: float
+    rated_speed_rpm: float
+    gear_ratio: float
+    pulses_per_motor_rev: int
+    full_duty_voltage_v: float
+    pwm_levels: int
+    resistance_ohm: float
+    inductance_h: float
+    no_load_current_a: float
+    coulomb_share: float
+    mechanical_time_constant_s: float
+    substep_s: float
 
     @property
     def torque_constant(self) -> float:
@@ -148,9 +149,9 @@ class EncoderDCMotor:
         }
 
 
-def make_plant(cfg: dict) -> EncoderDCMotor:
-    """The plant from config.yaml's ``plant`` block (units in the keys)."""
-    c = dict(cfg)
+def make_plant(plant_cfg: dict) -> EncoderDCMotor:
+    """The motor of config.yaml's ``plant`` block (units in the keys), with its speed measurement chain."""
+    c = dict(plant_cfg)
     dt = c.pop("sample_time_s")
     window = c.pop("count_window_samples")
     tau = c.pop("lowpass_time_constant_s")

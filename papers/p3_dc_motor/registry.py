@@ -6,6 +6,9 @@ from __future__ import annotations
 #: the four models of Sec. III (Table I's three Koopman lifts and the transfer function)
 PREDICTORS = ("Koopman_1", "Koopman_2", "Koopman_3", "TF")
 
+#: the Rerun recordings: the step-response data, the open-loop comparison, and each MPC run
+RECORDINGS = ["step_response", "open_loop", *(f"mpc_{p}" for p in PREDICTORS)]
+
 #: the paper's figures, file stem -> caption
 FIGURES = {
     "fig07_step_response_data": "Fig. 7: input-output data of the full-duty step response.",

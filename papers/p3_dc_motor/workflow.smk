@@ -12,11 +12,9 @@ rule p3_all:
     input:
         expand(f"{P3R}/figures/{{fig}}.{{ext}}", fig=p3.FIGURES, ext=["png", "pdf"]),
         expand(f"{P3R}/tables/{{t}}.{{ext}}", t=p3.TABLES, ext=["csv", "md"]),
-        expand(f"{P3R}/recordings/mpc_{{p}}.rrd", p=p3.PREDICTORS),
-        f"{P3R}/recordings/step_response.rrd",
-        f"{P3R}/recordings/open_loop.rrd",
+        expand(f"{P3R}/recordings/{{r}}.rrd", r=p3.RECORDINGS),
         f"{P3R}/comparison.csv",
-        f"{P3R}/comparison.md",
+        f"{P3R}/claims.csv",
 
 
 rule p3_collect:

@@ -3,17 +3,17 @@ seed: 4
 
 plant:                               # see plant.py; sources in README.md
   sample_time_s: 0.05                # Sec. VI-A: the controller's sampling time
-  total_length_mm: 215.0
-  bellow_offset_mm: 25.0
-  free_length_mm: 110.5
-  extension_mm_per_bar: 20.0
-  play_thresholds_bar: [0.05, 0.1, 0.2, 0.3]
-  play_weights: [0.15, 0.1, 0.08, 0.07]
-  pressure_tau_s: 0.5
+  total_length_mm: 215.0             # s1 + s2: sized so that the circle of Sec. VI-A (r 115 at z 165) is inside
+  bellow_offset_mm: 25.0             # r_s = d: bellows of a ~80 mm trunk (Fig. 2(b)), assumed
+  free_length_mm: 110.5              # unpressurised bellow length: 3 mm above L/2, the wire's pretension
+  extension_mm_per_bar: 20.0         # a PBHA bellow extends tens of mm over 0..2 bar (assumed)
+  play_thresholds_bar: [0.05, 0.1, 0.2, 0.3]  # Prandtl-Ishlinskii play widths (assumed)
+  play_weights: [0.15, 0.1, 0.08, 0.07]  # fraction of the extension that is hysteretic
+  pressure_tau_s: 0.5                # first order: ~2 s (4 tau) to settle, Sec. V
   max_pressure_bar: 2.0              # Sec. IV-A
-  sag_rad_per_m: 0.4
-  length_noise_mm: 0.05
-  tip_noise_mm: 0.137                # Sec. V: OptiTrack mean reconstruction error
+  sag_rad_per_m: 0.4                 # self-weight: extra bend per metre of horizontal head offset (assumed)
+  length_noise_mm: 0.05              # wire potentiometers
+  tip_noise_mm: 0.137                # OptiTrack: the paper's mean reconstruction error (Sec. V)
 
 data:
   levels_bar: [0.0, 0.6, 1.2, 1.8]   # Sec. V: 4^6 full factorial

@@ -9,20 +9,13 @@ from pathlib import Path
 import numpy as np
 
 from common.nn import FittedNet
+from common.simulate import run_closed_loop
 from common.workflow import rng_for
 from papers.p4_bcm_hybrid.control import CascadedPI, HybridIK, arc_to_nn
 from papers.p4_bcm_hybrid.kinematics import arc_parameters, forward
 from papers.p4_bcm_hybrid.networks import SigmoidNet, train_mlp_momentum, train_separate_learning
-from papers.p4_bcm_hybrid.plant import PneumaticTrunk, TrunkParameters
+from papers.p4_bcm_hybrid.plant import PneumaticTrunk, make_plant, saturate
 from papers.p4_bcm_hybrid.registry import ALGORITHMS, LM_NETWORKS, NETWORKS
-
-
-def make_trunk(cfg: dict) -> PneumaticTrunk:
-    c = dict(cfg["plant"])
-    dt = c.pop("sample_time_s")
-    c["play_thresholds_bar"] = tuple(c["play_thresholds_bar"])
-    c["play_weights"] = tuple(c["play_weights"])
-    return PneumaticTrunk(TrunkParameters(**c), dt)
 
 
 def settle(trunk: PneumaticTrunk, pressures, samples: int) -> np.ndarray:
@@ -44,7 +37,7 @@ def pcc_poses(lengths: np.ndarray, d: float) -> dict[str, np.ndarray]:
 def factorial_data(cfg: dict) -> dict[str, np.ndarray]:
     """Sec. V / Fig. 12: the 4^6 full-factorial pressure design (0, 0.6, 1.2, 1.8 bar), applied one after
     another, each held until steady; lengths by the potentiometers, the tip by the OptiTrack."""
-    trunk = make_trunk(cfg)
+    trunk = make_plant(cfg["plant"])
     trunk.reset(rng_for(cfg["seed"], "factorial"))
     levels = cfg["data"]["levels_bar"]
     n_settle = cfg["data"]["settle_samples"]
@@ -59,7 +52,7 @@ def factorial_data(cfg: dict) -> dict[str, np.ndarray]:
 def random_data(cfg: dict, n: int, name: str) -> dict[str, np.ndarray]:
     """Fresh samples: random pressure sets in [0, 2] bar, applied one after another (validation)."""
     rng = rng_for(cfg["seed"], name)
-    trunk = make_trunk(cfg)
+    trunk = make_plant(cfg["plant"])
     trunk.reset(rng)
     P, L, X = [], [], []
     for p in rng.uniform(0.0, cfg["plant"]["max_pressure_bar"], size=(n, 6)):
@@ -72,7 +65,7 @@ def random_data(cfg: dict, n: int, name: str) -> dict[str, np.ndarray]:
 def clusters(cfg: dict) -> dict[str, np.ndarray]:
     """Fig. 4: the paper's four pressure sets, each applied ten times after a random earlier pressure set."""
     rng = rng_for(cfg["seed"], "clusters")
-    trunk = make_trunk(cfg)
+    trunk = make_plant(cfg["plant"])
     trunk.reset(rng)
     sets = np.array(cfg["data"]["cluster_sets_bar"])
     tips = np.zeros((len(sets), cfg["data"]["cluster_repeats"], 3))
@@ -244,53 +237,85 @@ def lissajous_path(cfg: dict) -> dict[str, np.ndarray]:
     return {"targets": np.column_stack([x, y, np.full(t.size, c["z_mm"])]), "base": base, "t": t}
 
 
+class MobileTrunk:
+    """The trunk on its mobile base as a ``common.simulate`` plant: ``u`` = the six pressure commands
+    [bar] and the base's (x, y) [mm]; ``y`` = the six measured lengths [mm] every sample and the OptiTrack
+    tip [mm], measured once per update step (every ``tip_every`` samples, Sec. VI) and held in between."""
+
+    def __init__(self, trunk: PneumaticTrunk, tip_every: int):
+        self.trunk, self.tip_every, self.dt = trunk, int(tip_every), trunk.dt
+
+    def reset(self, rng: np.random.Generator) -> np.ndarray:
+        """The trunk at rest at zero pressure, read once on reset and again as the run starts."""
+        self.k, self.tip = 0, np.full(3, np.nan)
+        self.trunk.reset(rng)
+        return np.r_[self.trunk.measure_lengths(), self.tip]
+
+    def step(self, u) -> np.ndarray:
+        u = np.asarray(u, float)
+        self.trunk.move_base(u[6:])
+        lengths = self.trunk.step(u[:6])
+        self.k += 1
+        if self.k % self.tip_every == 0:
+            self.tip = self.trunk.tip()
+        return np.r_[lengths, self.tip]
+
+    @property
+    def true_state(self) -> dict[str, np.ndarray]:
+        return {**self.trunk.true_state, "arcs": np.array(self.trunk.arcs)}
+
+
+class PathTracker:
+    """Sec. VI's controller: at the start of each update step (every ``n`` samples) the hybrid IK gives the
+    desired lengths for the target relative to the base (``r`` = target [mm], base (x, y) [mm]) and the
+    pressure network the nominal P0; open loop holds P0 for the step, closed loop runs the cascaded PI
+    from it. The base is commanded to the reference's position. ``desired`` keeps each step's lengths."""
+
+    def __init__(self, ik: HybridIK, pressure_net, pi: CascadedPI | None, n: int, p_max: float):
+        self.ik, self.pressure_net, self.pi, self.n, self.p_max = ik, pressure_net, pi, int(n), p_max
+
+    def reset(self) -> None:
+        self.k, self.epsilon, self.desired = 0, 1.0, []
+
+    def step(self, y, r) -> np.ndarray:
+        l_a, target, base = np.asarray(y[:6], float), np.asarray(r[:3], float), np.asarray(r[3:5], float)
+        if self.k % self.n == 0:
+            l_d = self.ik.lengths(target - np.append(base, 0.0))
+            self.p_hat = self.pressure_net.predict(l_d[None, :])[0]
+            self.desired.append(l_d)
+            if self.pi is not None:
+                self.pi.start_step(l_d, l_a, self.p_hat, self.epsilon)
+        if self.pi is not None:
+            self.p_hat = self.pi.step(l_a, self.p_hat)
+        self.k += 1
+        self.epsilon = saturate(self.p_hat, self.p_max)[1]  # what the valves apply: eqs. (10)-(11)
+        return np.r_[self.p_hat, base]
+
+
 def run_path(
     cfg: dict, nets: dict, path: dict, update_hz: float, closed_loop: bool, name: str
 ) -> dict[str, np.ndarray]:
-    """Track a path point by point: for each target the base moves, the hybrid IK gives the desired
-    lengths (relative to the base), the pressure network the nominal P0; open loop holds P0 for the
-    update step, closed loop runs the cascaded PI from it. The tip is measured at the end of each step."""
-    trunk = make_trunk(cfg)
-    trunk.reset(rng_for(cfg["seed"], f"path_{name}"))
+    """Track a path point by point (Sec. VI) through ``common.simulate``: each target is held for one
+    update step of ``n`` control periods, with the base where the path puts it. Returns per update step
+    the measured tip at its end, the trunk's arcs, the true lengths of every period and the desired ones."""
     dt = cfg["plant"]["sample_time_s"]
     n = int(1.0 / update_hz / dt + 1e-9)  # control periods per update step: 40, 60 (3 s at "0.33 Hz"), 100
-    ik = hybrid_ik(cfg, nets)
     c = cfg["controller"]
-    pi = CascadedPI(
-        nets["forward"],
-        c["eta"],
-        c["w_p"],
-        c["w_i"],
-        c["k0"],
-        cfg["plant"]["max_pressure_bar"],
-        block_diagonal=c["block_diagonal_jacobian"],
-    )
-    tips, lengths_log, desired_log, arcs = [], [], [], []
-    l_a = trunk.measure_lengths()
-    for target, base in zip(path["targets"], path["base"], strict=True):
-        trunk.move_base(base)
-        rel = target - np.append(base, 0.0)
-        l_d = ik.lengths(rel)
-        p_hat = nets["pressure"].predict(l_d[None, :])[0]
-        if closed_loop:
-            pi.start_step(l_d, l_a, p_hat, trunk.epsilon)
-        trace = []
-        for _ in range(n):
-            if closed_loop:
-                p_hat = pi.step(l_a, p_hat)
-            l_a = trunk.step(p_hat)
-            trace.append(trunk.lengths.copy())
-        tips.append(trunk.tip())
-        arcs.append(np.array(trunk.arcs))
-        lengths_log.append(np.array(trace))
-        desired_log.append(l_d)
+    p_max = cfg["plant"]["max_pressure_bar"]
+    pi = CascadedPI(nets["forward"], c["eta"], c["w_p"], c["w_i"], c["k0"], p_max,
+                    block_diagonal=c["block_diagonal_jacobian"]) if closed_loop else None  # fmt: skip
+    tracker = PathTracker(hybrid_ik(cfg, nets), nets["pressure"], pi, n, p_max)
+    reference = np.repeat(np.hstack([path["targets"], path["base"]]), n, axis=0)
+    plant = MobileTrunk(make_plant(cfg["plant"]), n)
+    traj = run_closed_loop(plant, tracker, np.vstack([reference, reference[-1:]]), len(reference),
+                           rng_for(cfg["seed"], f"path_{name}"))  # fmt: skip
     out = {
-        "tips": np.array(tips),
+        "tips": traj.y[n::n, 6:9],
         "targets": path["targets"],
         "base": path["base"],
-        "arcs": np.array(arcs),
-        "lengths": np.array(lengths_log),
-        "desired": np.array(desired_log),
+        "arcs": traj.extras["arcs"][n::n],
+        "lengths": traj.extras["lengths_mm"][1:].reshape(len(path["targets"]), n, 6),
+        "desired": np.array(tracker.desired),
         "step_s": np.array(n * dt),
     }
     if closed_loop:

@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from common.kinematics import chained_backbone
+
 PSI = np.deg2rad([0.0, 120.0, 240.0])  # bellow n at angle psi_n around the backbone (Fig. 2(b))
 
 
@@ -53,11 +55,10 @@ def forward(arcs, base=None) -> dict[str, np.ndarray]:
 
 
 def backbone(arcs, base=None, n: int = 10) -> np.ndarray:
-    """Points along both segments (for plots and 3-D recordings), (2 n + 1, 3)."""
-    T = np.eye(4) if base is None else np.asarray(base, float)
-    pts = [T[:3, 3].copy()]
-    for s, beta, kappa in arcs:
-        for f in np.linspace(0, 1, n + 1)[1:]:
-            pts.append((T @ segment_transform((s * f, beta, kappa)))[:3, 3])
-        T = T @ segment_transform((s, beta, kappa))
-    return np.array(pts)
+    """Points along both segments (for plots and 3-D recordings), (2 n + 1, 3), by eq. (3) per segment."""
+
+    def partial(arc, f):
+        s, beta, kappa = arc
+        return segment_transform((s * f, beta, kappa))
+
+    return chained_backbone(partial, arcs, base, n)

@@ -27,21 +27,20 @@ from papers.p4_bcm_hybrid.kinematics import arc_parameters, forward
 
 @dataclass(frozen=True)
 class TrunkParameters:
-    """Every parameter with its source; config.yaml's ``plant`` block overrides these."""
+    """The plant's parameters. Their values, units and sources are written once, in config.yaml's
+    ``plant`` block (its schema requires every one); ``make_plant`` builds the plant from it."""
 
-    total_length_mm: float = (
-        215.0  # s1 + s2: sized so that the circle of Sec. VI-A (r 115 at z 165) is inside
-    )
-    bellow_offset_mm: float = 25.0  # r_s = d: bellows of a ~80 mm trunk (Fig. 2(b)), assumed
-    free_length_mm: float = 110.5  # unpressurised bellow length: 3 mm above L/2, the wire's pretension
-    extension_mm_per_bar: float = 20.0  # a PBHA bellow extends tens of mm over 0..2 bar (assumed)
-    play_thresholds_bar: tuple = (0.05, 0.1, 0.2, 0.3)  # Prandtl-Ishlinskii play widths (assumed)
-    play_weights: tuple = (0.15, 0.1, 0.08, 0.07)  # fraction of the extension that is hysteretic
-    pressure_tau_s: float = 0.5  # first order: ~2 s (4 tau) to settle, Sec. V
-    max_pressure_bar: float = 2.0  # Sec. IV-A
-    sag_rad_per_m: float = 0.4  # self-weight: extra bend per metre of horizontal head offset (assumed)
-    length_noise_mm: float = 0.05  # wire potentiometers
-    tip_noise_mm: float = 0.137  # OptiTrack: the paper's mean reconstruction error (Sec. V)
+    total_length_mm: float
+    bellow_offset_mm: float
+    free_length_mm: float
+    extension_mm_per_bar: float
+    play_thresholds_bar: tuple
+    play_weights: tuple
+    pressure_tau_s: float
+    max_pressure_bar: float
+    sag_rad_per_m: float
+    length_noise_mm: float
+    tip_noise_mm: float
 
 
 def saturate(p_hat: np.ndarray, p_max: float) -> tuple[np.ndarray, float]:
@@ -150,3 +149,12 @@ class PneumaticTrunk:
             "tip_mm": self.tip(noisy=False),
             "base_mm": self.base_xy.copy(),
         }
+
+
+def make_plant(plant_cfg: dict) -> PneumaticTrunk:
+    """The trunk of config.yaml's ``plant`` block (units in the keys), sampled at ``sample_time_s``."""
+    c = dict(plant_cfg)
+    dt = c.pop("sample_time_s")
+    c["play_thresholds_bar"] = tuple(c["play_thresholds_bar"])
+    c["play_weights"] = tuple(c["play_weights"])
+    return PneumaticTrunk(TrunkParameters(**c), dt)

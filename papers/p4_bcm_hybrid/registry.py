@@ -14,6 +14,9 @@ RUNS = [
     "lissajous_open_0.33", "lissajous_closed_0.5", "lissajous_closed_0.33",
 ]  # fmt: skip
 
+#: every path run writes one Rerun recording, named like it
+RECORDINGS = list(RUNS)
+
 #: the paper's figures, file stem -> caption
 FIGURES = {
     "fig04_clusters": "Fig. 4: tip positions of four pressure sets, each reached ten times (hysteresis).",

@@ -15,7 +15,7 @@ rule p4_all:
     input:
         expand(f"{P4R}/figures/{{fig}}.{{ext}}", fig=p4.FIGURES, ext=["png", "pdf"]),
         expand(f"{P4R}/tables/{{t}}.{{ext}}", t=p4.TABLES, ext=["csv", "md"]),
-        expand(f"{P4R}/recordings/{{r}}.rrd", r=p4.RUNS),
+        expand(f"{P4R}/recordings/{{r}}.rrd", r=p4.RECORDINGS),
         f"{P4R}/comparison.csv",
         f"{P4R}/claims.csv",
 

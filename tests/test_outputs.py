@@ -1,0 +1,72 @@
+"""Tests that read every paper's workflow outputs, driven by each paper's registry (run `snakemake all`
+first). Paper-specific checks of the same outputs are in test_pN_outputs.py."""
+
+import importlib
+import math
+
+import pytest
+import yaml
+from rerun.chunk import RrdReader
+
+from common.compare import DEVIATES, REPRODUCED, SAME_ORDER
+from common.tables import read_table
+
+PAPERS = ("p1_kmpc", "p2_narx_fuzzy", "p3_dc_motor", "p4_bcm_hybrid")
+
+
+@pytest.fixture(params=PAPERS)
+def paper(request, results_of):
+    """(name, results folder, registry module) of one paper."""
+    name = request.param
+    return name, results_of(name), importlib.import_module(f"papers.{name}.registry")
+
+
+def test_every_check_row_is_read_from_its_table_and_judged(repo, paper):
+    name, results, _ = paper
+    published = yaml.safe_load((repo / "papers" / name / "published.yaml").read_text())
+    checks = {p["id"]: p for p in published["numbers"] if p["role"] == "check"}
+    rows = {r["id"]: r for r in read_table(results / "comparison.csv")}
+    assert checks and set(checks) <= set(rows)
+    for pid, p in checks.items():
+        where = p["reproduced"]
+        table = {r[next(iter(r))]: r for r in read_table(results / where["table"])}
+        ours = float(table[where["row"]][where["column"]])
+        got = float(rows[pid]["reproduced"])
+        assert (math.isnan(got) and math.isnan(ours)) or got == pytest.approx(ours, rel=1e-3), pid
+        assert rows[pid]["verdict"] in (REPRODUCED, SAME_ORDER, DEVIATES), pid
+
+
+def test_every_registered_figure_exists_as_png_and_pdf(paper):
+    _, results, registry = paper
+    for stem in registry.FIGURES:
+        for ext in ("png", "pdf"):
+            assert (results / "figures" / f"{stem}.{ext}").stat().st_size > 5000, (stem, ext)
+    drawn = {p.stem for p in (results / "figures").glob("*.png")}
+    assert drawn == set(registry.FIGURES), "a figure on disk that no rule draws, or the reverse"
+
+
+def test_every_registered_table_has_rows_in_csv_and_markdown(paper):
+    _, results, registry = paper
+    for stem in registry.TABLES:
+        assert read_table(results / "tables" / f"{stem}.csv"), stem
+        assert (results / "tables" / f"{stem}.md").read_text().count("\n|") >= 2, stem
+
+
+def test_every_recording_has_scalars_on_both_timelines_and_a_blueprint(paper):
+    _, results, registry = paper
+    for name in registry.RECORDINGS:
+        reader = RrdReader(results / "recordings" / f"{name}.rrd")
+        timelines = set().union(*(set(c.timeline_names) for c in reader.stream()))
+        assert {"step", "time"} <= timelines, name
+        assert reader.blueprints(), name
+
+
+def test_the_report_summarises_the_paper_and_links_its_figures(repo, paper):
+    name, results, registry = paper
+    report = (repo / "results" / "REPORT.md").read_text()
+    verdicts = [r["verdict"] for r in read_table(results / "comparison.csv")]
+    judged = [v for v in verdicts if v in (REPRODUCED, SAME_ORDER, DEVIATES)]
+    section = report[report.index(f"## {name}:"):]
+    assert f"{len(judged)} published numbers checked" in section.splitlines()[2]
+    for stem in registry.FIGURES:
+        assert f"[{stem}]({name}/figures/{stem}.png)" in report, stem

@@ -1,0 +1,124 @@
+"""The workflow reruns exactly what a change touches: a config key reruns the rules that read it, a
+library module the rules that import it, and nothing else (run `snakemake all` first: the dry runs
+start from a complete, up-to-date workflow)."""
+
+import modulefinder
+import os
+import re
+import subprocess
+import sys
+from contextlib import contextmanager
+
+import pytest
+
+from common.config import load_paper_config
+from common.workflow import code_inputs
+from papers.p1_kmpc import registry as p1
+
+PAPERS = ("p1_kmpc", "p2_narx_fuzzy", "p3_dc_motor", "p4_bcm_hybrid")
+
+
+def rule_scripts(repo) -> dict[str, str]:
+    """Every rule's script, read from the workflow files' text (rule name -> path from the repo root)."""
+    scripts = {}
+    for smk in [repo / "Snakefile", *sorted(repo.glob("papers/*/workflow.smk"))]:
+        text = smk.read_text()
+        for name, body in re.findall(r"^rule (\w+):\n((?:[ \t]+.*\n|\n)*)", text, re.M):
+            m = re.search(r'script:\s*\n\s+"([^"]+)"', body)
+            if m:
+                scripts[name] = os.path.normpath(os.path.relpath(smk.parent / m.group(1), repo))
+    return scripts
+
+
+def dry_run(repo, *args) -> list[dict]:
+    """The jobs `snakemake -n all` would run: rule, wildcards and reason of each."""
+    out = subprocess.run(
+        [sys.executable, "-m", "snakemake", "-n", "all", *args], cwd=repo, capture_output=True, text=True
+    )
+    assert out.returncode == 0, out.stdout + out.stderr
+    jobs = []
+    for block in re.split(r"\n(?=(?:local)?rule \w+:)", out.stdout):
+        m = re.match(r"(?:local)?rule (\w+):", block)
+        if not m:
+            continue
+        wc = re.search(r"^\s+wildcards: (.*)$", block, re.M)
+        reason = re.search(r"^\s+reason: (.*)$", block, re.M)
+        jobs.append({"rule": m.group(1), "wildcards": wc.group(1) if wc else "",
+                     "reason": reason.group(1) if reason else ""})  # fmt: skip
+    return jobs
+
+
+@contextmanager
+def touched(path):
+    """``path`` looks edited (mtime in the future) for the duration, then gets its mtime back."""
+    st = os.stat(path)
+    os.utime(path, (st.st_atime, st.st_mtime + 3600))
+    try:
+        yield
+    finally:
+        os.utime(path, (st.st_atime, st.st_mtime))
+
+
+def test_every_rule_script_is_found(repo):
+    scripts = rule_scripts(repo)
+    assert {"p1_run", "p2_control", "p3_mpc", "p4_path", "report"} <= set(scripts)
+    assert all((repo / s).is_file() for s in scripts.values())
+
+
+def test_code_inputs_are_the_project_modules_modulefinder_finds(repo):
+    """An independent oracle: the standard library's modulefinder, restricted to the repository."""
+    for script in set(rule_scripts(repo).values()):
+        finder = modulefinder.ModuleFinder(path=[str(repo)])
+        finder.run_script(str(repo / script))
+        found = {m for m in finder.modules if m.split(".")[0] in ("common", "papers")}
+        files = {m.replace(".", "/") + ".py" for m in found}
+        expected = {f for f in files if (repo / f).exists()}
+        ours = set(code_inputs(script, root=repo))
+        assert expected <= ours, (script, expected - ours)
+        assert {p for p in ours - expected if not p.endswith("__init__.py")} == {script}
+
+
+def test_the_workflow_is_up_to_date(repo):
+    assert dry_run(repo) == [], "run `snakemake all` before the tests"
+
+
+def test_changing_p1s_horizon_reruns_exactly_what_reads_the_mpc(repo):
+    jobs = dry_run(repo, "--config", "p1_kmpc={mpc: {horizon: 21}}")
+    direct = {(j["rule"], j["wildcards"]) for j in jobs if "params" in j["reason"].lower()}
+    mpc_runs = {f"experiment={name}" for name, run in p1.RUNS.items() if "mpc" in run.sections}
+    seed = load_paper_config(repo / "papers" / "p1_kmpc")["seed"]
+    seeds = {f"seed={s}" for s in range(seed, seed + p1.EXTRA_SEEDS + 1)}
+    assert direct == ({("p1_run", w) for w in mpc_runs} | {("p1_seed_row", w) for w in seeds}
+                      | {("p1_analysis", ""), ("p1_ablation", "")})  # fmt: skip
+    assert {j["rule"] for j in jobs} == {"p1_run", "p1_seed_row", "p1_analysis", "p1_ablation", "p1_tables",
+                                         "p1_seeds", "p1_figures", "p1_compare", "p1_all", "report", "all"}
+    assert "experiment=cosine_method1" not in {j["wildcards"] for j in jobs}
+
+
+def test_touching_a_library_module_reruns_exactly_the_rules_that_import_it(repo):
+    scripts = rule_scripts(repo)
+    importers = {rule for rule, s in scripts.items() if "common/koopman.py" in code_inputs(s, root=repo)}
+    assert {"p1_identify", "p3_identify"} <= importers
+    assert not any(r.startswith(("p2_", "p4_")) for r in importers)
+    with touched(repo / "common" / "koopman.py"):
+        jobs = dry_run(repo)
+    direct = {j["rule"] for j in jobs if "common/koopman.py" in j["reason"]}
+    assert direct == importers
+    downstream = [j for j in jobs if j["rule"] not in importers]
+    assert all("updated by another job" in j["reason"] for j in downstream if not j["rule"].endswith("all"))
+    assert not any(j["rule"].startswith(("p2_", "p4_")) for j in jobs)
+
+
+@pytest.mark.parametrize(
+    "override",
+    [
+        "p2_narx_fuzzy={control: {near_target_mm: [1.0e6, 0, 0]}}",  # YAML 1.1 needs 1.0e+6
+        "p1_kmpc={mpc: {solver_eps: 1e-9}}",  # YAML 1.2: no dot, no sign in the exponent
+    ],
+)
+def test_yaml_1_2_numbers_are_numbers_on_the_command_line(repo, override):
+    out = subprocess.run([sys.executable, "-m", "snakemake", "-n", "all", "--config", override], cwd=repo,
+                         capture_output=True, text=True)  # fmt: skip
+    assert "is not of type 'number'" not in out.stdout + out.stderr
+    if "solver_eps" in override:
+        assert out.returncode == 0, out.stdout + out.stderr
