@@ -50,6 +50,12 @@ case "${1:-}" in
         # the committed tables, comparisons and report must be exactly what the code produced
         git diff --exit-code --stat -- 'results/*.csv' 'results/*.md' \
             || { echo "committed results differ from the regenerated ones (see git diff results/)"; exit 1; }
+        # figures are reported, not gated: a one-ulp change upstream moves an anti-aliased pixel, and the
+        # SIMD pins that make the tables agree across x86-64 machines are checked on the tables (README,
+        # "Identical results on every machine")
+        git diff --quiet -- 'results/*.png' \
+            || { echo "note: these committed figures differ in pixels from the regenerated ones:"; \
+                 git diff --stat -- 'results/*.png'; }
         notebooks
         "$VENV/bin/python" -m pytest tests --nbmake results/*/notebook.ipynb
         "$VENV/bin/snakemake" --lint

@@ -35,6 +35,33 @@ def log_series(rec: rr.RecordingStream, entity: str, t: np.ndarray, values: np.n
     )
 
 
+UNIT_LABELS = {"rpm": "RPM", "v": "V", "a": "A", "n": "N"}
+
+
+def label(name: str) -> str:
+    """A signal's legend from its name with the unit last: ``motor_angle_rad`` -> ``motor angle [rad]``."""
+    quantity, _, unit = name.rpartition("_")
+    return f"{quantity.replace('_', ' ')} [{UNIT_LABELS.get(unit, unit)}]" if quantity else name
+
+
+def log_trajectory(rec: rr.RecordingStream, base: str, traj, extras: dict[str, str] | None = None):
+    """Log a run (``common.simulate.Trajectory``): every named column of its outputs, references and inputs
+    as ``base``/<name>, and each of ``extras`` (an extra's name, units last, -> what it is) as
+    ``base``/<name>. Returns the entity paths by group: outputs, references, inputs, extras."""
+    paths: dict[str, list[str]] = {}
+    series = {"outputs": ("y", traj.t, traj.y), "references": ("r", traj.t, traj.r),
+              "inputs": ("u", traj.t[:-1], traj.u[:-1])}  # fmt: skip
+    for group, (key, t, values) in series.items():
+        for i, name in enumerate(traj.names.get(key, ())):
+            log_series(rec, f"{base}/{name}", t, values[:, i], label(name))
+            paths.setdefault(group, []).append(f"{base}/{name}")
+    for name, what in (extras or {}).items():
+        unit = label(name).rpartition(" ")[2]
+        log_series(rec, f"{base}/{name}", traj.t, traj.extras[name], f"{what} {unit}")
+        paths.setdefault("extras", []).append(f"{base}/{name}")
+    return paths
+
+
 def read_scalars(path: str | Path) -> dict[str, np.ndarray]:
     """Read a recording back: {entity path: scalars ordered by step}, for tests and notebooks."""
     from rerun.chunk import RrdReader

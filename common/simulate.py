@@ -1,4 +1,5 @@
-"""One closed-loop simulator for any plant and any controller (docs/ARCHITECTURE.md, "Interfaces")."""
+"""One closed-loop simulator for any plant and any controller, and the run it returns (docs/ARCHITECTURE.md,
+"Interfaces")."""
 
 from __future__ import annotations
 
@@ -16,7 +17,8 @@ class Trajectory:
     """A run, sample by sample: ``y[k]`` is measured at ``t[k]``, then ``u[k]`` is applied until ``t[k+1]``.
 
     ``extras`` holds the plant's true state and anything else a paper wants to plot, one array per name,
-    sampled like ``y``.
+    sampled like ``y``. ``names`` gives each column of ``y``, ``u`` and ``r`` a name with its unit as the
+    last word (``angle_rad``, ``servo1_deg``: the config's convention), for recordings and plots.
     """
 
     t: np.ndarray
@@ -24,18 +26,39 @@ class Trajectory:
     y: np.ndarray
     u: np.ndarray
     extras: dict[str, np.ndarray] = field(default_factory=dict)
+    names: dict[str, tuple[str, ...]] = field(default_factory=dict)
 
     def save(self, path: str | Path) -> None:
-        """Write the run as one ``.npz`` (extras prefixed ``x_``)."""
+        """Write the run as one ``.npz`` (extras prefixed ``x_``, column names ``n_``)."""
         arrays = {"t": self.t, "r": self.r, "y": self.y, "u": self.u}
         arrays.update({f"x_{k}": v for k, v in self.extras.items()})
+        arrays.update({f"n_{k}": np.array(v, dtype=str) for k, v in self.names.items()})
         np.savez(path, **arrays)
 
     @classmethod
     def load(cls, path: str | Path) -> Trajectory:
         with np.load(path) as f:
             extras = {k[2:]: f[k] for k in f.files if k.startswith("x_")}
-            return cls(t=f["t"], r=f["r"], y=f["y"], u=f["u"], extras=extras)
+            names = {k[2:]: tuple(str(n) for n in f[k]) for k in f.files if k.startswith("n_")}
+            return cls(t=f["t"], r=f["r"], y=f["y"], u=f["u"], extras=extras, names=names)
+
+
+def reference_name(output: str) -> str:
+    """The reference of an output signal: ``angle_rad`` -> ``angle_reference_rad``."""
+    quantity, _, unit = output.rpartition("_")
+    return f"{quantity}_reference_{unit}" if quantity else f"{output}_reference"
+
+
+def signal_names(plant, controller, r_width: int) -> dict[str, tuple[str, ...]]:
+    """Column names of a run: the plant's ``outputs`` and ``inputs``, the controller's ``references`` or,
+    if it names none and the reference is as wide as the output, the outputs' references."""
+    names = {"y": tuple(getattr(plant, "outputs", ())), "u": tuple(getattr(plant, "inputs", ()))}
+    refs = getattr(controller, "references", None)
+    if refs is None and r_width and r_width == len(names["y"]):
+        refs = tuple(reference_name(n) for n in names["y"])
+    if refs:
+        names["r"] = tuple(refs)
+    return {k: v for k, v in names.items() if v}
 
 
 def _as_vector(a) -> np.ndarray:
@@ -80,9 +103,11 @@ def run_closed_loop(
         y = _as_vector(plant.step(u))
     us.append(np.full_like(us[-1], np.nan))
     extras = {name: np.array([s[name] for s in states]) for name in states[0]}
+    r = np.array(rs)
     return Trajectory(
-        t=np.arange(n_steps + 1) * plant.dt, r=np.array(rs), y=np.array(ys), u=np.array(us), extras=extras
-    )
+        t=np.arange(n_steps + 1) * plant.dt, r=r, y=np.array(ys), u=np.array(us), extras=extras,
+        names=signal_names(plant, controller, r.shape[1]),
+    )  # fmt: skip
 
 
 def run_open_loop(plant: Plant, inputs: np.ndarray, rng: np.random.Generator) -> Trajectory:

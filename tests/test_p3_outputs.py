@@ -63,6 +63,6 @@ def test_recordings_hold_the_runs(results):
         traj = Trajectory.load(results / "runs" / f"mpc_{name}.npz")
         np.testing.assert_allclose(scalars[f"/mpc/{name}/speed_rpm"], traj.y[:, 0])
         np.testing.assert_allclose(scalars[f"/mpc/{name}/input_v"], traj.u[:-1, 0])
-        assert f"/mpc/{name}/true_speed_rpm" in scalars
+        assert f"/mpc/{name}/output_speed_rpm" in scalars
     open_loop = read_scalars(results / "recordings" / "open_loop.rrd")
     assert {f"/open_loop/{n}/speed_rpm" for n in PREDICTORS} <= set(open_loop)

@@ -40,3 +40,25 @@ def test_open_loop_replays_the_inputs_and_round_trips(tmp_path, rng):
     traj.save(tmp_path / "t.npz")
     back = Trajectory.load(tmp_path / "t.npz")
     np.testing.assert_array_equal(back.extras["x"], traj.extras["x"])
+
+
+class NamedIntegrator(Integrator):
+    outputs = ("position_m",)
+    inputs = ("velocity_m_s",)
+
+
+def test_a_run_carries_its_signal_names_through_save_and_load(tmp_path, rng):
+    traj = run_closed_loop(NamedIntegrator(), Proportional(), np.ones((5, 1)), 4, rng)
+    assert traj.names == {"y": ("position_m",), "u": ("velocity_m_s",), "r": ("position_reference_m",)}
+    traj.save(tmp_path / "t.npz")
+    assert Trajectory.load(tmp_path / "t.npz").names == traj.names
+    open_loop = run_open_loop(NamedIntegrator(), np.ones(3), rng)
+    assert open_loop.names == {"y": ("position_m",), "u": ("velocity_m_s",)}  # no reference, none named
+
+
+def test_signal_labels_put_the_unit_in_brackets():
+    from common.recording import label
+
+    assert label("motor_angle_rad") == "motor angle [rad]"
+    assert label("speed_rpm") == "speed [RPM]"
+    assert label("servo3_deg") == "servo3 [deg]"

@@ -49,14 +49,16 @@ def dry_run(repo, *args) -> list[dict]:
 
 
 @contextmanager
-def touched(path):
-    """``path`` looks edited (mtime in the future) for the duration, then gets its mtime back."""
-    st = os.stat(path)
-    os.utime(path, (st.st_atime, st.st_mtime + 3600))
+def edited(path):
+    """``path`` edited (a comment appended) for the duration, then restored byte for byte with its mtime.
+    Snakemake compares a newer input's checksum with the one it recorded, so touching is not enough."""
+    text, st = path.read_bytes(), os.stat(path)
+    path.write_bytes(text + b"\n# an edit\n")
     try:
         yield
     finally:
-        os.utime(path, (st.st_atime, st.st_mtime))
+        path.write_bytes(text)
+        os.utime(path, ns=(st.st_atime_ns, st.st_mtime_ns))
 
 
 def test_every_rule_script_is_found(repo):
@@ -88,25 +90,31 @@ def test_changing_p1s_horizon_reruns_exactly_what_reads_the_mpc(repo):
     mpc_runs = {f"experiment={name}" for name, run in p1.RUNS.items() if "mpc" in run.sections}
     seed = load_paper_config(repo / "papers" / "p1_kmpc")["seed"]
     seeds = {f"seed={s}" for s in range(seed, seed + p1.EXTRA_SEEDS + 1)}
+    # rules whose inputs did not change rerun for their params; p1_ablation also reads the MPC, but
+    # Snakemake names only its first reason (its input runs are rerun too)
     assert direct == ({("p1_run", w) for w in mpc_runs} | {("p1_seed_row", w) for w in seeds}
-                      | {("p1_analysis", ""), ("p1_ablation", "")})  # fmt: skip
+                      | {("p1_analysis", "")})  # fmt: skip
     assert {j["rule"] for j in jobs} == {"p1_run", "p1_seed_row", "p1_analysis", "p1_ablation", "p1_tables",
-                                         "p1_seeds", "p1_figures", "p1_compare", "p1_all", "report", "all"}
+                                         "p1_seeds", "p1_figures", "p1_compare", "report", "all"}
     assert "experiment=cosine_method1" not in {j["wildcards"] for j in jobs}
 
 
-def test_touching_a_library_module_reruns_exactly_the_rules_that_import_it(repo):
+def test_editing_a_library_module_reruns_exactly_the_rules_that_import_it(repo):
     scripts = rule_scripts(repo)
     importers = {rule for rule, s in scripts.items() if "common/koopman.py" in code_inputs(s, root=repo)}
     assert {"p1_identify", "p3_identify"} <= importers
     assert not any(r.startswith(("p2_", "p4_")) for r in importers)
-    with touched(repo / "common" / "koopman.py"):
+    with edited(repo / "common" / "koopman.py"):
         jobs = dry_run(repo)
-    direct = {j["rule"] for j in jobs if "common/koopman.py" in j["reason"]}
-    assert direct == importers
-    downstream = [j for j in jobs if j["rule"] not in importers]
-    assert all("updated by another job" in j["reason"] for j in downstream if not j["rule"].endswith("all"))
-    assert not any(j["rule"].startswith(("p2_", "p4_")) for j in jobs)
+    rules = {j["rule"] for j in jobs}
+    assert importers <= rules
+    assert {j["wildcards"] for j in jobs if j["rule"] == "p1_run"} == {f"experiment={e}" for e in p1.RUNS}
+    for j in jobs:  # Snakemake names one reason: the edit where nothing upstream reruns, else upstream
+        if j["rule"] not in importers and not j["rule"].endswith("all"):
+            assert j["reason"].startswith("Input files updated by another job"), j
+        if j["reason"].startswith("Updated input files"):
+            assert "common/koopman.py" in j["reason"] and j["rule"] in importers, j
+    assert not any(r.startswith(("p2_", "p4_")) for r in rules)
 
 
 @pytest.mark.parametrize(

@@ -67,6 +67,9 @@ class ManipulatorParameters:
 class SlackWireManipulator:
     """The p1 plant (Plant interface): ``step(motor angle [rad]) -> measured bending angle [rad]``."""
 
+    outputs = ("angle_rad",)
+    inputs = ("motor_angle_rad",)
+
     def __init__(self, params: ManipulatorParameters, dt: float = 1.0):
         self.p, self.dt = params, float(dt)
 

@@ -153,6 +153,8 @@ def run_control(cfg: dict, net, plant_kind: str, target: str, gains: str) -> Tra
 class _Continue:
     """Wraps an arm already settled at home, so that the closed loop starts from there (reset = measure)."""
 
+    outputs, inputs = TendonArm.outputs, TendonArm.inputs
+
     def __init__(self, arm: TendonArm):
         self.arm, self.dt = arm, arm.dt
 

@@ -8,6 +8,7 @@ from __future__ import annotations
 import numpy as np
 
 from common.nn import FittedNet, input_jacobian
+from papers.p2_narx_fuzzy.registry import SERVO_SIGNALS, TIP_SIGNALS
 
 
 def regressors(q: np.ndarray, x: np.ndarray, delays: int = 2) -> tuple[np.ndarray, np.ndarray]:
@@ -56,6 +57,9 @@ def static_gain(net: FittedNet, q: np.ndarray, x: np.ndarray) -> np.ndarray:
 
 class NarxPlant:
     """The identified model as a plant (Plant interface), as the paper's Simulink loop uses it (Fig. 8)."""
+
+    outputs = TIP_SIGNALS
+    inputs = SERVO_SIGNALS
 
     def __init__(self, net: FittedNet, dt: float, q0: np.ndarray, x0: np.ndarray):
         self.net, self.dt, self.q0, self.x0 = net, float(dt), np.asarray(q0, float), np.asarray(x0, float)

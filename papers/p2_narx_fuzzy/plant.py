@@ -28,6 +28,7 @@ import numpy as np
 from scipy.linalg import expm
 
 from common.kinematics import cc_transform, pcc_backbone
+from papers.p2_narx_fuzzy.registry import SERVO_SIGNALS, TIP_SIGNALS
 
 PROXIMAL_DEG = (0.0, 120.0, 240.0)
 DISTAL_DEG = (60.0, 180.0, 300.0)
@@ -100,6 +101,9 @@ def equilibrium(pull: np.ndarray, G: np.ndarray, K: np.ndarray, k_t: float, iter
 
 class TendonArm:
     """The p2 plant (Plant interface): ``step(6 servo goals [deg]) -> tip x, y, z [mm]`` every ``dt``."""
+
+    outputs = TIP_SIGNALS
+    inputs = SERVO_SIGNALS
 
     def __init__(self, params: ArmParameters, dt: float):
         self.p, self.dt = params, float(dt)

@@ -3,6 +3,9 @@ over these."""
 
 from __future__ import annotations
 
+TIP_SIGNALS = ("x_mm", "y_mm", "z_mm")  # the camera's tip position: the arm's (and the NARX model's) outputs
+SERVO_SIGNALS = tuple(f"servo{i}_deg" for i in range(1, 7))  # the six servo goals: their inputs
+
 PLANTS = ("narx", "arm")  # the closed loop on the identified model, or on the simulated arm
 TARGETS = ("near", "far")
 GAINS = ("fuzzy", "fixed")

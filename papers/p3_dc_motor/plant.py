@@ -76,6 +76,9 @@ def _zoh(Ac: np.ndarray, Bc: np.ndarray, h: float) -> tuple[np.ndarray, np.ndarr
 class EncoderDCMotor:
     """The p3 plant: ``step(u_volts) -> measured RPM`` every ``dt`` (Plant interface of common/)."""
 
+    outputs = ("speed_rpm",)  # the encoder chain's measured output-shaft speed
+    inputs = ("input_v",)  # the commanded voltage, before the 8-bit PWM
+
     def __init__(self, params: MotorParameters, dt: float, count_window_samples: int, lowpass_tau_s: float):
         if count_window_samples < 1:
             raise ValueError("count_window_samples must be >= 1")

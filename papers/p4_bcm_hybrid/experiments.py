@@ -242,6 +242,9 @@ class MobileTrunk:
     [bar] and the base's (x, y) [mm]; ``y`` = the six measured lengths [mm] every sample and the OptiTrack
     tip [mm], measured once per update step (every ``tip_every`` samples, Sec. VI) and held in between."""
 
+    outputs = (*(f"length{i}_mm" for i in range(1, 7)), "tip_x_mm", "tip_y_mm", "tip_z_mm")
+    inputs = (*(f"pressure{i}_bar" for i in range(1, 7)), "base_x_mm", "base_y_mm")
+
     def __init__(self, trunk: PneumaticTrunk, tip_every: int):
         self.trunk, self.tip_every, self.dt = trunk, int(tip_every), trunk.dt
 
@@ -270,6 +273,8 @@ class PathTracker:
     desired lengths for the target relative to the base (``r`` = target [mm], base (x, y) [mm]) and the
     pressure network the nominal P0; open loop holds P0 for the step, closed loop runs the cascaded PI
     from it. The base is commanded to the reference's position. ``desired`` keeps each step's lengths."""
+
+    references = ("target_x_mm", "target_y_mm", "target_z_mm", "base_x_mm", "base_y_mm")
 
     def __init__(self, ik: HybridIK, pressure_net, pi: CascadedPI | None, n: int, p_max: float):
         self.ik, self.pressure_net, self.pi, self.n, self.p_max = ik, pressure_net, pi, int(n), p_max

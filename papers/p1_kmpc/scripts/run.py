@@ -5,7 +5,7 @@ import numpy as np
 from common.kinematics import planar_arc_backbone
 from common.koopman import KoopmanPredictor
 from common.nn import FittedNet
-from common.recording import log_backbones, log_series, open_recording, send_blueprint
+from common.recording import log_backbones, log_trajectory, open_recording, send_blueprint
 from common.workflow import rule_logger, stage
 from papers.p1_kmpc import experiments as ex
 from papers.p1_kmpc.registry import RUNS
@@ -43,19 +43,15 @@ def main(smk):
         )
     rec = open_recording(smk.output.rrd, "p1_kmpc")
     base = "/" + name.replace("_", "/", 1)  # /<experiment>/<controller>
-    log_series(rec, f"{base}/angle_rad", traj.t, traj.y, "measured angle [rad]")
-    log_series(rec, f"{base}/true_angle_rad", traj.t, traj.extras["phi_rad"], "true angle [rad]")
-    if closed_loop:
-        log_series(rec, f"{base}/reference_rad", traj.t[:-1], traj.r[:-1], "reference [rad]")
-    log_series(rec, f"{base}/motor_angle_rad", traj.t[:-1], traj.u[:-1], "motor angle [rad]")
+    paths = log_trajectory(rec, base, traj, {"phi_rad": "true angle"})
     L = cfg["plant"]["length_mm"]
     log_backbones(
         rec, f"{base}/arm", traj.t, np.array([planar_arc_backbone(L, p) for p in traj.extras["phi_rad"]])
     )
     send_blueprint(
         rec,
-        {"angle [rad]": [f"{base}/angle_rad", f"{base}/true_angle_rad", f"{base}/reference_rad"],
-         "motor angle [rad]": [f"{base}/motor_angle_rad"]},
+        {"angle [rad]": paths["outputs"] + paths.get("references", []) + paths["extras"],
+         "motor angle [rad]": paths["inputs"]},
         {"arc (mm)": f"{base}/arm"},
     )  # fmt: skip
     rec.flush()

@@ -4,7 +4,7 @@ import numpy as np
 
 from common.kinematics import pcc_backbone
 from common.nn import FittedNet
-from common.recording import log_backbones, log_series, open_recording, send_blueprint
+from common.recording import log_backbones, log_trajectory, open_recording, send_blueprint
 from common.workflow import rule_logger, stage
 from papers.p2_narx_fuzzy.experiments import response_metrics, run_control
 
@@ -20,11 +20,7 @@ def main(smk):
     log.info("%s", response_metrics(traj, cfg["control"]["settle_band_mm"]))
     rec = open_recording(smk.output.rrd, "p2_narx_fuzzy")
     base = f"/{target}_target/{plant}_{gains}"
-    for i, axis in enumerate("xyz"):
-        log_series(rec, f"{base}/{axis}_mm", traj.t, traj.y[:, i], f"{axis} [mm]")
-        log_series(rec, f"{base}/{axis}_reference_mm", traj.t, traj.r[:, i], f"{axis} reference [mm]")
-    for i in range(6):
-        log_series(rec, f"{base}/servo{i + 1}_deg", traj.t[:-1], traj.u[:-1, i], f"servo {i + 1} [deg]")
+    paths = log_trajectory(rec, base, traj)
     if "bend_rad" in traj.extras:
         L = cfg["plant"]["section_length_mm"]
         b = np.eye(4)
@@ -36,7 +32,7 @@ def main(smk):
     send_blueprint(
         rec,
         {f"{a} [mm]": [f"{base}/{a}_mm", f"{base}/{a}_reference_mm"] for a in "xyz"}
-        | {"servos [deg]": [f"{base}/servo{i + 1}_deg" for i in range(6)]},
+        | {"servos [deg]": paths["inputs"]},
         {"arm (mm)": f"{base}/arm"},
     )
     rec.flush()

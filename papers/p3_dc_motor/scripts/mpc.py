@@ -2,7 +2,7 @@
 
 import time
 
-from common.recording import log_series, open_recording, send_blueprint
+from common.recording import log_trajectory, open_recording, send_blueprint
 from common.workflow import rule_logger, stage
 from papers.p3_dc_motor.experiments import run_mpc
 
@@ -21,22 +21,14 @@ def main(smk):
     traj.save(smk.output.run)
     rec = open_recording(smk.output.rrd, "p3_dc_motor")
     base = f"/mpc/{name}"
-    log_series(rec, f"{base}/speed_rpm", traj.t, traj.y, "measured speed [RPM]")
-    log_series(rec, f"{base}/reference_rpm", traj.t, traj.r, "reference [RPM]")
-    log_series(rec, f"{base}/true_speed_rpm", traj.t, traj.extras["output_speed_rpm"], "true speed [RPM]")
-    log_series(rec, f"{base}/input_v", traj.t[:-1], traj.u[:-1], "MPC input [V]")
-    log_series(rec, f"{base}/motor_voltage_v", traj.t, traj.extras["motor_voltage_v"], "PWM voltage [V]")
+    true_state = {"output_speed_rpm": "true speed", "motor_voltage_v": "PWM voltage"}
+    paths = log_trajectory(rec, base, traj, true_state)
+    speed, voltage = paths["extras"]
     send_blueprint(
         rec,
-        {
-            f"Fig. 10: speed, {name} [RPM]": [
-                f"{base}/speed_rpm",
-                f"{base}/reference_rpm",
-                f"{base}/true_speed_rpm",
-            ],
-            f"Fig. 11: input, {name} [V]": [f"{base}/input_v", f"{base}/motor_voltage_v"],
-        },
-    )
+        {f"Fig. 10: speed, {name} [RPM]": [*paths["outputs"], *paths["references"], speed],
+         f"Fig. 11: input, {name} [V]": [*paths["inputs"], voltage]},
+    )  # fmt: skip
     rec.flush()
 
 
