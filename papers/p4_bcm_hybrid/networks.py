@@ -16,6 +16,14 @@ def _sigmoid(z):
     return 1.0 / (1.0 + np.exp(-z))
 
 
+def _sigmoid_inplace(z: np.ndarray) -> np.ndarray:
+    """``_sigmoid`` overwriting ``z`` (a temporary): the same operations in the same order."""
+    np.negative(z, out=z)
+    np.exp(z, out=z)
+    z += 1.0
+    return np.divide(1.0, z, out=z)
+
+
 @dataclass
 class SigmoidNet:
     """A three-layer network r = W2^T f1(W1^T p) (p4 eq. 8): sigmoid hidden layer, linear output, biases
@@ -131,15 +139,25 @@ def train_mlp_momentum(
     W2 = rng.normal(0.0, 1.0 / np.sqrt(n_hidden + 1), size=(n_hidden + 1, Tn.shape[1]))
     v1, v2 = np.zeros_like(W1), np.zeros_like(W2)
     n = len(Xn)
-    for _ in range(epochs):
-        H = _sigmoid(Xa @ W1)
-        Ha = np.hstack([H, np.ones((n, 1))])
-        err = Ha @ W2 - Tn
-        g2 = Ha.T @ err / n
-        g1 = Xa.T @ ((err @ W2[:-1].T) * H * (1 - H)) / n
-        v2 = momentum * v2 - learning_rate * g2
-        v1 = momentum * v1 - learning_rate * g1
-        W2, W1 = W2 + v2, W1 + v1
+    Ha = np.ones((n, n_hidden + 1))  # [H 1], H written into it each epoch
+    for _ in range(epochs):  # the arithmetic of eqs. as written, in place: the same roundings, fewer copies
+        H = _sigmoid_inplace(Xa @ W1)
+        Ha[:, :-1] = H
+        err = Ha @ W2
+        err -= Tn
+        g2 = Ha.T @ err
+        g2 /= n
+        back = err @ W2[:-1].T
+        back *= H
+        back *= 1 - H
+        g1 = Xa.T @ back
+        g1 /= n
+        v2 *= momentum
+        v2 -= learning_rate * g2
+        v1 *= momentum
+        v1 -= learning_rate * g1
+        W2 += v2
+        W1 += v1
     net = SigmoidNet(W1, W2, x_map, y_map)
     has_val = X_val is not None
     val = (
