@@ -77,8 +77,10 @@ def train_lm(
     min_grad: float = 1e-7,
     val_fraction: float = 0.15,
     test_fraction: float = 0.15,
+    progress=None,
 ) -> FittedNet:
-    """Fit Y ~ net(X) (rows are samples) by Levenberg-Marquardt on the normalised MSE (``trainlm``)."""
+    """Fit Y ~ net(X) (rows are samples) by Levenberg-Marquardt on the normalised MSE (``trainlm``).
+    ``progress(epoch, max_epochs, note)``, if given, is called after every epoch."""
     X = np.atleast_2d(np.asarray(X, float).T).T
     Y = np.atleast_2d(np.asarray(Y, float).T).T
     x_map, y_map = MinMax.fit(X), MinMax.fit(Y)
@@ -117,6 +119,8 @@ def train_lm(
             break
         record.train_mse.append(err)
         record.epochs = epoch
+        if progress:
+            progress(epoch, max_epochs, f"training MSE {err:.3g}, mu {mu:.1e}")
         if has_val:
             v = mse(w, va)
             record.val_mse.append(v)

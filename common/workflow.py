@@ -67,6 +67,22 @@ def stage(log: logging.Logger, what: str):
     log.info("%s done in %.2f s", what, time.perf_counter() - t0)
 
 
+class Progress:
+    """A progress report for a long loop: ``progress(done, total, note)`` logs "what: done/total, elapsed"
+    at most every ``every_s`` seconds, and always at the end."""
+
+    def __init__(self, log: logging.Logger, what: str, every_s: float = 5.0):
+        self.log, self.what, self.every_s = log, what, every_s
+        self.t0 = self.last = time.perf_counter()
+
+    def __call__(self, done: int, total: int, note: str = "") -> None:
+        now = time.perf_counter()
+        if done == total or now - self.last >= self.every_s:
+            self.last = now
+            self.log.info("%s: %d/%d, %.1f s elapsed%s", self.what, done, total, now - self.t0,
+                          f"; {note}" if note else "")  # fmt: skip
+
+
 def rng_for(seed: int, name: str):
     """A Generator for one named experiment: independent streams per name, reproducible per seed."""
     import zlib

@@ -45,11 +45,13 @@ def narx_io(record: dict) -> tuple[np.ndarray, np.ndarray]:
     return record["q"], record["x"]
 
 
-def train(cfg: dict, record: dict):
+def train(cfg: dict, record: dict, progress=None):
+    """Table II's 18-10-3 NARX network, trained by Levenberg-Marquardt on the training record."""
     c = cfg["narx"]
     q, x = narx_io(record)
     return fit_narx(q, x, c["hidden"], rng_for(cfg["seed"], "narx"), max_epochs=c["max_epochs"],
-                    val_fraction=c["val_fraction"], test_fraction=c["test_fraction"])  # fmt: skip
+                    val_fraction=c["val_fraction"], test_fraction=c["test_fraction"],
+                    progress=progress)  # fmt: skip
 
 
 def validate(net, record: dict) -> dict[str, np.ndarray]:

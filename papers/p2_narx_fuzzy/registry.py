@@ -10,8 +10,8 @@ PLANTS = ("narx", "arm")  # the closed loop on the identified model, or on the s
 TARGETS = ("near", "far")
 GAINS = ("fuzzy", "fixed")
 
-#: the closed loops of Figs. 13 and 14: control_<plant>_<target>_<gains>
-RUNS = [f"control_{p}_{t}_{g}" for p in PLANTS for t in TARGETS for g in GAINS]
+#: the closed loops of Figs. 13 and 14: control_<plant>_<target>_<gains> -> (plant, target, gains)
+RUNS = {f"control_{p}_{t}_{g}": (p, t, g) for p in PLANTS for t in TARGETS for g in GAINS}
 
 #: every closed loop writes one Rerun recording, named like it
 RECORDINGS = list(RUNS)

@@ -158,7 +158,7 @@ def fit_sl_network(cfg: dict, train: dict, val: dict, name: str, size: int):
 LM_STREAMS = {"pressure": "nn_p", "forward": "nn_f"}
 
 
-def fit_lm_network(cfg: dict, train: dict, which: str):
+def fit_lm_network(cfg: dict, train: dict, which: str, progress=None):
     """The LM networks lengths -> pressures (``pressure``: the nominal P0 of Sec. IV-B) and pressures ->
     lengths (``forward``: the Jacobian of eq. 21), MATLAB's ``trainlm``."""
     from common.lm import train_lm  # torch: imported by the rules that train, not by every rule
@@ -167,7 +167,8 @@ def fit_lm_network(cfg: dict, train: dict, which: str):
     X, Y = train["lengths"], train["pressure"]
     if which == "forward":
         X, Y = Y, X
-    return train_lm(X, Y, c["lm_hidden"], rng_for(cfg["seed"], LM_STREAMS[which]), max_epochs=c["lm_epochs"])
+    rng = rng_for(cfg["seed"], LM_STREAMS[which])
+    return train_lm(X, Y, c["lm_hidden"], rng, max_epochs=c["lm_epochs"], progress=progress)
 
 
 def hybrid_ik(cfg: dict, nets: dict) -> HybridIK:

@@ -7,12 +7,16 @@ NETWORKS = ("NN1", "NN2", "NN3")  # the hybrid IK's three networks (Fig. 8)
 ALGORITHMS = ("SL", "MLP")  # Table 1: separate learning against the momentum-trained MLP
 LM_NETWORKS = ("pressure", "forward")  # lengths -> pressures (P0, Sec. IV-B), pressures -> lengths (eq. 21)
 
-#: the path runs of Sec. VI: <path>_<loop>_<update rate in Hz>
-RUNS = [
-    "circle_open_0.33", "circle_closed_0.5", "circle_closed_0.33", "circle_closed_0.2",
-    "double_open_0.33", "double_closed_0.5", "double_closed_0.33",
-    "lissajous_open_0.33", "lissajous_closed_0.5", "lissajous_closed_0.33",
-]  # fmt: skip
+#: the path runs of Sec. VI: <path>_<loop>_<update rate in Hz> -> (path, loop, update rate in Hz)
+RUNS = {
+    f"{path}_{loop}_{hz}": (path, loop, float(hz))
+    for path, loop, hz in [
+        ("circle", "open", "0.33"), ("circle", "closed", "0.5"), ("circle", "closed", "0.33"),
+        ("circle", "closed", "0.2"),
+        ("double", "open", "0.33"), ("double", "closed", "0.5"), ("double", "closed", "0.33"),
+        ("lissajous", "open", "0.33"), ("lissajous", "closed", "0.5"), ("lissajous", "closed", "0.33"),
+    ]
+}  # fmt: skip
 
 #: every path run writes one Rerun recording, named like it
 RECORDINGS = list(RUNS)

@@ -6,7 +6,7 @@ from pathlib import Path
 import numpy as np
 
 from common.tables import write_table
-from common.workflow import rule_logger, stage
+from common.workflow import Progress, rule_logger, stage
 from papers.p2_narx_fuzzy.experiments import fit_quality, train, validate
 from papers.p2_narx_fuzzy.registry import TABLES
 
@@ -16,7 +16,7 @@ def main(smk):
     cfg = smk.params.cfg
     training, validation = dict(np.load(smk.input.training)), dict(np.load(smk.input.validation))
     with stage(log, "Levenberg-Marquardt training of the NARX network"):
-        net = train(cfg, training)
+        net = train(cfg, training, Progress(log, "NARX training, epoch"))
     net.save(smk.output.model)
     log.info("%d epochs, stop: %s", net.record.epochs, net.record.stop_reason)
     rows = []

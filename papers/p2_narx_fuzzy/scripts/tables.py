@@ -6,7 +6,7 @@ from common.simulate import Trajectory
 from common.tables import write_table
 from common.workflow import rule_logger
 from papers.p2_narx_fuzzy.experiments import response_metrics
-from papers.p2_narx_fuzzy.registry import TABLES
+from papers.p2_narx_fuzzy.registry import RUNS, TABLES
 
 
 def main(smk):
@@ -14,7 +14,7 @@ def main(smk):
     band = smk.params.cfg["control"]["settle_band_mm"]
     rows = []
     for path in smk.input.runs:
-        plant, target, gains = Path(path).stem.split("_")[1:]
+        plant, target, gains = RUNS[Path(path).stem]
         m = response_metrics(Trajectory.load(path), band)
         settled = bool(m["settling_iterations"] <= 200)
         rows.append({"row": f"{plant}_{target}_{gains}", "plant": plant, "target": target, "gains": gains,

@@ -3,7 +3,7 @@ trained by Levenberg-Marquardt on the factorial data."""
 
 import numpy as np
 
-from common.workflow import rule_logger, stage
+from common.workflow import Progress, rule_logger, stage
 from papers.p4_bcm_hybrid import experiments as ex
 
 
@@ -11,7 +11,8 @@ def main(smk):
     log = rule_logger(smk)
     which = smk.wildcards.lm
     with stage(log, f"{which} network, Levenberg-Marquardt"):
-        net = ex.fit_lm_network(smk.params.cfg, dict(np.load(smk.input.factorial)), which)
+        factorial = dict(np.load(smk.input.factorial))
+        net = ex.fit_lm_network(smk.params.cfg, factorial, which, Progress(log, f"{which} network, epoch"))
     log.info("%d epochs, stop: %s", net.record.epochs, net.record.stop_reason)
     net.save(smk.output.model)
 

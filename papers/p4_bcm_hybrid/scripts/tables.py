@@ -8,6 +8,7 @@ import numpy as np
 from common.tables import write_table
 from common.workflow import rule_logger
 from papers.p4_bcm_hybrid import experiments as ex
+from papers.p4_bcm_hybrid.registry import RUNS
 
 
 def main(smk):
@@ -15,7 +16,7 @@ def main(smk):
     cfg = smk.params.cfg
     rows = []
     for p in smk.input.runs:
-        path_name, loop, hz = Path(p).stem.split("_")
+        path_name, loop, hz = RUNS[Path(p).stem]
         run = dict(np.load(p))
         tip_err = np.linalg.norm(run["tips"] - run["targets"], axis=1)
         for part, e in ex.path_errors(cfg, path_name, run).items():
@@ -25,7 +26,7 @@ def main(smk):
                     "path": path_name,
                     "part": part,
                     "loop": loop,
-                    "update_hz": float(hz),
+                    "update_hz": hz,
                     "e_min": float(e.min()),
                     "e_max": float(e.max()),
                     "e_mean": float(e.mean()),
