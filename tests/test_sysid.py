@@ -2,7 +2,7 @@ import control
 import numpy as np
 import pytest
 
-from common.sysid import ArxState, ContinuousTF, arx_state_space, tfest_2p0z
+from papers.p3_dc_motor.sysid import ArxState, ContinuousTF, arx_state_space, tfest_2p0z
 
 
 def test_tfest_recovers_a_known_two_pole_model_from_its_step_response():

@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 
 from common.koopman import Dictionary, KoopmanPredictor, LiftedState, edmd_with_input
-from common.sysid import ArxState, ContinuousTF, arx_state_space, tfest_2p0z
+from papers.p3_dc_motor.sysid import ArxState, ContinuousTF, arx_state_space, tfest_2p0z
 
 
 def snapshot_matrices(y: np.ndarray, u: np.ndarray):
