@@ -5,10 +5,10 @@
 from snakemake.utils import min_version
 
 from common.config import ConfigError, load_paper_config, typed
-from common.workflow import code_inputs, pin_threads, sections
+from common.workflow import code_inputs, pin_numerics, sections
 
 min_version("9.0")
-pin_threads()  # inherited by every job: one BLAS thread each (docs/ARCHITECTURE.md, "Speed")
+pin_numerics()  # inherited by every job: one BLAS thread, one SIMD level (docs/ARCHITECTURE.md, "Determinism")
 
 PAPERS = {
     "p1_kmpc": "Koopman MPC with Legendre lifting and a selective scheme for a slack-wire continuum manipulator",

@@ -1,4 +1,6 @@
-"""Helpers for the thin rule scripts: log to the rule's log file and the console, time each stage."""
+"""What every rule shares: the numerics every job runs with (threads, SIMD level), the code and config
+sections a rule declares (``code_inputs``, ``sections``), and the thin scripts' logging, stage timing,
+progress reports and named random streams."""
 
 from __future__ import annotations
 
@@ -29,7 +31,7 @@ def _has_avx2() -> bool:
         return False
 
 
-def pin_threads() -> None:
+def pin_numerics() -> None:
     """One BLAS / OpenMP thread per job (on 2 cores small problems run faster so, and Snakemake runs
     jobs in parallel) and, on x86-64 with AVX2, the kernels of ``X86_V3_PINS``, so that tables and
     figures are the same on every machine. Must run before numpy is imported to reach its libraries;
