@@ -78,11 +78,15 @@ def read_scalars(path: str | Path) -> dict[str, np.ndarray]:
     return {k: np.array([v for _, v in sorted(p)]) for k, p in out.items()}
 
 
-def log_backbones(rec: rr.RecordingStream, entity: str, t: np.ndarray, backbones: np.ndarray) -> None:
+def log_backbones(
+    rec: rr.RecordingStream, entity: str, t: np.ndarray, backbones: np.ndarray, steps=None
+) -> None:
     """A robot's backbone per sample as a 3-D line strip (``entity``/backbone) and its tip as a point
-    (``entity``/tip); ``backbones`` is (samples, points, 3) in mm."""
+    (``entity``/tip); ``backbones`` is (samples, points, 3) in mm, at times ``t`` and at the run's sample
+    indices ``steps`` (default 0, 1, ...: one backbone per sample)."""
+    steps = np.arange(len(t)) if steps is None else np.asarray(steps)
     for k, pts in enumerate(np.asarray(backbones, float)):
-        rec.set_time("step", sequence=k)
+        rec.set_time("step", sequence=int(steps[k]))
         rec.set_time("time", duration=float(t[k]))
         rec.log(f"{entity}/backbone", rr.LineStrips3D([pts], radii=0.4))
         rec.log(f"{entity}/tip", rr.Points3D([pts[-1]], radii=0.8))

@@ -32,3 +32,15 @@ def test_path_recording_has_the_trunk_and_the_base_in_3d(results):
         c.entity_path for c in RrdReader(results / "recordings" / "lissajous_closed_0.33.rrd").stream()
     }
     assert {"/lissajous/closed_0.33hz/trunk/backbone", "/lissajous/closed_0.33hz/base/tip"} <= entities
+
+
+def test_path_recording_holds_every_control_period_and_the_tip_at_each_update_step(results):
+    from common.recording import read_scalars
+
+    run = dict(np.load(results / "runs" / "circle_closed_0.33.npz"))
+    scalars = read_scalars(results / "recordings" / "circle_closed_0.33.rrd")
+    n_steps, n = run["lengths"].shape[:2]
+    assert len(scalars["/circle/closed_0.33hz/pressure1_bar"]) == n_steps * n  # inputs: no last sample
+    tip_x = scalars["/circle/closed_0.33hz/tip_x_mm"]
+    np.testing.assert_array_equal(tip_x[n::n], run["tips"][:, 0])
+    assert np.isnan(tip_x[:n]).all()  # no OptiTrack reading before the first update step ends

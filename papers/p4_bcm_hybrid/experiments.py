@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 
 from common.nn import FittedNet
-from common.simulate import run_closed_loop
+from common.simulate import Trajectory, run_closed_loop
 from common.workflow import rng_for
 from papers.p4_bcm_hybrid.control import CascadedPI, HybridIK, arc_to_nn
 from papers.p4_bcm_hybrid.kinematics import arc_parameters, forward
@@ -275,7 +275,7 @@ class PathTracker:
     pressure network the nominal P0; open loop holds P0 for the step, closed loop runs the cascaded PI
     from it. The base is commanded to the reference's position. ``desired`` keeps each step's lengths."""
 
-    references = ("target_x_mm", "target_y_mm", "target_z_mm", "base_x_mm", "base_y_mm")
+    references = ("target_x_mm", "target_y_mm", "target_z_mm", "base_target_x_mm", "base_target_y_mm")
 
     def __init__(self, ik: HybridIK, pressure_net, pi: CascadedPI | None, n: int, p_max: float):
         self.ik, self.pressure_net, self.pi, self.n, self.p_max = ik, pressure_net, pi, int(n), p_max
@@ -300,10 +300,11 @@ class PathTracker:
 
 def run_path(
     cfg: dict, nets: dict, path: dict, update_hz: float, closed_loop: bool, name: str
-) -> dict[str, np.ndarray]:
+) -> tuple[dict[str, np.ndarray], Trajectory]:
     """Track a path point by point (Sec. VI) through ``common.simulate``: each target is held for one
-    update step of ``n`` control periods, with the base where the path puts it. Returns per update step
-    the measured tip at its end, the trunk's arcs, the true lengths of every period and the desired ones."""
+    update step of ``n`` control periods, with the base where the path puts it. Returns, per update step,
+    the measured tip at its end, the trunk's arcs, the true lengths of every period and the desired ones;
+    and the whole run, period by period (for the recording)."""
     dt = cfg["plant"]["sample_time_s"]
     n = int(1.0 / update_hz / dt + 1e-9)  # control periods per update step: 40, 60 (3 s at "0.33 Hz"), 100
     c = cfg["controller"]
@@ -327,7 +328,7 @@ def run_path(
     if closed_loop:
         out["cond43"] = np.array([ch["cond43"] for ch in pi.checks])
         out["cond44"] = np.array([ch["cond44"] for ch in pi.checks])
-    return out
+    return out, traj
 
 
 def circle_error(tips: np.ndarray, centre, radius: float) -> np.ndarray:

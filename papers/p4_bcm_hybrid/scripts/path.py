@@ -4,7 +4,7 @@ from pathlib import Path
 
 import numpy as np
 
-from common.recording import log_backbones, log_series, open_recording, send_blueprint
+from common.recording import log_backbones, log_trajectory, open_recording, send_blueprint
 from common.workflow import rule_logger, stage
 from papers.p4_bcm_hybrid import experiments as ex
 from papers.p4_bcm_hybrid.kinematics import backbone
@@ -17,7 +17,7 @@ def main(smk):
     nets = ex.load_networks(Path(smk.input.models[0]).parent)
     path = ex.PATHS[path_name](cfg)
     with stage(log, f"{path_name}, {loop} loop, {hz} Hz"):
-        run = ex.run_path(cfg, nets, path, hz, loop == "closed", f"{path_name}_{loop}_{hz}")
+        run, traj = ex.run_path(cfg, nets, path, hz, loop == "closed", f"{path_name}_{loop}_{hz}")
     np.savez(smk.output.run, **run)
     errors = ex.path_errors(cfg, path_name, run)
     for k, v in errors.items():
@@ -26,20 +26,21 @@ def main(smk):
         log.info("condition (43) max %.4f, (44) max %.4f", run["cond43"].max(), run["cond44"].max())
     rec = open_recording(smk.output.rrd, "p4_bcm_hybrid")
     base = f"/{path_name}/{loop}_{smk.wildcards.hz}hz"
-    t = np.arange(len(run["tips"])) / hz
-    for i, a in enumerate("xyz"):
-        log_series(rec, f"{base}/tip_{a}_mm", t, run["tips"][:, i], f"tip {a} [mm]")
-        log_series(rec, f"{base}/target_{a}_mm", t, run["targets"][:, i], f"target {a} [mm]")
+    paths = log_trajectory(rec, base, traj)  # every control period; the tip is measured once per step
+    n = (len(traj.t) - 1) // len(run["tips"])
+    ends = n * np.arange(1, len(run["tips"]) + 1)  # the sample at the end of each update step
     shapes = []
     for arcs, b in zip(run["arcs"], run["base"], strict=True):
         frame = np.eye(4)
         frame[:2, 3] = b
         shapes.append(backbone(arcs, frame))
-    log_backbones(rec, f"{base}/trunk", t, np.array(shapes))
-    log_backbones(rec, f"{base}/base", t, np.column_stack([run["base"], np.zeros(len(t))])[:, None, :])
+    log_backbones(rec, f"{base}/trunk", traj.t[ends], np.array(shapes), steps=ends)
+    base_xy = np.column_stack([run["base"], np.zeros(len(ends))])[:, None, :]
+    log_backbones(rec, f"{base}/base", traj.t[ends], base_xy, steps=ends)
     send_blueprint(
         rec,
-        {f"tip {a} [mm]": [f"{base}/tip_{a}_mm", f"{base}/target_{a}_mm"] for a in "xyz"},
+        {f"tip {a} [mm]": [f"{base}/tip_{a}_mm", f"{base}/target_{a}_mm"] for a in "xyz"}
+        | {"pressures [bar]": paths["inputs"][:6], "bellow lengths [mm]": paths["outputs"][:6]},
         {"trunk and base (mm)": base},
     )
     rec.flush()
