@@ -50,13 +50,14 @@ def draw_figures(functions: dict, pngs: list[str], data, log) -> None:
     PDF, and log progress and time as it goes."""
     import time
 
+    from common.workflow import Progress
+
     stems = [Path(p).stem for p in pngs]
     missing = sorted(set(stems) - set(functions))
     if missing:
         raise KeyError(f"no function draws figure(s) {missing}")
-    t0 = time.perf_counter()
+    progress = Progress(log, "figures", every_s=0.0)
     for i, (stem, png) in enumerate(zip(stems, pngs, strict=True), 1):
         t = time.perf_counter()
         functions[stem](data, png)
-        log.info("[%d/%d] %s in %.2f s (%.1f s elapsed)", i, len(stems), stem, time.perf_counter() - t,
-                 time.perf_counter() - t0)  # fmt: skip
+        progress(i, len(stems), f"{stem} in {time.perf_counter() - t:.2f} s")

@@ -96,7 +96,7 @@ def hidden_sizes(cfg: dict) -> range:
 def table1_trainings(cfg: dict, train: dict, val: dict, name: str, algo: str, progress=None) -> list[dict]:
     """Table 1 for one network and one algorithm: a training at each hidden size (its own random stream,
     so any split of the 96 trainings into jobs gives the same rows), with its MSEs and its time.
-    ``progress(done, total, row)`` is called after each training."""
+    ``progress(done, total, note)`` (a ``common.workflow.Progress``) is called after each training."""
     c = cfg["networks"]
     (X, T), (Xv, Tv) = network_data(cfg, train)[name], network_data(cfg, val)[name]
     sizes = hidden_sizes(cfg)
@@ -115,7 +115,8 @@ def table1_trainings(cfg: dict, train: dict, val: dict, name: str, algo: str, pr
         rows.append({"network": name, "algorithm": algo, "hidden": h, "train_mse": info["train_mse"],
                      "val_mse": info["val_mse"], "time_s": time.perf_counter() - t0})  # fmt: skip
         if progress:
-            progress(len(rows), len(sizes), rows[-1])
+            progress(len(rows), len(sizes), f"{h} hidden: validation MSE {info['val_mse']:.3g}, "
+                                            f"{rows[-1]['time_s']:.2f} s")  # fmt: skip
     return rows
 
 

@@ -2,11 +2,10 @@
 ``algorithm`` wildcards) at every hidden size, each logged as it finishes."""
 
 import json
-import time
 
 import numpy as np
 
-from common.workflow import rule_logger
+from common.workflow import Progress, rule_logger
 from papers.p4_bcm_hybrid import experiments as ex
 
 
@@ -14,12 +13,7 @@ def main(smk):
     log = rule_logger(smk)
     name, algo = smk.wildcards.network, smk.wildcards.algorithm
     train, val = dict(np.load(smk.input.factorial)), dict(np.load(smk.input.validation))
-    t0 = time.perf_counter()
-
-    def progress(done, total, row):
-        log.info("%s %s [%d/%d] %d hidden: validation MSE %.3g, %.2f s (%.1f s elapsed)", name, algo, done,
-                 total, row["hidden"], row["val_mse"], row["time_s"], time.perf_counter() - t0)  # fmt: skip
-
+    progress = Progress(log, f"{name} {algo}, trainings", every_s=0.0)
     rows = ex.table1_trainings(smk.params.cfg, train, val, name, algo, progress)
     with open(smk.output.rows, "w") as f:
         json.dump(rows, f, indent=1)
