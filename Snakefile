@@ -31,12 +31,15 @@ include: "papers/p4_bcm_hybrid/workflow.smk"
 
 
 # ---- robustness (docs/ARCHITECTURE.md, "Robustness"): each assumption at both ends of its range, one at a
-# time, through the paper's own seed row, beside its seed sweep. Variant rows are not committed.
+# time, through the paper's own seed row, beside its seed sweep. Variant rows are not committed. `all`
+# builds the sweeps marked in_all; the others (p4's: about an hour on 2 cores) are built by `robustness`,
+# committed, and carry the hash of their inputs, which `bash run.sh test` checks (scripts/sweep_hash.py).
 import yaml as _yaml
 
 from common.robustness import variants as _variants
 
-from papers.robustness_registry import SWEPT as ROBUSTNESS, module_path as _module_path
+from papers.robustness_registry import REFRESH_COMMAND, SWEPT as ROBUSTNESS, module_path as _module_path
+from papers.robustness_registry import sweep_hash as _sweep_hash
 
 VARIANTS = {p: _variants(_yaml.safe_load(open(f"papers/{p}/published.yaml"))["assumptions"]) for p in ROBUSTNESS}
 ROBUSTNESS_OUT = {p: [f"results/{p}/robustness.{e}" for e in ("csv", "md")]
@@ -59,7 +62,8 @@ rule report:
         expand("results/{paper}/comparison.csv", paper=PAPERS),
         expand("results/{paper}/claims.csv", paper=PAPERS),
         [png for pngs in FIGURES.values() for png in pngs],
-        [files[2] for files in ROBUSTNESS_OUT.values()],  # each swept paper's robustness_claims.csv
+        # robustness_claims.csv of the sweeps `all` builds; report.py reads the committed ones of the others
+        [files[2] for p, files in ROBUSTNESS_OUT.items() if ROBUSTNESS[p]["in_all"]],
         code=code_inputs("scripts/report.py"),
     output:
         report="results/REPORT.md",
@@ -132,6 +136,8 @@ for _paper, _spec in ROBUSTNESS.items():
         params:
             seed=CFG[_paper]["seed"],
             headline=_spec["headline"],
+            inputs_hash=_sweep_hash(_paper, CFG[_paper]),
+            refresh=REFRESH_COMMAND,
             titles={
                 "numbers": f"{_paper}: every checked number at the ends of each assumption's range and over seeds",
                 "claims": f"{_paper}: each claim at the default, over seeds, and which assumption flips it",

@@ -2,15 +2,23 @@
 # One entry point, on a fresh machine with Python 3.11 and nothing else:
 #   bash run.sh reproduce   set up .venv from requirements.lock, then regenerate every figure, table,
 #                           comparison, recording and results/REPORT.md (`snakemake all`)
-#   bash run.sh test        set up, regenerate everything from a clean results/, check that the
-#                           committed tables and comparisons are what the code produces, run pytest
-#                           (unit tests, tests on the workflow's outputs, notebooks) and snakemake --lint
+#   bash run.sh test        set up, check the committed robustness sweeps that `all` does not rebuild
+#                           are computed from today's code and config (their inputs' hash), regenerate
+#                           everything else from a clean results/, check that the committed tables and
+#                           comparisons are what the code produces, run pytest (unit tests, tests on
+#                           the workflow's outputs, notebooks) and snakemake --lint; with CI=true also
+#                           slurm-test and viewer-test
+#   bash run.sh robustness  set up, run every paper's seed and robustness sweep (p4's: about an hour on
+#                           2 cores; extra arguments go to snakemake, e.g. --profile profiles/slurm),
+#                           then rebuild REPORT.md from them
 #   bash run.sh setup       only the environment
 #   bash run.sh viewer-test open one recording per paper in the Rerun viewer on a virtual display, check
 #                           its views are drawn, write docs/screenshots/ (needs xvfb, lavapipe, imagemagick)
 #   bash run.sh slurm-test  start a one-node SLURM cluster here (needs slurm-wlm, munge), run p3's seed
 #                           sweep through profiles/slurm in a clean clone, compare its tables, stop it all
 # Extra arguments after `reproduce` go to snakemake (e.g. `bash run.sh reproduce p3_all --config ...`).
+# slurm-test needs Debian's slurm-wlm and munge, viewer-test xvfb, mesa-vulkan-drivers and imagemagick;
+# .ci/run installs them.
 set -euo pipefail
 cd "$(dirname "$0")"
 PYTHON=${PYTHON:-python3.11}
@@ -25,8 +33,16 @@ setup() {
 }
 
 clean_results() {
-    # everything the workflow writes; committed files come back from the run and are then diffed
+    # everything the workflow writes; committed files come back from the run and are then diffed. The
+    # committed sweeps `all` does not build (scripts/sweep_hash.py kept) stay, checked by their hash.
+    local keep
+    keep=$(mktemp -d)
+    for f in $("$VENV/bin/python" scripts/sweep_hash.py kept); do
+        [ -e "$f" ] && mkdir -p "$keep/$(dirname "$f")" && cp -p "$f" "$keep/$f"
+    done
     rm -rf results/*/ results/REPORT.md results/logs results/benchmarks
+    [ -d "$keep/results" ] && cp -rp "$keep/results" .
+    rm -rf "$keep"
 }
 
 notebooks() {
@@ -48,6 +64,7 @@ case "${1:-}" in
     test)
         setup
         clean_results
+        "$VENV/bin/python" scripts/sweep_hash.py check
         start=$(date +%s)
         "$VENV/bin/snakemake" all
         echo "workflow from a clean results/: $(( $(date +%s) - start )) s"
@@ -64,6 +81,16 @@ case "${1:-}" in
         "$VENV/bin/python" -m pytest tests --nbmake results/*/notebook.ipynb
         "$VENV/bin/snakemake" --lint
         "$VENV/bin/ruff" check .
+        if [ "${CI:-}" = true ]; then
+            "$VENV/bin/python" scripts/slurm_test.py
+            "$VENV/bin/python" scripts/viewer_test.py
+        fi
+        ;;
+    robustness)
+        shift
+        setup
+        "$VENV/bin/snakemake" robustness "$@"
+        "$VENV/bin/snakemake" results/REPORT.md --forcerun report
         ;;
     viewer-test)
         # one recording per paper in the real viewer on a virtual display (needs Debian's xvfb,
@@ -75,7 +102,7 @@ case "${1:-}" in
         "$VENV/bin/python" scripts/slurm_test.py
         ;;
     *)
-        sed -n '2,13p' "$0"
+        sed -n '2,21p' "$0"
         exit 2
         ;;
 esac

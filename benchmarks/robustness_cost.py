@@ -1,6 +1,7 @@
-"""The robustness sweep's cost from its per-job benchmark files (run `snakemake robustness` first):
-jobs, total CPU time, and the wall time projected at -j 2 and on a cluster of N nodes from the per-job
-times (each job one core; jobs of a paper's sweep are independent, its summary runs after them).
+"""The robustness sweep's cost from its per-job benchmark files (run `bash run.sh robustness` first):
+jobs (each paper's variant rows and seed rows), total CPU time, and the wall time projected at -j 2 and on
+a cluster of N nodes from the per-job times (each job one core; the rows of a sweep are independent, its
+summary runs after them, in a second).
 
     python benchmarks/robustness_cost.py [--nodes 50] [--cores-per-node 2]
 """
@@ -12,12 +13,20 @@ import math
 from pathlib import Path
 
 
-def job_times(root: Path) -> dict[str, list[float]]:
-    """Per swept paper, the wall seconds of each variant job (Snakemake's benchmark TSVs)."""
+def seconds(tsv: Path) -> float:
+    """The wall seconds a Snakemake benchmark file records."""
+    return float(tsv.read_text().splitlines()[1].split("\t")[0])
+
+
+def job_times(root: Path) -> dict[str, dict[str, list[float]]]:
+    """Per swept paper, the wall seconds of each variant job and of each seed-row job."""
     out = {}
     for paper_dir in sorted((root / "results" / "variants").glob("*")):
-        files = sorted((paper_dir / "benchmarks").glob("*.tsv"))
-        out[paper_dir.name] = [float(f.read_text().splitlines()[1].split("\t")[0]) for f in files]
+        variants = [seconds(f) for f in sorted((paper_dir / "benchmarks").glob("*.tsv"))]
+        seed_rows = [
+            seconds(f) for f in sorted((root / "results" / paper_dir.name / "benchmarks").rglob("seed_*.tsv"))
+        ]
+        out[paper_dir.name] = {"variant": variants, "seed": seed_rows}
     return out
 
 
@@ -37,9 +46,14 @@ def main() -> None:
     times = job_times(Path(__file__).resolve().parents[1])
     if not times:
         raise SystemExit("no results/variants/*/benchmarks/*.tsv: run `snakemake robustness` first")
-    every = [t for ts in times.values() for t in ts]
-    for paper, ts in times.items():
-        print(f"{paper}: {len(ts)} variant jobs, {sum(ts):.1f} s in all, longest {max(ts):.1f} s")
+    every = [t for kinds in times.values() for ts in kinds.values() for t in ts]
+    for paper, kinds in times.items():
+        ts = kinds["variant"] + kinds["seed"]
+        if not ts:
+            print(f"{paper}: no finished jobs")
+            continue
+        print(f"{paper}: {len(kinds['variant'])} variant and {len(kinds['seed'])} seed-row jobs, "
+              f"{sum(ts):.1f} s in all, longest {max(ts):.1f} s")  # fmt: skip
     slots = args.nodes * args.cores_per_node
     print(
         f"all: {len(every)} jobs, {sum(every):.1f} CPU s; "

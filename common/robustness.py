@@ -11,11 +11,21 @@ default, at what fraction of seeds, and which assumption, if any, flips it withi
 from __future__ import annotations
 
 import copy
+import hashlib
+import json
 import math
+import re
+from pathlib import Path
 
 from common.seeds import claim_holds, mean_interval
 
 ENDS = ("low", "high")
+
+#: how a committed robustness table names the hash of its inputs (its last line)
+HASH_LINE = (
+    "Inputs hash (code, published.yaml, locked libraries, config, seeds): `{digest}`; refresh: `{command}`"
+)
+_HASH_PATTERN = re.compile(r"Inputs hash \(.*\): `([0-9a-f]{64})`")
 
 
 def variants(assumptions: list[dict]) -> dict[str, dict]:
@@ -99,3 +109,18 @@ def tornado_effects(number: dict, assumptions: list[dict], variant_rows: dict[st
         return _value(variant_rows[f"{a['id']}_{which}"], number["reproduced"]) - default
 
     return [(a["id"], end(a, "low"), end(a, "high")) for a in assumptions]
+
+
+def inputs_hash(files: list[str], settings: dict) -> str:
+    """SHA-256 over each file's path and bytes (sorted by path) and the canonical JSON of ``settings``."""
+    h = hashlib.sha256()
+    for f in sorted(set(files)):
+        h.update(f.encode() + b"\0" + Path(f).read_bytes() + b"\0")
+    h.update(json.dumps(settings, sort_keys=True, default=str).encode())
+    return h.hexdigest()
+
+
+def committed_hash(markdown: str) -> str | None:
+    """The inputs hash a robustness table's Markdown carries (``HASH_LINE``), or None."""
+    found = _HASH_PATTERN.search(markdown)
+    return found.group(1) if found else None

@@ -1,8 +1,12 @@
 """The papers the robustness sweep covers (docs/ARCHITECTURE.md, "Robustness"), named once: the Snakefile
-builds their variant and robustness rules from this, the tests read it. Per paper: the module holding its
-``seed_row(cfg, seed)``, the config sections that row reads, and the headline numbers of its tornado chart."""
+builds their seed, variant and robustness rules from this, the tests and the staleness check read it. Per
+paper: the module holding its ``seed_row(cfg, seed)``, the config sections that row reads, the headline
+numbers of its tornado chart, and whether ``snakemake all`` (and so every test run) regenerates its sweep
+(``in_all``) or the sweep is committed and checked by the hash of its inputs (``sweep_hash``)."""
 
 from __future__ import annotations
+
+from importlib import import_module
 
 SWEPT = {
     "p1_kmpc": {
@@ -10,20 +14,62 @@ SWEPT = {
         "sections": ("plant", "method1", "identification", "nn", "mpc", "verification", "cosine", "targets",
                      "validation_tight"),
         "headline": ["table2.slack_kmpc.mean", "table2.slack_nn.mean", "fig11.kmpc.max_angle_error"],
+        "in_all": True,
     },
     "p2_narx_fuzzy": {
         "module": "papers.p2_narx_fuzzy.experiments",
         "sections": ("plant", "excitation", "narx", "control"),
         "headline": ["narx.error_scale_x", "narx.error_scale_y", "narx.error_scale_z"],
+        "in_all": True,
     },
     "p3_dc_motor": {
         "module": "papers.p3_dc_motor.experiments",
         "sections": ("plant", "collect", "predictors", "validation", "mpc", "stepinfo"),
         "headline": ["open_loop.koopman_1.rmse", "table2.koopman_1.rmse", "table2.koopman_1.overshoot"],
+        "in_all": True,
+    },
+    "p4_bcm_hybrid": {  # a seed row trains 101 networks and runs ten paths: about 3 min of one core
+        "module": "papers.p4_bcm_hybrid.sweep",
+        "sections": ("plant", "data", "networks", "controller", "paths", "table2_cited"),
+        "headline": ["table2.ik", "circle.0.33.e_mean", "lissajous.0.33.mean"],
+        "in_all": False,
     },
 }  # fmt: skip
+
+#: the shared scripts every paper's sweep runs through (rules pN_seeds, pN_variant_row, pN_robustness)
+SWEEP_SCRIPTS = ("scripts/seeds.py", "scripts/variant_row.py", "scripts/robustness.py")
+
+#: the one command that regenerates the committed sweeps and the report that shows them
+REFRESH_COMMAND = "bash run.sh robustness"
 
 
 def module_path(paper: str) -> str:
     """The file of a swept paper's seed-row module, from the repository root."""
     return SWEPT[paper]["module"].replace(".", "/") + ".py"
+
+
+def sweep_seeds(paper: str) -> tuple[int, ...]:
+    """The seeds of a paper's seed sweep (its registry's ``SWEEP_SEEDS``)."""
+    return tuple(import_module(f"papers.{paper}.registry").SWEEP_SEEDS)
+
+
+def sweep_outputs(paper: str) -> list[str]:
+    """Every file a paper's seed and robustness sweep writes under results/ (committed)."""
+    r = f"results/{paper}"
+    return ([f"{r}/tables/seed_{t}.{e}" for t in ("sweep", "summary") for e in ("csv", "md")]
+            + [f"{r}/robustness{t}.{e}" for t in ("", "_claims") for e in ("csv", "md")]
+            + [f"{r}/figures/robustness_tornado.{e}" for e in ("png", "pdf")])  # fmt: skip
+
+
+def sweep_hash(paper: str, cfg: dict) -> str:
+    """The hash of everything a paper's sweep is computed from: the code its rules run (scripts and the
+    project modules they import), its published.yaml (numbers, claims, assumptions), the locked library
+    versions, the config sections its seed row reads, its config seed and its sweep seeds."""
+    from common.robustness import inputs_hash
+    from common.workflow import code_inputs, sections
+
+    files = code_inputs(*SWEEP_SCRIPTS, f"papers/{paper}/scripts/seed_row.py", module_path(paper))
+    files += [f"papers/{paper}/published.yaml", "requirements.lock"]
+    settings = {"sections": sections(cfg, *SWEPT[paper]["sections"]), "seed": cfg["seed"],
+                "sweep_seeds": list(sweep_seeds(paper))}  # fmt: skip
+    return inputs_hash(files, settings)

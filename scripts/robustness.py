@@ -1,7 +1,8 @@
 """Rule pN_robustness: the variant rows and the seed sweep's rows -> robustness.csv/.md (every check row the
 seed row carries: default, min and max over the assumptions' ends, the seed mean and 95 % interval),
 robustness_claims.csv/.md (holds robustly / fragile (flipped by X) / fails robustly) and a tornado chart
-of each assumption's effect on the paper's headline numbers (``common.robustness``)."""
+of each assumption's effect on the paper's headline numbers (``common.robustness``). Both Markdown tables
+end with the hash of the sweep's inputs (``robustness_registry.sweep_hash``)."""
 
 import json
 from pathlib import Path
@@ -10,7 +11,7 @@ import numpy as np
 import yaml
 
 from common.plotting import new_figure, save_figure
-from common.robustness import claim_rows, number_rows, tornado_effects
+from common.robustness import HASH_LINE, claim_rows, number_rows, tornado_effects
 from common.tables import write_table
 from common.workflow import rule_logger
 
@@ -48,6 +49,9 @@ def main(smk):
         log.info("%s: %s", c["row"], c["robustness"])
     write_table(numbers, Path(smk.output.numbers).with_suffix(""), title=smk.params.titles["numbers"])
     write_table(claims, Path(smk.output.claims).with_suffix(""), title=smk.params.titles["claims"])
+    stamp = HASH_LINE.format(digest=smk.params.inputs_hash, command=smk.params.refresh)
+    for md in (smk.output.numbers_md, smk.output.claims_md):  # the staleness check reads it back
+        Path(md).write_text(Path(md).read_text() + "\n" + stamp + "\n")
     tornado(
         published, smk.params.headline, variant_rows, numbers, smk.output.png, smk.params.titles["figure"]
     )

@@ -1,5 +1,7 @@
 """Open one recording per paper in the real Rerun viewer on a virtual display, screenshot it as it opens,
-and check that its views are not blank; the screenshots go to docs/screenshots/ for the README.
+and check that each view of its blueprint is drawn: the view's rectangle (from the blueprint's containers
+and shares) is not mostly one colour, and some of its pixels are in colour (a 3-D view showing only its
+grey grid, or a plot only its axes, fails); the screenshots go to docs/screenshots/ for the README.
 
     bash run.sh viewer-test            # after the workflow has written results/*/recordings/
 
@@ -13,11 +15,13 @@ screenshot. Every process this script starts is stopped by its id.
 from __future__ import annotations
 
 import argparse
+import ast
 import os
 import shutil
 import subprocess
 import sys
 import time
+import uuid
 from pathlib import Path
 
 import numpy as np
@@ -34,6 +38,13 @@ SCREEN = (1600, 1000)
 LAVAPIPE = Path("/usr/share/vulkan/icd.d/lvp_icd.x86_64.json")
 #: the viewport between the viewer's side panels and above its time panel, in screen pixels
 VIEWPORT = (slice(45, 740), slice(200, 1295))
+#: Rerun's container kinds as the blueprint stores them
+HORIZONTAL, VERTICAL = 2, 3
+#: pixels of a view's rectangle left out of its check: the tab bar above it, a margin on the other sides
+TAB_PX, MARGIN_PX = 30, 8
+#: a pixel is drawn in colour (a series, the robot, its path) where its channels spread by this much;
+#: the background, the grid and the axes are grey
+CHROMA = 40
 
 
 def require_tools() -> None:
@@ -43,15 +54,76 @@ def require_tools() -> None:
                  "apt-get install xvfb mesa-vulkan-drivers imagemagick")  # fmt: skip
 
 
-def blank_tiles(png: Path, tile: int = 60) -> float:
-    """The share of the viewport's tiles that hold a single colour (an undrawn view is one colour)."""
+def viewport_image(png: Path) -> np.ndarray:
+    """The screenshot's viewport (``VIEWPORT``) as an (h, w, 3) array of 8-bit RGB."""
     ppm = subprocess.run(["convert", str(png), "-depth", "8", "ppm:-"], capture_output=True, check=True)
     *header, pixels = ppm.stdout.split(b"\n", 3)
     w, h = (int(v) for v in header[1].split())
-    img = np.frombuffer(pixels, np.uint8).reshape(h, w, 3)[VIEWPORT]
-    tiles = [img[i : i + tile, j : j + tile] for i in range(0, img.shape[0] - tile, tile)
-             for j in range(0, img.shape[1] - tile, tile)]  # fmt: skip
-    return float(np.mean([t.reshape(-1, 3).std(axis=0).max() < 1.0 for t in tiles]))
+    return np.frombuffer(pixels, np.uint8).reshape(h, w, 3)[VIEWPORT]
+
+
+def blank_tiles(img: np.ndarray, tile: int = 40) -> float:
+    """The share of an image's tiles that hold a single colour (an undrawn view is one colour)."""
+    tiles = [img[i : i + tile, j : j + tile] for i in range(0, img.shape[0] - tile + 1, tile)
+             for j in range(0, img.shape[1] - tile + 1, tile)]  # fmt: skip
+    return float(np.mean([t.reshape(-1, 3).std(axis=0).max() < 1.0 for t in tiles])) if tiles else 1.0
+
+
+def blueprint_views(rrd: Path) -> list[tuple[str, str, tuple[float, float, float, float]]]:
+    """The views of a recording's blueprint: (class, name, (top, bottom, left, right) as fractions of
+    the viewport), by splitting the root container along its kind and shares, recursively."""
+    from rerun.chunk import RrdReader
+
+    reader = RrdReader(rrd)
+    fields: dict[str, dict] = {}
+    for chunk in reader.stream(store=reader.blueprints()[0]):
+        batch = chunk.to_record_batch().to_pydict()
+        entry = fields.setdefault(chunk.entity_path.strip("/"), {})
+        for key, values in batch.items():
+            if ":" in key and values and values[-1] is not None:
+                entry[key.split(":")[1]] = values[-1][0] if len(values[-1]) == 1 else values[-1]
+    root = "container/" + str(uuid.UUID(bytes=bytes(fields["viewport"]["root_container"])))
+    views = []
+
+    def split(node: str, box: tuple[float, float, float, float]) -> None:
+        if node.startswith("view/"):
+            f = fields[node]
+            views.append((f["class_identifier"], f["display_name"], box))
+            return
+        f = fields[node]
+        kids = f["contents"] if isinstance(f["contents"], list) else [f["contents"]]
+        shares = f.get("row_shares" if f["container_kind"] == VERTICAL else "col_shares") or [1.0] * len(kids)
+        shares = shares if isinstance(shares, list) else ast.literal_eval(str(shares))
+        top, bottom, left, right = box
+        edges = np.concatenate([[0.0], np.cumsum(shares) / np.sum(shares)])
+        for kid, a, b in zip(kids, edges[:-1], edges[1:], strict=True):
+            if f["container_kind"] == VERTICAL:
+                split(kid, (top + a * (bottom - top), top + b * (bottom - top), left, right))
+            elif f["container_kind"] == HORIZONTAL:
+                split(kid, (top, bottom, left + a * (right - left), left + b * (right - left)))
+            else:
+                raise SystemExit(
+                    f"viewer test: {rrd.name}: container kind {f['container_kind']} not laid out"
+                )
+
+    split(root, (0.0, 1.0, 0.0, 1.0))
+    return views
+
+
+def view_pixels(img: np.ndarray, box: tuple[float, float, float, float]) -> np.ndarray:
+    """The pixels inside one view's rectangle of the viewport image, its tab bar and margins left out."""
+    h, w = img.shape[:2]
+    top, bottom, left, right = box
+    return img[
+        int(top * h) + TAB_PX : int(bottom * h) - MARGIN_PX,
+        int(left * w) + MARGIN_PX : int(right * w) - MARGIN_PX,
+    ]
+
+
+def coloured_share(pixels: np.ndarray) -> float:
+    """The share of a view's pixels drawn in colour: zero where only the background and grid show."""
+    p = pixels.reshape(-1, 3).astype(int)
+    return float(np.mean(p.max(axis=1) - p.min(axis=1) > CHROMA))
 
 
 def screenshot(rrd: Path, out: Path, env: dict, wait_s: float) -> None:
@@ -71,7 +143,12 @@ def screenshot(rrd: Path, out: Path, env: dict, wait_s: float) -> None:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--wait", type=float, default=40.0, help="seconds from opening to the screenshot")
-    ap.add_argument("--max-blank", type=float, default=0.5, help="largest share of single-colour tiles")
+    ap.add_argument(
+        "--max-blank", type=float, default=0.6, help="largest share of a view's single-colour tiles"
+    )
+    ap.add_argument(
+        "--min-colour", type=float, default=0.002, help="least share of a view's pixels in colour"
+    )
     args = ap.parse_args()
     require_tools()
     out_dir = ROOT / "docs" / "screenshots"
@@ -88,18 +165,23 @@ def main() -> None:
             rrd = ROOT / "results" / paper / "recordings" / f"{name}.rrd"
             full = out_dir / f"{paper}_full.png"
             screenshot(rrd, full, env, args.wait)
-            blank = blank_tiles(full)
+            img = viewport_image(full)
             small = ["-resize", "50%", "-strip", "-colors", "96"]  # a small PNG for the README
             subprocess.run(["convert", str(full), *small, f"PNG8:{out_dir / f'{paper}.png'}"], check=True)
             full.unlink()
-            print(f"{paper}: {name}.rrd, {100 * blank:.0f} % of the viewport's tiles blank")
-            if blank > args.max_blank:
-                failures.append(paper)
+            for kind, view, box in blueprint_views(rrd):
+                pixels = view_pixels(img, box)
+                blank, colour = blank_tiles(pixels), coloured_share(pixels)
+                ok = blank <= args.max_blank and colour >= args.min_colour
+                print(f"{paper}: {name}.rrd, {kind} view '{view}': {100 * blank:.0f} % of its tiles blank, "
+                      f"{100 * colour:.2f} % of its pixels in colour{'' if ok else ': FAILS'}")  # fmt: skip
+                if not ok:
+                    failures.append(f"{paper} '{view}'")
     finally:
         xvfb.terminate()
         xvfb.wait(timeout=10)
     if failures:
-        sys.exit(f"viewer test: mostly blank views for {failures}")
+        sys.exit(f"viewer test: blank or colourless views: {failures}")
 
 
 if __name__ == "__main__":

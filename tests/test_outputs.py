@@ -120,3 +120,19 @@ def test_robot_recordings_draw_the_desired_path_beside_the_achieved_tip(results_
         reader = RrdReader(results_of(paper_name) / "recordings" / f"{name}.rrd")
         entities = {c.entity_path.rsplit("/", 1)[-1] for c in reader.stream()}
         assert {path_entity, "tip_trace", "backbone", "tip"} <= entities, (name, entities)
+
+
+@pytest.mark.parametrize("paper_name", ["p1_kmpc", "p2_narx_fuzzy", "p4_bcm_hybrid"])
+def test_robot_recordings_draw_the_robot_on_the_frame_they_open_on(results_of, paper_name):
+    """A recording opens paused at its start (``send_blueprint``): the robot's backbone must be drawn at
+    step 0 there, not first at the end of the first update step (the viewer test's blank 3-D view)."""
+    registry = importlib.import_module(f"papers.{paper_name}.registry")
+    drawn = 0
+    for name in registry.RECORDINGS:
+        chunks = RrdReader(results_of(paper_name) / "recordings" / f"{name}.rrd").stream()
+        backbones = [c for c in chunks if c.entity_path.endswith("/backbone")]
+        steps = [s for c in backbones for s in c.to_record_batch().to_pydict()["step"]]
+        if steps:
+            drawn += 1
+            assert min(steps) == 0, (name, min(steps))
+    assert drawn, f"no {paper_name} recording draws a robot"

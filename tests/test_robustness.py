@@ -1,11 +1,17 @@
 """The robustness sweep (common.robustness): variants, config overrides, the claim verdicts on known rows,
-and the workflow's robustness tables against the main tables."""
+the hash of a sweep's inputs and the staleness check, and the workflow's robustness tables against the main
+tables."""
+
+import hashlib
+import importlib.util
 
 import pytest
 import yaml
 
-from common.robustness import claim_rows, number_rows, variants, with_value
+from common.config import load_paper_config
+from common.robustness import claim_rows, committed_hash, inputs_hash, number_rows, variants, with_value
 from common.tables import read_table
+from papers.robustness_registry import REFRESH_COMMAND, SWEPT, sweep_hash
 
 ASSUMPTIONS = [{"id": "k", "key": "plant.k", "value": 2.0, "range": [1.0, 4.0]},
                {"id": "tau", "key": "plant.tau", "value": 0.1, "range": [0.0, 0.5]}]  # fmt: skip
@@ -73,7 +79,7 @@ def test_number_rows_name_the_variant_that_gives_the_least_and_the_greatest_valu
                        row(2.0), variant_rows, [row(2.0)]) == []  # fmt: skip
 
 
-@pytest.mark.parametrize("paper", ["p1_kmpc", "p2_narx_fuzzy", "p3_dc_motor"])
+@pytest.mark.parametrize("paper", list(SWEPT))
 def test_the_robustness_tables_start_from_the_main_tables(repo, paper):
     """The default column is the workflow's own reproduced value, the default verdict its own claim."""
     results = repo / "results" / paper
@@ -91,3 +97,49 @@ def test_the_robustness_tables_start_from_the_main_tables(repo, paper):
     for c in read_table(results / "robustness_claims.csv"):
         assert c["holds_at_default"] == claims[c["row"]], c["row"]
     assert (results / "figures" / "robustness_tornado.png").stat().st_size > 10_000
+
+
+def test_the_inputs_hash_is_sha256_over_paths_bytes_and_settings(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "b.py").write_bytes(b"x = 1\n")
+    (tmp_path / "a.py").write_bytes(b"y = 2\n")
+    expected = hashlib.sha256(b"a.py\0y = 2\n\0" + b"b.py\0x = 1\n\0" + b'{"k": 1}').hexdigest()
+    assert inputs_hash(["b.py", "a.py", "b.py"], {"k": 1}) == expected
+    assert inputs_hash([], {}) == hashlib.sha256(b"{}").hexdigest()
+    (tmp_path / "a.py").write_bytes(b"y = 3\n")
+    assert inputs_hash(["a.py", "b.py"], {"k": 1}) != expected
+
+
+def test_a_sweeps_hash_moves_with_the_config_it_reads_and_only_with_it(repo, monkeypatch):
+    monkeypatch.chdir(repo)
+    cfg = load_paper_config(repo / "papers" / "p3_dc_motor")
+    today = sweep_hash("p3_dc_motor", cfg)
+    moved = {**cfg, "plant": {**cfg["plant"], "resistance_ohm": cfg["plant"]["resistance_ohm"] * 1.01}}
+    assert sweep_hash("p3_dc_motor", moved) != today
+    assert sweep_hash("p3_dc_motor", {**cfg, "seed": cfg["seed"] + 1}) != today
+    unread = {**cfg, "unread_section": {"x": 1}}
+    assert sweep_hash("p3_dc_motor", unread) == today
+
+
+@pytest.mark.parametrize("paper", list(SWEPT))
+def test_the_committed_sweeps_carry_todays_inputs_hash(repo, monkeypatch, paper):
+    """The committed robustness tables were computed from today's code and config (else: the refresh)."""
+    monkeypatch.chdir(repo)
+    today = sweep_hash(paper, load_paper_config(repo / "papers" / paper))
+    for table in ("robustness.md", "robustness_claims.md"):
+        md = (repo / "results" / paper / table).read_text()
+        assert committed_hash(md) == today, f"{paper}/{table} is stale: run `{REFRESH_COMMAND}`"
+
+
+def test_the_staleness_check_fails_naming_the_refresh_command(repo, monkeypatch, capsys):
+    spec = importlib.util.spec_from_file_location("sweep_hash_script", repo / "scripts" / "sweep_hash.py")
+    script = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(script)
+    monkeypatch.chdir(repo)
+    monkeypatch.setattr(script, "sweep_hash", lambda paper, cfg: "0" * 64)
+    assert script.main(["check"]) == 1
+    out = capsys.readouterr().out
+    assert f"run `{REFRESH_COMMAND}`" in out and all(p in out for p in SWEPT)
+    assert script.main(["kept"]) == 0
+    kept = capsys.readouterr().out.split()
+    assert kept and all(any(f"results/{p}/" in k for p in SWEPT if not SWEPT[p]["in_all"]) for k in kept)

@@ -255,14 +255,20 @@ def circle_path(cfg: dict, tips: np.ndarray | None = None) -> dict[str, np.ndarr
     return {"targets": pts, "base": np.zeros((a.size, 2))}
 
 
+class OutsideWorkspace(ValueError):
+    """No factorial tip lies near the height and direction a path is placed at: the trunk does not reach
+    there (e.g. with stiff bellows, ``plant.extension_mm_per_bar`` at its low end, and the double circle)."""
+
+
 def workspace_reach(tips: np.ndarray, z: float, azimuth: float, band_mm: float, sector_deg: float) -> float:
     """The sampled workspace's horizontal reach at height z towards ``azimuth`` [rad]: the largest
-    horizontal distance of the factorial tips (Fig. 12) within +-band_mm of z and +-sector_deg of it."""
+    horizontal distance of the factorial tips (Fig. 12) within +-band_mm of z and +-sector_deg of it;
+    ``OutsideWorkspace`` where there is none."""
     tips = np.asarray(tips, float)
     off = np.angle(np.exp(1j * (np.arctan2(tips[:, 1], tips[:, 0]) - azimuth)))
     near = (np.abs(tips[:, 2] - z) <= band_mm) & (np.abs(off) <= np.deg2rad(sector_deg))
     if not near.any():
-        raise ValueError(
+        raise OutsideWorkspace(
             f"no factorial tip within {band_mm} mm of z = {z} mm and {sector_deg} deg of the azimuth"
         )
     return float(np.hypot(tips[near, 0], tips[near, 1]).max())

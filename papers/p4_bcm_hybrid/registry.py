@@ -51,3 +51,12 @@ TABLES = {
 
 #: the ablation tables, rule p4_ablation's ``ablation`` wildcard -> its table
 ABLATIONS = {name.removeprefix("ablation_"): name for name in TABLES if name.startswith("ablation_")}
+
+#: the seed sweep (``sweep.seed_row``): the whole recipe at each of these seeds (the config's seed among them)
+SWEEP_SEEDS = tuple(range(1, 11))
+
+#: its tables, built with the robustness sweep (``snakemake p4_robustness``), not by p4_all
+SWEEP_TABLES = {
+    "table": "Seed sweep: Table 1's sizes and MSEs, Table 2, the path errors and the claims, per seed",
+    "summary": "Seed sweep summary: mean and 95 % interval over the seeds, claims held",
+}

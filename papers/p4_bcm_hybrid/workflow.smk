@@ -255,3 +255,46 @@ rule p4_compare:
         "../../environment.yml"
     script:
         "../../scripts/compare.py"
+
+
+# The seed sweep (papers/p4_bcm_hybrid/sweep.py): about 4 min of one core per seed, so it is built by
+# `snakemake p4_robustness` (not by p4_all), committed, and checked by its inputs' hash (Snakefile).
+rule p4_seed_row:
+    input:
+        code=code_inputs("papers/p4_bcm_hybrid/scripts/seed_row.py"),
+    output:
+        row=f"{P4R}/runs/seeds/seed_{{seed}}.json",
+    wildcard_constraints:
+        seed=r"\d+",
+    params:
+        cfg=sections(P4, "plant", "data", "networks", "controller", "paths", "table2_cited"),
+    log:
+        f"{P4R}/logs/seeds/seed_{{seed}}.log",
+    benchmark:
+        f"{P4R}/benchmarks/seeds/seed_{{seed}}.tsv"
+    conda:
+        "../../environment.yml"
+    script:
+        "scripts/seed_row.py"
+
+
+rule p4_seeds:
+    input:
+        rows=[f"{P4R}/runs/seeds/seed_{s}.json" for s in p4.SWEEP_SEEDS],
+        published="papers/p4_bcm_hybrid/published.yaml",
+        code=code_inputs("scripts/seeds.py"),
+    output:
+        table=f"{P4R}/tables/seed_sweep.csv",
+        table_md=f"{P4R}/tables/seed_sweep.md",
+        summary=f"{P4R}/tables/seed_summary.csv",
+        summary_md=f"{P4R}/tables/seed_summary.md",
+    params:
+        titles=p4.SWEEP_TABLES,
+    log:
+        f"{P4R}/logs/seeds.log",
+    benchmark:
+        f"{P4R}/benchmarks/seeds.tsv"
+    conda:
+        "../../environment.yml"
+    script:
+        "../../scripts/seeds.py"

@@ -35,16 +35,17 @@ def main(smk):
     paths = log_trajectory(rec, base, traj)  # every control period; the tip is measured once per step
     n = int(round(float(run["step_s"]) / cfg["plant"]["sample_time_s"]))
     pre = int(run["preposition_steps"])  # untimed steps at the first point come first in the recording
-    ends = n * (pre + np.arange(1, len(run["tips"]) + 1))  # the sample at the end of each timed update step
+    # the trunk as the run starts (the recording opens paused there) and at the end of each update step
+    ends = np.concatenate([[0], n * (pre + np.arange(1, len(run["tips"]) + 1))])
+    base_xyz = np.column_stack([traj.extras["base_mm"][ends], np.zeros(len(ends))])
     shapes = []
-    for arcs, b in zip(run["arcs"], run["base"], strict=True):
+    for arcs, b in zip(traj.extras["arcs"][ends], base_xyz, strict=True):
         frame = np.eye(4)
-        frame[:2, 3] = b
+        frame[:3, 3] = b
         shapes.append(backbone(arcs, frame))
-    base_xyz = np.column_stack([run["base"], np.zeros(len(ends))])
     targets = traj.r[:, [traj.names["r"].index(f"target_{a}_mm") for a in "xyz"]]
-    # the trunk at the end of each update step, its desired path and tip trace, sized with its base
-    tips = np.asarray(run["tips"])
+    # the trunk, its desired path and tip trace (the measured tip), sized with its base
+    tips = traj.y[ends, 6:9]
     scene = log_robot_scene(rec, base, "trunk", traj.t[ends], np.array(shapes), targets, tips, steps=ends,
                             also_shown=(base_xyz,))  # fmt: skip
     extent = float(np.linalg.norm(scene[1] - scene[0]))

@@ -1,0 +1,63 @@
+"""p4's seed row (docs/ARCHITECTURE.md, "Seeds"): at one seed, the whole recipe of Table 1, Table 2 and the
+path runs of Sec. VI (the factorial campaign, the 96 trainings of Table 1 and the best sizes, the three SL
+networks, the two LM networks, the ten path runs), so that every check row and claim of published.yaml is
+judged at that seed exactly as on the result tables. About three minutes of one core: too long for every
+test run, so p4's seed and robustness sweep is committed with the hash of its inputs
+(``robustness_registry.sweep_hash``)."""
+
+from __future__ import annotations
+
+from papers.p4_bcm_hybrid import experiments as ex
+from papers.p4_bcm_hybrid.path_tables import path_error_rows, unplaced_rows
+from papers.p4_bcm_hybrid.registry import ALGORITHMS, LM_NETWORKS, NETWORKS, RUNS, TABLE2_RUN
+
+
+def keyed(rows: list[dict]) -> dict[str, dict]:
+    return {r["row"]: r for r in rows}
+
+
+def trained_networks(cfg: dict, factorial: dict) -> tuple[list[dict], dict]:
+    """Table 1's summary rows and the networks the paths run (the SL ones at Table 1's best SL sizes)."""
+    train, val = ex.factorial_split(factorial)
+    trainings = [r for n in NETWORKS for a in ALGORITHMS for r in ex.table1_trainings(cfg, train, val, n, a)]
+    table1 = ex.table1_summary(ex.table1_order(trainings))
+    sizes = {r["network"]: r["hidden"] for r in table1 if r["algorithm"] == "SL"}
+    nets = {n: ex.fit_sl_network(cfg, train, val, n, sizes[n]) for n in NETWORKS}
+    return table1, nets | {w: ex.fit_lm_network(cfg, factorial, w) for w in LM_NETWORKS}
+
+
+def seed_row(cfg: dict, seed: int) -> dict:
+    """One seed: Table 1's best sizes and MSEs, Table 2's FK and IK errors, every path's errors and the
+    reductions with slower updates, and how many path runs could not be placed in the trunk's workspace
+    (their rows NaN); ``tables`` holds them keyed as the result tables (common.seeds)."""
+    cfg = {**cfg, "seed": int(seed)}
+    factorial = ex.factorial_data(cfg)
+    table1, nets = trained_networks(cfg, factorial)
+    runs, unplaced = {}, []
+    for name, (path_name, loop, hz) in RUNS.items():
+        try:  # a variant's trunk may not reach where the text's rule places the double circle
+            path = ex.PATHS[path_name](cfg, factorial["tip"])
+        except ex.OutsideWorkspace:
+            unplaced.append(name)
+            continue
+        runs[name], _ = ex.run_path(cfg, nets, path, hz, loop == "closed", f"{path_name}_{loop}_{hz}")
+    rows = path_error_rows(cfg, runs)
+    errors = keyed(rows + [r for name in unplaced for r in unplaced_rows(name, list(rows[0]))])
+    reductions = keyed(ex.reduction_rows(errors))
+    table2 = keyed(ex.table2_rows(cfg["table2_cited"], ex.run_accuracy(cfg, runs[TABLE2_RUN])))
+    row = {"seed": int(seed), "paths_not_placed": len(unplaced)}
+    row |= {f"{r['row']}_hidden": r["hidden"] for r in table1 if r["algorithm"] == "SL"}
+    row |= {f"{r['row']}_val_mse_1e5": r["val_mse_1e5"] for r in table1}
+    row |= {f"table2_{k}": table2["present_project"][k] for k in ("fk_mm", "ik_mm")}
+    row["circle_closed_0.33_K_P_moved_rel"] = errors["circle_circle_closed_0.33"]["K_P_moved_rel_final"]
+    for name in ("circle_circle_open_0.33", "circle_circle_closed_0.33", "lissajous_lissajous_open_0.33",
+                 "lissajous_lissajous_closed_0.33"):  # fmt: skip
+        row |= {f"{name}_abs_e_mean": errors[name]["abs_e_mean"],
+                f"{name}_tip_error_mean_mm": errors[name]["tip_error_mean_mm"]}  # fmt: skip
+    row["tables"] = {
+        "tables/table1_networks.csv": keyed(table1),
+        "tables/table2_accuracy.csv": table2,
+        "tables/path_errors.csv": errors,
+        "tables/update_rate_reductions.csv": reductions,
+    }
+    return row
