@@ -39,7 +39,7 @@ import yaml as _yaml
 from common.robustness import variants as _variants
 
 from papers.robustness_registry import REFRESH_COMMAND, SWEPT as ROBUSTNESS, module_path as _module_path
-from papers.robustness_registry import sweep_hash as _sweep_hash
+from papers.robustness_registry import sweep_hash as _sweep_hash, sweep_outputs as _sweep_outputs
 
 VARIANTS = {p: _variants(_yaml.safe_load(open(f"papers/{p}/published.yaml"))["assumptions"]) for p in ROBUSTNESS}
 ROBUSTNESS_OUT = {p: [f"results/{p}/robustness.{e}" for e in ("csv", "md")]
@@ -89,8 +89,8 @@ rule report:
 
 
 rule robustness:
-    input:
-        [f for files in ROBUSTNESS_OUT.values() for f in files],
+    input:  # each paper's seed tables and robustness tables and chart
+        [f for p in ROBUSTNESS for f in _sweep_outputs(p)],
 
 
 for _paper, _spec in ROBUSTNESS.items():

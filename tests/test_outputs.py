@@ -136,3 +136,16 @@ def test_robot_recordings_draw_the_robot_on_the_frame_they_open_on(results_of, p
             drawn += 1
             assert min(steps) == 0, (name, min(steps))
     assert drawn, f"no {paper_name} recording draws a robot"
+
+
+def test_every_3d_view_opens_on_a_finite_eye(paper):
+    """The eye a 3-D view opens with is framed on the robot and its path (``framed_view``); a NaN among
+    the drawn points makes it NaN and the view black (a measured tip before the first measurement did)."""
+    _, results, registry = paper
+    for name in registry.RECORDINGS:
+        reader = RrdReader(results / "recordings" / f"{name}.rrd")
+        for chunk in reader.stream(store=reader.blueprints()[0]):
+            if chunk.entity_path.endswith("/EyeControls3D"):
+                eye = chunk.to_record_batch().to_pydict()
+                for key in ("EyeControls3D:position", "EyeControls3D:look_target"):
+                    assert all(math.isfinite(v) for v in eye[key][-1][0]), (name, key, eye[key])

@@ -44,8 +44,10 @@ def main(smk):
         frame[:3, 3] = b
         shapes.append(backbone(arcs, frame))
     targets = traj.r[:, [traj.names["r"].index(f"target_{a}_mm") for a in "xyz"]]
-    # the trunk, its desired path and tip trace (the measured tip), sized with its base
+    # the trunk, its desired path and tip trace (the measured tip; at time 0, before any measurement, the
+    # drawn trunk's tip), sized with its base
     tips = traj.y[ends, 6:9]
+    tips[0] = shapes[0][-1]
     scene = log_robot_scene(rec, base, "trunk", traj.t[ends], np.array(shapes), targets, tips, steps=ends,
                             also_shown=(base_xyz,))  # fmt: skip
     extent = float(np.linalg.norm(scene[1] - scene[0]))
