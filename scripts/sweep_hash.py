@@ -1,9 +1,11 @@
 """The staleness check of the committed robustness sweeps (docs/ARCHITECTURE.md, "Robustness").
 
-``python scripts/sweep_hash.py check``: for every swept paper, recompute the hash of the sweep's inputs
-(``papers.robustness_registry.sweep_hash``: code, published.yaml, locked libraries, config, seeds) and
-compare it with the one its committed robustness tables carry; on a difference, name the papers and the one
-command that refreshes them, and exit 1.
+``python scripts/sweep_hash.py check``: for every committed sweep that ``snakemake all`` does not rebuild
+(``in_all`` false), recompute the hash of the sweep's inputs (``papers.robustness_registry.sweep_hash``:
+code, published.yaml, locked libraries, config, seeds) and compare it with the one its committed robustness
+tables carry; on a difference, name the papers and the one command that refreshes them, and exit 1. (The
+sweeps ``all`` rebuilds are compared with the committed ones after the workflow, by ``git diff``; a test
+checks their hash too.)
 ``python scripts/sweep_hash.py kept``: the committed files of the sweeps ``snakemake all`` does not build
 (one per line), which ``bash run.sh test`` keeps while it regenerates everything else.
 """
@@ -18,10 +20,15 @@ from common.robustness import committed_hash
 from papers.robustness_registry import REFRESH_COMMAND, SWEPT, sweep_hash, sweep_outputs
 
 
+def kept_papers() -> list[str]:
+    """The swept papers whose sweep ``snakemake all`` does not rebuild: committed, checked by their hash."""
+    return [p for p, spec in SWEPT.items() if not spec["in_all"]]
+
+
 def stale_papers() -> list[str]:
-    """The swept papers whose committed robustness tables were computed from other inputs than today's."""
+    """The kept sweeps whose committed robustness tables were computed from other inputs than today's."""
     stale = []
-    for paper in SWEPT:
+    for paper in kept_papers():
         today = sweep_hash(paper, load_paper_config(f"papers/{paper}", None))
         for md in (f"results/{paper}/robustness.md", f"results/{paper}/robustness_claims.md"):
             path = Path(md)
@@ -35,7 +42,7 @@ def stale_papers() -> list[str]:
 
 def main(argv: list[str]) -> int:
     if argv == ["kept"]:
-        print("\n".join(f for p, spec in SWEPT.items() if not spec["in_all"] for f in sweep_outputs(p)))
+        print("\n".join(f for p in kept_papers() for f in sweep_outputs(p)))
         return 0
     if argv != ["check"]:
         print(__doc__)
@@ -44,7 +51,7 @@ def main(argv: list[str]) -> int:
     if stale:
         print(f"the committed robustness sweeps of {', '.join(stale)} are stale: run `{REFRESH_COMMAND}`")
         return 1
-    print(f"robustness sweeps up to date: {', '.join(SWEPT)}")
+    print(f"committed robustness sweeps up to date: {', '.join(kept_papers())}")
     return 0
 
 

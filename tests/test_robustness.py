@@ -139,7 +139,7 @@ def test_the_staleness_check_fails_naming_the_refresh_command(repo, monkeypatch,
     monkeypatch.setattr(script, "sweep_hash", lambda paper, cfg: "0" * 64)
     assert script.main(["check"]) == 1
     out = capsys.readouterr().out
-    assert f"run `{REFRESH_COMMAND}`" in out and all(p in out for p in SWEPT)
+    assert f"run `{REFRESH_COMMAND}`" in out and all(p in out for p in script.kept_papers())
     assert script.main(["kept"]) == 0
     kept = capsys.readouterr().out.split()
     assert kept and all(any(f"results/{p}/" in k for p in SWEPT if not SWEPT[p]["in_all"]) for k in kept)
