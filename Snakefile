@@ -39,12 +39,11 @@ import yaml as _yaml
 from common.robustness import variants as _variants
 
 from papers.robustness_registry import REFRESH_COMMAND, SWEPT as ROBUSTNESS, module_path as _module_path
-from papers.robustness_registry import sweep_hash as _sweep_hash, sweep_outputs as _sweep_outputs
+from papers.robustness_registry import robustness_outputs as _robustness_outputs, sweep_hash as _sweep_hash
+from papers.robustness_registry import sweep_outputs as _sweep_outputs
 
 VARIANTS = {p: _variants(_yaml.safe_load(open(f"papers/{p}/published.yaml"))["assumptions"]) for p in ROBUSTNESS}
-ROBUSTNESS_OUT = {p: [f"results/{p}/robustness.{e}" for e in ("csv", "md")]
-                  + [f"results/{p}/robustness_claims.{e}" for e in ("csv", "md")]
-                  + [f"results/{p}/figures/robustness_tornado.{e}" for e in ("png", "pdf")] for p in ROBUSTNESS}
+ROBUSTNESS_OUT = {p: _robustness_outputs(p) for p in ROBUSTNESS}
 
 
 rule all:

@@ -82,8 +82,8 @@ case "${1:-}" in
         "$VENV/bin/snakemake" --lint
         "$VENV/bin/ruff" check .
         if [ "${CI:-}" = true ]; then
-            "$VENV/bin/python" scripts/slurm_test.py
-            "$VENV/bin/python" scripts/viewer_test.py
+            bash "$0" slurm-test
+            bash "$0" viewer-test
         fi
         ;;
     robustness)

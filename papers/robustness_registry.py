@@ -53,12 +53,20 @@ def sweep_seeds(paper: str) -> tuple[int, ...]:
     return tuple(import_module(f"papers.{paper}.registry").SWEEP_SEEDS)
 
 
+def robustness_outputs(paper: str) -> list[str]:
+    """The files rule pN_robustness writes: robustness.csv/.md, robustness_claims.csv/.md, the tornado
+    chart's PNG and PDF, in that order."""
+    r = f"results/{paper}"
+    return ([f"{r}/robustness{t}.{e}" for t in ("", "_claims") for e in ("csv", "md")]
+            + [f"{r}/figures/robustness_tornado.{e}" for e in ("png", "pdf")])  # fmt: skip
+
+
 def sweep_outputs(paper: str) -> list[str]:
     """Every file a paper's seed and robustness sweep writes under results/ (committed)."""
-    r = f"results/{paper}"
-    return ([f"{r}/tables/seed_{t}.{e}" for t in ("sweep", "summary") for e in ("csv", "md")]
-            + [f"{r}/robustness{t}.{e}" for t in ("", "_claims") for e in ("csv", "md")]
-            + [f"{r}/figures/robustness_tornado.{e}" for e in ("png", "pdf")])  # fmt: skip
+    seed_tables = [
+        f"results/{paper}/tables/seed_{t}.{e}" for t in ("sweep", "summary") for e in ("csv", "md")
+    ]
+    return seed_tables + robustness_outputs(paper)
 
 
 def sweep_hash(paper: str, cfg: dict) -> str:

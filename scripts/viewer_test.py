@@ -15,7 +15,6 @@ screenshot. Every process this script starts is stopped by its id.
 from __future__ import annotations
 
 import argparse
-import ast
 import os
 import shutil
 import subprocess
@@ -75,36 +74,30 @@ def blueprint_views(rrd: Path) -> list[tuple[str, str, tuple[float, float, float
     from rerun.chunk import RrdReader
 
     reader = RrdReader(rrd)
-    fields: dict[str, dict] = {}
+    fields: dict[str, dict] = {}  # entity (view/<id>, container/<id>, viewport) -> field -> its last value
     for chunk in reader.stream(store=reader.blueprints()[0]):
         batch = chunk.to_record_batch().to_pydict()
         entry = fields.setdefault(chunk.entity_path.strip("/"), {})
-        for key, values in batch.items():
-            if ":" in key and values and values[-1] is not None:
-                entry[key.split(":")[1]] = values[-1][0] if len(values[-1]) == 1 else values[-1]
-    root = "container/" + str(uuid.UUID(bytes=bytes(fields["viewport"]["root_container"])))
+        entry |= {k.split(":")[1]: v[-1] for k, v in batch.items() if ":" in k and v and v[-1] is not None}
+    root = "container/" + str(uuid.UUID(bytes=bytes(fields["viewport"]["root_container"][0])))
     views = []
 
     def split(node: str, box: tuple[float, float, float, float]) -> None:
-        if node.startswith("view/"):
-            f = fields[node]
-            views.append((f["class_identifier"], f["display_name"], box))
-            return
         f = fields[node]
-        kids = f["contents"] if isinstance(f["contents"], list) else [f["contents"]]
-        shares = f.get("row_shares" if f["container_kind"] == VERTICAL else "col_shares") or [1.0] * len(kids)
-        shares = shares if isinstance(shares, list) else ast.literal_eval(str(shares))
+        if node.startswith("view/"):
+            views.append((f["class_identifier"][0], f["display_name"][0], box))
+            return
+        kind, kids = f["container_kind"][0], f["contents"]
+        shares = f.get("row_shares" if kind == VERTICAL else "col_shares") or [1.0] * len(kids)
         top, bottom, left, right = box
         edges = np.concatenate([[0.0], np.cumsum(shares) / np.sum(shares)])
         for kid, a, b in zip(kids, edges[:-1], edges[1:], strict=True):
-            if f["container_kind"] == VERTICAL:
+            if kind == VERTICAL:
                 split(kid, (top + a * (bottom - top), top + b * (bottom - top), left, right))
-            elif f["container_kind"] == HORIZONTAL:
+            elif kind == HORIZONTAL:
                 split(kid, (top, bottom, left + a * (right - left), left + b * (right - left)))
             else:
-                raise SystemExit(
-                    f"viewer test: {rrd.name}: container kind {f['container_kind']} not laid out"
-                )
+                raise SystemExit(f"viewer test: {rrd.name}: container kind {kind} not laid out")
 
     split(root, (0.0, 1.0, 0.0, 1.0))
     return views
@@ -144,7 +137,7 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--wait", type=float, default=40.0, help="seconds from opening to the screenshot")
     ap.add_argument(
-        "--max-blank", type=float, default=0.6, help="largest share of a view's single-colour tiles"
+        "--max-blank", type=float, default=0.5, help="largest share of a view's single-colour tiles"
     )
     ap.add_argument(
         "--min-colour", type=float, default=0.002, help="least share of a view's pixels in colour"
