@@ -36,14 +36,18 @@ include: "papers/p4_bcm_hybrid/workflow.smk"
 # committed, and carry the hash of their inputs, which `bash run.sh test` checks (scripts/sweep_hash.py).
 import yaml as _yaml
 
+from common.readings import reading_variants as _reading_variants
 from common.robustness import variants as _variants
 
 from papers.robustness_registry import REFRESH_COMMAND, SWEPT as ROBUSTNESS, module_path as _module_path
 from papers.robustness_registry import robustness_outputs as _robustness_outputs, sweep_hash as _sweep_hash
-from papers.robustness_registry import sweep_outputs as _sweep_outputs
+from papers.robustness_registry import readings_outputs as _readings_outputs, sweep_outputs as _sweep_outputs
 
-VARIANTS = {p: _variants(_yaml.safe_load(open(f"papers/{p}/published.yaml"))["assumptions"]) for p in ROBUSTNESS}
+_PUBLISHED = {p: _yaml.safe_load(open(f"papers/{p}/published.yaml")) for p in ROBUSTNESS}
+VARIANTS = {p: _variants(_PUBLISHED[p]["assumptions"]) for p in ROBUSTNESS}
+READINGS = {p: _reading_variants(_PUBLISHED[p]["readings"]) for p in ROBUSTNESS}
 ROBUSTNESS_OUT = {p: _robustness_outputs(p) for p in ROBUSTNESS}
+READINGS_OUT = {p: _readings_outputs(p) for p in ROBUSTNESS}
 
 
 rule all:
@@ -53,6 +57,7 @@ rule all:
         rules.p2_all.input,
         rules.p3_all.input,
         rules.p4_all.input,
+        [f for p in ROBUSTNESS if ROBUSTNESS[p]["in_all"] for f in READINGS_OUT[p]],
         "results/REPORT.md",
 
 
@@ -61,8 +66,10 @@ rule report:
         expand("results/{paper}/comparison.csv", paper=PAPERS),
         expand("results/{paper}/claims.csv", paper=PAPERS),
         [png for pngs in FIGURES.values() for png in pngs],
-        # robustness_claims.csv of the sweeps `all` builds; report.py reads the committed ones of the others
+        # robustness_claims.csv and readings.csv of the sweeps `all` builds; report.py reads the committed
+        # ones of the others
         [files[2] for p, files in ROBUSTNESS_OUT.items() if ROBUSTNESS[p]["in_all"]],
+        [READINGS_OUT[p][0] for p in ROBUSTNESS if ROBUSTNESS[p]["in_all"]],
         code=code_inputs("scripts/report.py"),
     output:
         report="results/REPORT.md",
@@ -88,7 +95,7 @@ rule report:
 
 
 rule robustness:
-    input:  # each paper's seed tables and robustness tables and chart
+    input:  # each paper's seed tables, robustness tables and chart, and readings matrix
         [f for p in ROBUSTNESS for f in _sweep_outputs(p)],
 
 
@@ -116,6 +123,53 @@ for _paper, _spec in ROBUSTNESS.items():
             "environment.yml"
         script:
             "scripts/variant_row.py"
+
+    rule:
+        name:
+            f"{_paper}_reading_row"
+        input:
+            code=code_inputs("scripts/variant_row.py") + code_inputs(_module_path(_paper)),
+        output:
+            row=f"results/readings/{_paper}/{{variant}}.json",
+        wildcard_constraints:
+            variant="|".join(READINGS[_paper]),
+        params:
+            cfg=sections(CFG[_paper], *_spec["sections"]),
+            module=_spec["module"],
+            seed=CFG[_paper]["seed"],
+            variant=lambda wc, p=_paper: READINGS[p][wc.variant],
+        log:
+            f"results/readings/{_paper}/logs/{{variant}}.log",
+        benchmark:
+            f"results/readings/{_paper}/benchmarks/{{variant}}.tsv"
+        conda:
+            "environment.yml"
+        script:
+            "scripts/variant_row.py"
+
+    rule:
+        name:
+            f"{_paper}_readings"
+        input:
+            readings=[f"results/readings/{_paper}/{r}.json" for r in READINGS[_paper]],
+            variants=[f"results/variants/{_paper}/{v}.json" for v in VARIANTS[_paper]],
+            seeds=lambda wc, p=_paper: getattr(rules, f"{p.split('_')[0]}_seeds").input.rows,
+            published=f"papers/{_paper}/published.yaml",
+            code=code_inputs("scripts/readings.py"),
+        output:
+            table=READINGS_OUT[_paper][0],
+            table_md=READINGS_OUT[_paper][1],
+        params:
+            seed=CFG[_paper]["seed"],
+            inputs_hash=_sweep_hash(_paper, CFG[_paper]),
+            refresh=REFRESH_COMMAND,
+            title=f"{_paper}: every claim and checked number under each declared reading (config seed)",
+        log:
+            f"results/{_paper}/logs/readings.log",
+        conda:
+            "environment.yml"
+        script:
+            "scripts/readings.py"
 
     rule:
         name:

@@ -53,8 +53,17 @@ def load_published(path: str | Path) -> dict:
         if row["id"] in ids:
             raise ValueError(f"{path}: duplicate id {row['id']}")
         ids.add(row["id"])
+    for c in data.get("claims", []):
+        missing = [k for k in ("id", "text", "uses", "holds_if", "margin") if k not in c]
+        if missing:
+            raise ValueError(f"{path}: claim {c.get('id', c)} lacks {missing}")
     for a in data.get("assumptions", []):
         check_assumption(path, a)
+    for r in data.get("readings", []):
+        check_reading(path, r)
+    duplicated = {r["id"] for r in data.get("readings", [])} & {a["id"] for a in data.get("assumptions", [])}
+    if duplicated:
+        raise ValueError(f"{path}: ids {sorted(duplicated)} name both a reading and an assumption")
     return data
 
 
@@ -78,6 +87,25 @@ def check_assumption(path, a: dict) -> None:
         and np.all(value <= np.asarray(rng[1], float))
     ):
         raise ValueError(f"{path}: assumption {a['id']}: range {rng} must be [low, high] around {a['value']}")
+
+
+READING_KEYS = ("id", "changes", "quote", "section", "why")
+DEFAULT_READING = "default"
+
+
+def check_reading(path, r: dict) -> None:
+    """A reading (docs/ARCHITECTURE.md, "Readings") names its id, the dotted config keys it changes (a
+    non-empty mapping), the paper's words it rests on (quote and section) and why it is or is not the
+    default."""
+    missing = [k for k in READING_KEYS if k not in r]
+    if missing:
+        raise ValueError(f"{path}: reading {r.get('id', r)} lacks {missing}")
+    if not isinstance(r["changes"], dict) or not r["changes"]:
+        raise ValueError(f"{path}: reading {r['id']}: 'changes' must map dotted config keys to values")
+    if r["id"] == DEFAULT_READING:
+        raise ValueError(
+            f"{path}: '{DEFAULT_READING}' names the config as it is; give the reading another id"
+        )
 
 
 def config_value(cfg: dict, key: str):
@@ -109,7 +137,19 @@ _OPS = {
     ast.Div: operator.truediv,
     ast.USub: operator.neg,
 }
-_FUNCS = {"abs": abs, "min": min, "max": max}
+
+
+def _propagating(pick):
+    """min or max that returns NaN when any argument is NaN (the built-ins keep or drop a NaN by its
+    position), so a claim or margin over a run that produced no number is NaN, not a neighbour's value."""
+
+    def f(*args):
+        return math.nan if any(math.isnan(a) for a in args) else pick(args)
+
+    return f
+
+
+_FUNCS = {"abs": abs, "min": _propagating(min), "max": _propagating(max)}
 
 
 def evaluate(expression: str, names: dict[str, float]):

@@ -8,6 +8,18 @@ from common.compare import summary
 from common.tables import markdown_table, read_table
 
 
+def _read_if(path: Path) -> list[dict]:
+    return read_table(path) if path.exists() else []
+
+
+def _over_seeds(robustness: dict | None) -> list[str]:
+    """A claim's margin verdict over the seeds, its mean and interval, and its robustness verdict."""
+    if robustness is None:
+        return ["not swept", "", "not swept"]
+    mean, lo, hi = (float(robustness[f"seed_margin_{k}"]) for k in ("mean", "ci95_low", "ci95_high"))
+    return [robustness["over_seeds"], f"{mean:.3g} [{lo:.3g}, {hi:.3g}]", robustness["robustness"]]
+
+
 def paper_section(name: str, title: str, results_dir: Path, readme: str, figures: list[str]) -> str:
     rows = read_table(results_dir / "comparison.csv")
     counts = summary(rows)
@@ -20,24 +32,38 @@ def paper_section(name: str, title: str, results_dir: Path, readme: str, figures
     )
     lines.append("")
     claims_path = results_dir / "claims.csv"
+    readings = _read_if(results_dir / "readings.csv")
     if claims_path.exists():
         claims = read_table(claims_path)
         held = sum(c["holds"] == "True" for c in claims)
-        robust_path = results_dir / "robustness_claims.csv"
-        robustness = {}
-        if robust_path.exists():
-            robustness = {r["row"]: r["robustness"] for r in read_table(robust_path)}
+        robustness = {r["row"]: r for r in _read_if(results_dir / "robustness_claims.csv")}
         swept = "" if robustness else " (robustness: not swept yet)"
-        lines += [f"Claims: {held} of {len(claims)} hold{swept}.", ""]
+        lines += [f"Claims: {held} of {len(claims)} hold{swept}. *Over seeds*: the claim's margin (positive "
+                  "where it holds) over the seed sweep, mean and 95 % interval.", ""]  # fmt: skip
         lines.append(
             markdown_table(
-                ["claim", "holds", "robustness", "text"],
-                [[c["id"], c["holds"], robustness.get(c["id"], "not swept"), c["text"]] for c in claims],
+                ["claim", "holds", "over seeds", "margin over seeds", "robustness", "text"],
+                [[c["id"], c["holds"], *_over_seeds(robustness.get(c["id"])), c["text"]] for c in claims],
             )
         )
+    if readings:
+        names = [k for k in readings[0] if k not in ("row", "published", "discriminates")]
+        claim_rows = [r for r in readings if r["row"].startswith("claim ")]
+        counts = readings[-2:]
+        lines += [f"Claims under each declared reading (config seed; the readings and the paper's words "
+                  f"they rest on: [{name}/readings.md]({name}/readings.md)):", ""]  # fmt: skip
+        lines.append(markdown_table(["claim", *names], [[r["row"][6:], *(r[n] for n in names)]
+                                                       for r in claim_rows + counts]))  # fmt: skip
+    discriminates = {r["row"]: r["discriminates"] for r in readings}
     cols = ["id", "published", "reproduced", "unit", "deviation", "verdict"]
     judged = [r for r in rows if not r["verdict"].startswith("setting")]
-    lines.append(markdown_table(cols, [[r[c] for c in cols] for r in judged]))
+    lines.append(
+        "*Discriminates*: whether any declared reading or assumption variant changes the row's "
+        "verdict; *no* marks a row that does not tell the readings apart (it may test a setting, "
+        "not the method); blank: the seed row does not carry it.\n"
+    )
+    cells = [[*(r[c] for c in cols), discriminates.get(r["id"], "")] for r in judged]
+    lines.append(markdown_table([*cols, "discriminates"], cells))
     n_settings = len(rows) - len(judged)
     lines += [f"The {n_settings} settings the paper states and we use as given are listed in "
               f"[{name}/comparison.md]({name}/comparison.md).", ""]  # fmt: skip

@@ -17,7 +17,7 @@ import math
 import re
 from pathlib import Path
 
-from common.seeds import claim_holds, mean_interval
+from common.seeds import claim_holds, claim_margin, margin_verdict, mean_interval
 
 ENDS = ("low", "high")
 
@@ -29,8 +29,10 @@ _HASH_PATTERN = re.compile(r"Inputs hash \(.*\): `([0-9a-f]{64})`")
 
 
 def variants(assumptions: list[dict]) -> dict[str, dict]:
-    """``<id>_low`` and ``<id>_high`` of every assumption: the config key and the value it takes there."""
-    return {f"{a['id']}_{end}": {"assumption": a["id"], "key": a["key"], "value": a["range"][i]}
+    """``<id>_low`` and ``<id>_high`` of every assumption: the config key, the value it takes there, and the
+    same as the overlay a variant row applies (``changes``, as a reading carries it)."""
+    return {f"{a['id']}_{end}": {"assumption": a["id"], "key": a["key"], "value": a["range"][i],
+                                 "changes": {a["key"]: a["range"][i]}}
             for a in assumptions for i, end in enumerate(ENDS)}  # fmt: skip
 
 
@@ -42,12 +44,12 @@ def with_value(cfg: dict, key: str, value) -> dict:
     for part in parents:
         parent = parent[part]
     if leaf not in parent:
-        raise KeyError(f"assumption key {key!r} is not in the rule's config sections")
+        raise KeyError(f"config key {key!r} is not in the rule's config sections")
     parent[leaf] = value
     return out
 
 
-def _value(row: dict, where: dict) -> float:
+def value_at(row: dict, where: dict) -> float:
     """A check row's value in a seed or variant row's ``tables``, NaN where the row does not carry it."""
     try:
         return float(row["tables"][where["table"]][str(where["row"])][where["column"]])
@@ -62,14 +64,14 @@ def number_rows(
     variant that gives each, and the seed mean with its two-sided 95 % t interval."""
     out = []
     for n in numbers:
-        if n.get("role") != "check" or math.isnan(_value(default, n["reproduced"])):
+        if n.get("role") != "check" or math.isnan(value_at(default, n["reproduced"])):
             continue
-        by_variant = {name: _value(row, n["reproduced"]) for name, row in variant_rows.items()}
+        by_variant = {name: value_at(row, n["reproduced"]) for name, row in variant_rows.items()}
         finite = {k: v for k, v in by_variant.items() if math.isfinite(v)}
         low = min(finite, key=finite.get) if finite else ""
         high = max(finite, key=finite.get) if finite else ""
-        mean, lo, hi = mean_interval([_value(r, n["reproduced"]) for r in seed_rows])
-        at_default = _value(default, n["reproduced"])
+        mean, lo, hi = mean_interval([value_at(r, n["reproduced"]) for r in seed_rows])
+        at_default = value_at(default, n["reproduced"])
         out.append({"row": n["id"], "published": float(n["value"]), "default": at_default,
                     "variant_min": finite.get(low, math.nan), "min_at": low,
                     "variant_max": finite.get(high, math.nan), "max_at": high,
@@ -80,8 +82,9 @@ def number_rows(
 def claim_rows(
     claims: list[dict], default: dict, variant_rows: dict[str, dict], seed_rows: list[dict]
 ) -> list[dict]:
-    """Per claim: holds at the default, the fraction of seeds, the variants that flip it, and the verdict
-    holds robustly / fragile (flipped by ...) / fails robustly."""
+    """Per claim: holds at the default and its margin there, the fraction of seeds, the margin's mean and
+    95 % interval over the seeds with its verdict (``common.seeds.margin_verdict``), the variants that
+    flip it, and the verdict holds robustly / fragile (flipped by ...) / fails robustly."""
     out = []
     for c in claims:
         at_default = claim_holds(c, default["tables"])
@@ -89,6 +92,7 @@ def claim_rows(
             name for name, row in variant_rows.items() if claim_holds(c, row["tables"]) != at_default
         )
         fraction = sum(claim_holds(c, r["tables"]) for r in seed_rows) / len(seed_rows)
+        over_seeds = margin_verdict([claim_margin(c, r["tables"]) for r in seed_rows])
         if flipped:
             verdict = "fragile (flipped by " + ", ".join(flipped) + ")"
         elif at_default and fraction == 1.0:
@@ -97,7 +101,10 @@ def claim_rows(
             verdict = "fails robustly"
         else:
             verdict = f"fragile (holds at {fraction:.0%} of seeds)"
-        out.append({"row": c["id"], "holds_at_default": at_default, "seed_fraction": fraction,
+        out.append({"row": c["id"], "holds_at_default": at_default,
+                    "margin_at_default": claim_margin(c, default["tables"]), "seed_fraction": fraction,
+                    "seed_margin_mean": over_seeds["mean"], "seed_margin_ci95_low": over_seeds["ci95_low"],
+                    "seed_margin_ci95_high": over_seeds["ci95_high"], "over_seeds": over_seeds["verdict"],
                     "flipped_by": ", ".join(flipped), "robustness": verdict})  # fmt: skip
     return out
 
@@ -106,7 +113,7 @@ def tornado_effects(number: dict, assumptions: list[dict], variant_rows: dict[st
     """For one check row: per assumption, its low and high ends' values minus the default."""
 
     def end(a, which):
-        return _value(variant_rows[f"{a['id']}_{which}"], number["reproduced"]) - default
+        return value_at(variant_rows[f"{a['id']}_{which}"], number["reproduced"]) - default
 
     return [(a["id"], end(a, "low"), end(a, "high")) for a in assumptions]
 

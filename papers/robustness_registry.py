@@ -37,7 +37,7 @@ SWEPT = {
 }  # fmt: skip
 
 #: the shared scripts every paper's sweep runs through (rules pN_seeds, pN_variant_row, pN_robustness)
-SWEEP_SCRIPTS = ("scripts/seeds.py", "scripts/variant_row.py", "scripts/robustness.py")
+SWEEP_SCRIPTS = ("scripts/seeds.py", "scripts/variant_row.py", "scripts/robustness.py", "scripts/readings.py")
 
 #: the one command that regenerates the committed sweeps and the report that shows them
 REFRESH_COMMAND = "bash run.sh robustness"
@@ -61,12 +61,17 @@ def robustness_outputs(paper: str) -> list[str]:
             + [f"{r}/figures/robustness_tornado.{e}" for e in ("png", "pdf")])  # fmt: skip
 
 
+def readings_outputs(paper: str) -> list[str]:
+    """The files rule pN_readings writes: the readings matrix readings.csv/.md."""
+    return [f"results/{paper}/readings.{e}" for e in ("csv", "md")]
+
+
 def sweep_outputs(paper: str) -> list[str]:
-    """Every file a paper's seed and robustness sweep writes under results/ (committed)."""
+    """Every file a paper's seed, robustness and readings sweep writes under results/ (committed)."""
     seed_tables = [
         f"results/{paper}/tables/seed_{t}.{e}" for t in ("sweep", "summary") for e in ("csv", "md")
     ]
-    return seed_tables + robustness_outputs(paper)
+    return seed_tables + robustness_outputs(paper) + readings_outputs(paper)
 
 
 def sweep_hash(paper: str, cfg: dict) -> str:

@@ -30,7 +30,7 @@ def stale_papers() -> list[str]:
     stale = []
     for paper in kept_papers():
         today = sweep_hash(paper, load_paper_config(f"papers/{paper}", None))
-        for md in (f"results/{paper}/robustness.md", f"results/{paper}/robustness_claims.md"):
+        for md in [f for f in sweep_outputs(paper) if f.endswith(".md") and "/tables/seed_" not in f]:
             path = Path(md)
             committed = committed_hash(path.read_text()) if path.exists() else None
             if committed != today:

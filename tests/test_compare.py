@@ -42,7 +42,7 @@ def test_compare_reads_reproduced_values_from_the_result_tables(tmp_path):
              "reproduced": {"table": "tables/t.csv", "row": "A", "column": "err"}},
             {"id": "b", "what": "y", "source": "T1", "value": 1.0, "role": "calibration"},
         ],
-        "claims": [{"id": "c", "text": "A beats B", "holds_if": "a < b",
+        "claims": [{"id": "c", "text": "A beats B", "holds_if": "a < b", "margin": "b - a",
                     "uses": {"a": {"table": "tables/t.csv", "row": "A", "column": "err"},
                              "b": {"table": "tables/t.csv", "row": "B", "column": "err"}}}],
     }  # fmt: skip

@@ -15,7 +15,12 @@ from papers.robustness_registry import REFRESH_COMMAND, SWEPT, sweep_hash
 
 ASSUMPTIONS = [{"id": "k", "key": "plant.k", "value": 2.0, "range": [1.0, 4.0]},
                {"id": "tau", "key": "plant.tau", "value": 0.1, "range": [0.0, 0.5]}]  # fmt: skip
-CLAIM = {"id": "small", "uses": {"x": {"table": "t.csv", "row": "r", "column": "c"}}, "holds_if": "x < 3"}
+CLAIM = {
+    "id": "small",
+    "uses": {"x": {"table": "t.csv", "row": "r", "column": "c"}},
+    "holds_if": "x < 3",
+    "margin": "3 - x",
+}
 NUMBER = {
     "id": "n",
     "role": "check",
@@ -30,10 +35,12 @@ def row(x: float, seed: int = 1) -> dict:
 
 def test_every_assumption_gives_a_low_and_a_high_variant():
     v = variants(ASSUMPTIONS)
-    assert v == {"k_low": {"assumption": "k", "key": "plant.k", "value": 1.0},
-                 "k_high": {"assumption": "k", "key": "plant.k", "value": 4.0},
-                 "tau_low": {"assumption": "tau", "key": "plant.tau", "value": 0.0},
-                 "tau_high": {"assumption": "tau", "key": "plant.tau", "value": 0.5}}  # fmt: skip
+    assert v == {"k_low": {"assumption": "k", "key": "plant.k", "value": 1.0, "changes": {"plant.k": 1.0}},
+                 "k_high": {"assumption": "k", "key": "plant.k", "value": 4.0, "changes": {"plant.k": 4.0}},
+                 "tau_low": {"assumption": "tau", "key": "plant.tau", "value": 0.0,
+                             "changes": {"plant.tau": 0.0}},
+                 "tau_high": {"assumption": "tau", "key": "plant.tau", "value": 0.5,
+                              "changes": {"plant.tau": 0.5}}}  # fmt: skip
 
 
 def test_a_variant_sets_one_dotted_key_and_leaves_the_config_alone():
@@ -126,7 +133,7 @@ def test_the_committed_sweeps_carry_todays_inputs_hash(repo, monkeypatch, paper)
     """The committed robustness tables were computed from today's code and config (else: the refresh)."""
     monkeypatch.chdir(repo)
     today = sweep_hash(paper, load_paper_config(repo / "papers" / paper))
-    for table in ("robustness.md", "robustness_claims.md"):
+    for table in ("robustness.md", "robustness_claims.md", "readings.md"):
         md = (repo / "results" / paper / table).read_text()
         assert committed_hash(md) == today, f"{paper}/{table} is stale: run `{REFRESH_COMMAND}`"
 

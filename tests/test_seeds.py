@@ -7,7 +7,7 @@ from scipy import stats
 
 from common.seeds import claim_holds, judged_rows, mean_interval, summary
 
-CLAIM = {"id": "fast", "holds_if": "n <= 20",
+CLAIM = {"id": "fast", "holds_if": "n <= 20", "margin": "20 - n",
          "uses": {"n": {"table": "tables/t.csv", "row": "near", "column": "iterations"}}}  # fmt: skip
 
 
@@ -28,3 +28,5 @@ def test_claims_are_judged_per_seed_and_counted_in_the_summary():
     assert claim_holds(CLAIM, rows[0]["tables"]) is False
     s = {r["quantity"]: r for r in summary(judged, [CLAIM])}
     assert s["claim fast"]["mean"] == pytest.approx(2 / 3) and s["x"]["median"] == 2.0
+    assert [r["margin_fast"] for r in judged] == [10.0, 0.0, -10.0]
+    assert s["margin fast"]["mean"] == 0.0 and s["margin fast"]["verdict"] == "not resolved at 3 seeds"

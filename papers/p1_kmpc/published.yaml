@@ -336,12 +336,14 @@ claims:
       nn: {table: tables/table2_angle_error.csv, row: slack_nn, column: mean_abs_error_rad}
       method1: {table: tables/table2_angle_error.csv, row: slack_method1, column: mean_abs_error_rad}
     holds_if: "kmpc < nn < method1"
+    margin: "min(nn - kmpc, method1 - nn)"
   - id: kmpc_slack_close_to_tight
     text: '"the accuracy of the K-MPC algorithm in the slack state of the driving wire is close to Method 1 in the tight state" (Sec. IV-D); close read as within a factor 2 (the paper has 0.0345 vs 0.0211)'
     uses:
       kmpc: {table: tables/table2_angle_error.csv, row: slack_kmpc, column: mean_abs_error_rad}
       tight: {table: tables/table2_angle_error.csv, row: tight_method1, column: mean_abs_error_rad}
     holds_if: "kmpc <= 2 * tight"
+    margin: "2 * tight - kmpc"
   - id: fig11_kmpc_lower_maxima
     text: '"Compared with Method 1, the error of the K-MPC algorithm is reduced" in angle, x and y (Sec. IV-E, Fig. 11)'
     uses:
@@ -352,12 +354,14 @@ claims:
       method1_x: {table: tables/fig11_targets.csv, row: method1, column: max_x_error}
       method1_y: {table: tables/fig11_targets.csv, row: method1, column: max_y_error}
     holds_if: "kmpc_angle < method1_angle and kmpc_x < method1_x and kmpc_y < method1_y"
+    margin: "min((method1_angle - kmpc_angle) / method1_angle, (method1_x - kmpc_x) / method1_x, (method1_y - kmpc_y) / method1_y)"
   - id: slack_degrades_method1
     text: '"After the driving wire is slack, the effectiveness of the constant curvature assumption will deteriorate" (Sec. I, Table II)'
     uses:
       slack: {table: tables/table2_angle_error.csv, row: slack_method1, column: mean_abs_error_rad}
       tight: {table: tables/table2_angle_error.csv, row: tight_method1, column: mean_abs_error_rad}
     holds_if: "slack > 2 * tight"
+    margin: "slack - 2 * tight"
 # Parameters neither the paper nor a datasheet of a named part gives (docs/ARCHITECTURE.md, "Assumptions");
 # the robustness sweep moves each across its range. Calibrated ones (length, slack) are not here.
 assumptions:
@@ -415,3 +419,37 @@ assumptions:
     range: [0.35, 0.5]
     low_reason: "targets kept inside the cosine's amplitude (0.33 rad) plus a margin"
     high_reason: "targets up to the stops' +-pi/6 less a camera-noise margin"
+# Readings (docs/ARCHITECTURE.md, "Readings"): where the text leaves a step open or states it two ways,
+# each alternative as the config keys it changes from the default (the config as it is), run through the
+# seed row; the readings matrix (results/p1_kmpc/readings.md) judges every claim and check row under each.
+readings:
+  - id: lift_min_max
+    changes: {identification.lift_normalisation: min_max}
+    quote: 'The obtained experimental data which is the continuum manipulator''s deformation angle is normalized by the maximum value (e).'
+    section: 'Sec. III-B 1), eq. (27)'
+    why: 'The default takes eq. (27) as printed (x / e with e = max |x|, the observables scaled back by e). Min-max onto [-1, 1] is the usual Legendre domain and the repository''s previous reading; the text does not say it.'
+  - id: ridge_smallest_stable
+    changes: {identification.ridge_rule: smallest_stable}
+    quote: 'Regularization may need to be carried out to obtain the unique solution [24].'
+    section: 'Sec. III-B 1), before eq. (18)'
+    why: 'The text names no rule for the ridge; both rules are the repository''s. The default takes the least held-out free-run error over the nine sweeps (leave one out); this one the least ridge whose A is stable, after "The stability of the Koopman theory can be judged by the eigenvalues of (18)". At the config seed both pick the same ridge.'
+  - id: kmpc_command_first_input
+    changes: {verification.receding_steps: 1}
+    quote: 'The control input is obtained by solving an open-loop optimal control problem in the finite time domain at each sampling.'
+    section: 'Sec. III-B 2)'
+    why: 'Sec. III-B 2) and eq. (28) describe a receding-horizon controller started from the lifted measurement, whose first input is sent. The default follows Secs. IV-C to IV-E ("The receding horizon is set as 20"; the motor angles computed "based on the reference trajectory"): 20 receding steps on the model, the last input sent, which is what Fig. 9 verifies.'
+  - id: mpc_motor_unbounded
+    changes: {mpc.u_max_rad: 100.0}
+    quote: 'b \in \mathbb{R}^c$ is the bounding constraints'
+    section: 'Sec. III-B 2), eq. (28)'
+    why: 'Eq. (28) keeps a generic bound E z + F u <= b and gives no value; the default bounds the motor to the identification sweep''s +-pi/9 (Sec. IV-C: "from -20000 to 20000" pulses), where the model has data. 100 rad is never active: no bound.'
+  - id: nn_no_division
+    changes: {nn.val_fraction: 0.0, nn.test_fraction: 0.0}
+    quote: 'Based on the MATLAB Neural Network Fitting Toolbox, the model is trained through 80 sets of experimental data.'
+    section: 'Sec. IV-D'
+    why: 'All 80 samples train, with no validation stop (one factor, the data division, set by its two keys). The default is the Fitting Toolbox''s own division (70/15/15, validation stop), which "the MATLAB Neural Network Fitting Toolbox" implies.'
+  - id: camera_noise_free
+    changes: {plant.camera.edge_accuracy_px: 0.0}
+    quote: 'a camera (Intel RealSense Depth Camera D435)'
+    section: 'Sec. IV-A'
+    why: 'A diagnostic bound, not a reading of words: the paper gives no camera accuracy, the default derives the tip noise from the D435 and an assumed edge accuracy. With none, what the camera''s noise does to every row is isolated.'

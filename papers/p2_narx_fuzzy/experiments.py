@@ -216,11 +216,12 @@ class _Continue:
 
 
 def response_metrics(traj: Trajectory, band_mm: float) -> dict[str, float]:
-    """Iterations until every axis stays in the band, x overshoot (Figs. 13, 14 show x), final error."""
+    """Iterations until every axis stays in the band (inf: not within the run, the last sample outside),
+    x overshoot (Figs. 13, 14 show x), final error."""
     err = np.abs(traj.y - traj.r)
     inside = np.all(err <= band_mm, axis=1)
     outside = np.nonzero(~inside)[0]
-    settle = 0 if outside.size == 0 else (np.nan if outside[-1] == len(inside) - 1 else int(outside[-1] + 1))
+    settle = 0 if outside.size == 0 else (np.inf if outside[-1] == len(inside) - 1 else int(outside[-1] + 1))
     x, r = traj.y[:, 0], traj.r[0, 0]
     step = r - x[0]
     over = max(0.0, 100.0 * float(np.max((x - r) * np.sign(step))) / abs(step)) if step != 0 else 0.0

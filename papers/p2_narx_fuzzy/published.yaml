@@ -112,27 +112,32 @@ claims:
     uses:
       overshoot: {table: tables/control_response.csv, row: narx_near_fuzzy, column: x_overshoot_pct}
     holds_if: "overshoot < 1"
+    margin: "1 - overshoot"
   - id: near_fast
     text: '"converges ... after about 10 iterations" (Sec. 5); read as within 20 iterations'
     uses:
       iterations: {table: tables/control_response.csv, row: narx_near_fuzzy, column: settling_iterations}
     holds_if: "iterations <= 20"
+    margin: "20 - iterations"
   - id: far_not_settled
     text: '"in the second case, the steady state is not reached completely even after 200 iteration" (Sec. 5, Fig. 14)'
     uses:
       iterations: {table: tables/control_response.csv, row: narx_far_fuzzy, column: settling_iterations}
     holds_if: "not iterations <= 200"
+    margin: "iterations - 200"
   - id: far_no_overshoot
     text: '"In this case, the response also has no overshoot" (Sec. 5, Fig. 14); read as x overshoot below 1 %'
     uses:
       overshoot: {table: tables/control_response.csv, row: narx_far_fuzzy, column: x_overshoot_pct}
     holds_if: "overshoot < 1"
+    margin: "1 - overshoot"
   - id: near_better_than_far
     text: '"the performance of the controller for the points near to the trained positions is much better" (Sec. 5)'
     uses:
       near: {table: tables/control_response.csv, row: narx_near_fuzzy, column: final_error_mm}
       far: {table: tables/control_response.csv, row: narx_far_fuzzy, column: final_error_mm}
     holds_if: "near < far"
+    margin: "far - near"
 # Parameters neither the paper nor a datasheet of a named part gives: the value used (it must equal the
 # config's), a plausible range, and the reasoning for both ends. Not results: a robustness sweep moves them.
 assumptions:
@@ -208,3 +213,116 @@ assumptions:
     range: [1.0, 5.0]
     low_reason: "twice the cameras' noise: the tightest band a measured tip can stay in"
     high_reason: "a band a figure at Fig. 13's scale shows as on the target"
+# Readings (docs/ARCHITECTURE.md, "Readings"): where the text leaves a step open or states it two ways,
+# each alternative as the config keys it changes from the default (the config as it is), run through the
+# seed row; the readings matrix (results/p2_narx_fuzzy/readings.md) judges every claim and check row under each.
+readings:
+  - id: fuzzy_zti
+    changes:
+      control.scheduler: zti
+    quote: K_i = K_p^2 / \alpha K_d
+    section: Sec. 4, eq. (9) and Tables 3-5
+    why: Eq. (9) and Tables 3-5 are Zhao, Tomizuka and Isaka's (1993), so their own inference (product firing, a rule's
+      value where its S/B triangle reaches the firing degree, weighted average) is a natural reading. The default
+      is MATLAB's Mamdani defaults because the scheduler is a Simulink fuzzy block (Figs. 8, 9) with sets "defined
+      as triangular membership function in the defined" range.
+  - id: fuzzy_singleton
+    changes:
+      control.scheduler: singleton
+    quote: the output of the fuzzy logic controller generates the tuning parameters for the PID coefficients
+    section: Sec. 4, Tables 3-5
+    why: 'Read with the tables'' cells as crisp values (S = 0, B = 1, alpha 2..5, weighted average), the previous
+      reading. Not the default: the text says the Kp, Kd and alpha sets "are defined as triangular membership function
+      in the defined" range, not as singletons.'
+  - id: fuzzy_integral_of_ki_e
+    changes:
+      control.integral: of_ki_e
+    quote: The gains of PID in these hybrid controllers are tuned by incremental fuzzy logic controller.
+    section: Sec. 1 (against eq. (7) in Sec. 4)
+    why: 'With a scheduled Ki, the usual (incremental) gain-scheduled PID integrates Ki e dt, so a jump of Ki does
+      not kick the output. The default is eq. (7) as printed, "g(e) = K_p e(t) + K_i \int_0^t e(t) dt + K_d \frac{d}{dt}
+      e(t)": the current Ki times the integral of e.'
+  - id: fuzzy_common_ku
+    changes:
+      control.ultimate_gain: common_undamped
+    quote: 'These coefficients are considered to be bounded and normalized as follows:'
+    section: Sec. 4, eq. (6)
+    why: 'The paper gives no Kmin, Kmax and no rule; one Ku, Tu for the three axes closed together through the undamped
+      pseudo-inverse is the previous reading (Ku 0.31, Tu 2.3 samples at the default seed). Not the default: it is
+      not the loop the controller closes (that one uses the damped J^+, axis by axis), and its Ku is set by the near-singular
+      z direction of the straight home pose.'
+  - id: feedforward
+    changes:
+      narx.network: feedforward
+    quote: Nonlinear autoregressive network with exogenous inputs (NARX) is a recurrent dynamic network, with feedback
+      connections enclosing several layers of the network.
+    section: Sec. 3.3, Table II
+    why: 'MATLAB''s narxnet, which this sentence and Table II''s 18-10-3 structure describe, is a plain two-layer
+      feed-forward net with tapped delays. Not the default: the same paragraph names the trained net "CFFNN (cascade
+      feed forward neural network)".'
+  - id: random_division
+    changes:
+      narx.division: random
+    quote: So the gathered data should be divided into separate training and testing data sets.
+    section: Sec. 3.4
+    why: 'MATLAB''s default dividerand (70/15/15 of one record, about 1959 training pairs) is what an unspecified
+      division means in the paper''s tool. Not the default: Sec. 3.3 trains on "2798 data" and tests on "the validation
+      data sets in the same operating range and number with train data", i.e. a second record.'
+  - id: sample_time_6s
+    changes:
+      plant.sample_time_s: 6.0
+      excitation.min_frequency_hz: 0.00016666666666666666
+      excitation.max_frequency_hz: 0.004166666666666667
+    quote: The sampling time is 6s, meaning that in 6 seconds, a complete series of input-output signals are sampled.
+    section: Sec. 3.2
+    why: 'Sec. 3.2 gives 6 s, chosen so that "the robot''s motion can be considered as semi-static": every sample
+      (and every control iteration of Figs. 13, 14) is then a settled pose. Not the default: Sec. 3.3 states the training
+      data''s "0.05 second sample time" outright, and at 6 s the 2.5 Hz mode and the servo speed limit play no part.'
+  - id: excitation_to_mode
+    changes:
+      excitation.max_frequency_hz: 2.5
+    quote: Sampling frequency should be selected considering that even the small variations in the system output can
+      be captured.
+    section: Sec. 3.1, eq. (1)
+    why: 'Eq. (1) calls the sines'' omega_i "the sampling frequency", and this sentence asks for frequencies that
+      capture small output variations: a band up to the arm''s first mode (2.5 Hz) lets the NARX see the fast dynamics
+      the 0.05 s closed loop exercises (four 12.5 deg sines near 2.5 Hz also meet the 354 deg/s servo limit). Not
+      the default: the record is meant to be semi-static, "severe vibrations are prevented" (Sec. 3.2).'
+  - id: run_200_iterations
+    changes:
+      control.iterations: 200
+    quote: the steady state is not reached completely even after 200 iteration
+    section: Sec. 5, Fig. 14
+    why: 'Fig. 14 is most plausibly a 200-iteration run, so convergence is judged up to iteration 200. Not the default:
+      with 200 iterations "not settled after 200" can only hold by never settling (settling_iterations NaN), whereas
+      300 leaves 100 iterations to tell the cases apart.'
+  - id: servo_limit_full_range
+    changes:
+      control.servo_max_deg: 300.0
+    quote: In the actuation system, six Dynamixel servo motors (AX-12) are used for applying the force to the tendons
+    section: Sec. 2, Table 1
+    why: 'The paper never says the controller''s goals are limited to the excited range; an AX-12 takes goals over
+      0-300 deg, so only its own range clips them (and the integral hold fires far less often). Not the default: "the
+      amplitudes should be chosen to cover all the feasible workspace of the system" (Sec. 3.1) makes the excited
+      0-100 deg the feasible, identified range, and past it the NARX extrapolates.'
+  - id: excitation_full_servo_range
+    changes:
+      excitation.centre_deg: 150.0
+      excitation.amplitude_deg: 150.0
+      control.servo_max_deg: 300.0
+    quote: In addition, the amplitudes should be chosen to cover all the feasible workspace of the system.
+    section: Sec. 3.1
+    why: 'The feasible workspace of six AX-12s is their whole 0-300 deg range, so the multi-sine spans it, the home
+      pose is its middle (150 deg) and the controller may use all of it. Not the default: the README chose 50 +- 50
+      deg (a stroke the tendons and the arm''s model stand; the paper gives no amplitude), under which the near target
+      lies inside the covered region.'
+  - id: base_below_near_target
+    changes:
+      plant.base_x_mm: 100.0
+      plant.base_y_mm: 200.0
+    quote: The first reference point is considered to be (100,200,550) mm, which is near the trained workspace
+    section: Sec. 5, Fig. 13
+    why: 'The targets are in the cameras'' frame, which the paper does not relate to the arm; standing the arm straight
+      below the near target is the simplest frame in which that target is "near the trained workspace". Not the default:
+      the target pose is then almost straight, where dz/dq vanishes (the README''s reason for the (40, 150, -30) mm
+      base).'

@@ -245,6 +245,7 @@ claims:
       koopman_3: {table: tables/open_loop_rmse.csv, row: Koopman_3, column: transient_rmse_rpm}
       tf: {table: tables/open_loop_rmse.csv, row: TF, column: transient_rmse_rpm}
     holds_if: "tf < min(koopman_1, koopman_2, koopman_3)"
+    margin: "min(koopman_1, koopman_2, koopman_3) - tf"
   - id: koopman_steady_better
     text: '"the steady-state response is better captured by Koopman-based models" (Sec. IV)'
     uses:
@@ -253,6 +254,7 @@ claims:
       koopman_3: {table: tables/open_loop_rmse.csv, row: Koopman_3, column: steady_rmse_rpm}
       tf: {table: tables/open_loop_rmse.csv, row: TF, column: steady_rmse_rpm}
     holds_if: "max(koopman_1, koopman_2, koopman_3) < tf"
+    margin: "tf - max(koopman_1, koopman_2, koopman_3)"
   - id: k12_higher_overshoot
     text: '"the Koopman_1, Koopman_2 models are having a higher overshoot" (Sec. IV, Table II)'
     uses:
@@ -261,6 +263,7 @@ claims:
       koopman_3: {table: tables/table2_closed_loop.csv, row: Koopman_3, column: overshoot_pct}
       tf: {table: tables/table2_closed_loop.csv, row: TF, column: overshoot_pct}
     holds_if: "min(koopman_1, koopman_2) > max(koopman_3, tf)"
+    margin: "min(koopman_1, koopman_2) - max(koopman_3, tf)"
   - id: k12_faster_rise
     text: '"... with a faster rise time" (Sec. IV, Table II)'
     uses:
@@ -269,12 +272,14 @@ claims:
       koopman_3: {table: tables/table2_closed_loop.csv, row: Koopman_3, column: rise_time_s}
       tf: {table: tables/table2_closed_loop.csv, row: TF, column: rise_time_s}
     holds_if: "max(koopman_1, koopman_2) < min(koopman_3, tf)"
+    margin: "min(koopman_3, tf) - max(koopman_1, koopman_2)"
   - id: k3_tf_similar
     text: '"the Koopman_3 and TF models have lower overshoot and approximately similar closed-loop characteristics" (Sec. IV); similar read as overshoot within 25 % of each other'
     uses:
       k3: {table: tables/table2_closed_loop.csv, row: Koopman_3, column: overshoot_pct}
       tf: {table: tables/table2_closed_loop.csv, row: TF, column: overshoot_pct}
     holds_if: "abs(k3 - tf) <= 0.25 * max(k3, tf)"
+    margin: "0.25 * max(k3, tf) - abs(k3 - tf)"
   - id: koopman1_best_steady_rmse
     text: '"the steady-state results using Koopman models are better than those of the transfer function model" (Sec. V); Table II has Koopman_1 the lowest closed-loop RMSE'
     uses:
@@ -283,6 +288,7 @@ claims:
       koopman_3: {table: tables/table2_closed_loop.csv, row: Koopman_3, column: rmse_rpm}
       tf: {table: tables/table2_closed_loop.csv, row: TF, column: rmse_rpm}
     holds_if: "koopman_1 < tf"
+    margin: "tf - koopman_1"
 # Parameters neither the paper nor a datasheet of a named part gives: the value used (it must equal the
 # config's), a plausible range, and the reasoning for both ends. Not results: the robustness sweep moves them.
 assumptions:
@@ -346,3 +352,47 @@ assumptions:
     range: [10.0, 30.0]
     low_reason: "the length of the identification record, the only run length the paper states"
     high_reason: "a run three times as long, still a single scope screen at 0.1 s"
+# Readings (docs/ARCHITECTURE.md, "Readings"): where the text leaves a step open or states it two ways,
+# each alternative as the config keys it changes from the default (the config as it is), run through the
+# seed row; the readings matrix (results/p3_dc_motor/readings.md) judges every claim and check row under each.
+readings:
+  - id: stepinfo_yfinal_reference
+    changes: {stepinfo.yfinal: reference}
+    quote: 'is performed considering the rise time (t_r), settling time (t_s), percentage overshoot (ϕ), and RMSE as shown in Table II.'
+    section: 'Sec. IV, Table II'
+    why: 'The paper names no final value for its step metrics. The default is MATLAB stepinfo(y, t)''s own, the last sample; the reference (50 RPM) is the other natural reading for a tracking run.'
+  - id: rmse_with_t0
+    changes: {stepinfo.rmse_from_s: 0.0}
+    quote: 'is performed considering the rise time (t_r), settling time (t_s), percentage overshoot (ϕ), and RMSE as shown in Table II.'
+    section: 'Sec. IV, Table II'
+    why: 'The RMSE''s window is not stated. The default starts at the first controlled sample (t = Ts), since the t = 0 sample is the same 50 RPM error for every predictor; this reading includes it.'
+  - id: stepinfo_settling_5pct
+    changes: {stepinfo.settling_threshold: 0.05}
+    quote: 'settling time (t_s)'
+    section: 'Sec. IV, Table II'
+    why: 'The settling band is not stated; the default is stepinfo''s SettlingTimeThreshold default, 2 %, this reading the other textbook band, 5 %.'
+  - id: mpc_eq4_lifted
+    changes: {mpc.paper_controller: eq4_lifted}
+    quote: 'which contains the information of the prediction model, the quadratic cost function as discussed in (4) and the constraints specified by the user.'
+    section: 'Sec. III-D'
+    why: 'The text ran MATLAB''s MPC block (the default: its defaults, horizon 10, two moves, rate weight, Kalman output-disturbance estimator) and says its cost is eq. (4); this reading is eq. (4) as written (N = Nc = 10, no rate term, the lifted measurement). It moves several block settings at once; the next two readings move one each.'
+  - id: mpc_full_control_horizon
+    changes: {mpc.controllers.matlab_default.control_horizon: 10}
+    quote: '\min_{u(k:k+N-1)} \sum_{j=k}^{k+N-1} \|x(j) - x_{ref}\|_Q^2 + \|u(j)\|_R^2'
+    section: 'Sec. II-C, eq. (4)'
+    why: 'Eq. (4) optimises N free inputs; the default keeps the MPC block''s ControlHorizon default of 2 moves. One block setting moved alone.'
+  - id: mpc_no_rate_weight
+    changes: {mpc.controllers.matlab_default.R_du: 0.0}
+    quote: '\min_{u(k:k+N-1)} \sum_{j=k}^{k+N-1} \|x(j) - x_{ref}\|_Q^2 + \|u(j)\|_R^2'
+    section: 'Sec. II-C, eq. (4)'
+    why: 'Eq. (4) has no input-rate term; the default keeps the block''s ManipulatedVariablesRate weight (0.1). One block setting moved alone.'
+  - id: trig_lift_rad_per_s
+    changes: {predictors.Koopman_2: [{kind: trigonometric, frequency: 0.10471976}]}
+    quote: '$[x, \sin x, \cos x]^T$'
+    section: 'Table I'
+    why: 'sin x and cos x of a speed could take x in rad/s (2 pi / 60 per RPM); the default takes x in RPM, the unit Sec. III-A records ("angular velocity (RPM) is collected as output") and Table I writes.'
+  - id: transient_band_5pct
+    changes: {validation.settling_threshold: 0.05}
+    quote: 'It can be inferred that the transient response characteristics are better captured by the TF model, while the steady-state response is better captured by Koopman-based models.'
+    section: 'Sec. IV'
+    why: 'Where the transient ends is not stated. The default ends it at the validation response''s 2 % settling time, this reading at its 5 % settling time; both are the repository''s.'

@@ -102,11 +102,15 @@ def length_jacobian(forward_net: FittedNet, pressures: np.ndarray, block_diagona
 
 
 GAIN_RULES = ("accumulating", "reset")
+INTEGRALS = ("run_long", "per_update_step")
 
 
 class CascadedPI:
     """Eqs. (12)-(15): P_hat(t) = P_hat(t-1) + K_P e(t) + K_I e_I(t), e = l_d - l_a, every sample, the
-    integral e_I summed from the run's start (eq. 15), held while a pressure is at a limit (anti-windup).
+    integral e_I of eq. (15) summed from the run's start (``integral="run_long"``, eq. 15's sum from
+    zeta = 1 read as the run's first sample) or from each update step's start (``"per_update_step"``, the
+    sum restarted with each point of the "piece-wise (or step-through) position control" of Sec. IV-B),
+    held while a pressure is at a limit (``anti_windup``, not in the text).
 
     The gains change at the start of each update step only (Sec. VI-A: "adjusted at the start of each
     update step ... kept constant within an update step"), with J = dl/dP (eq. 21) from the forward
@@ -119,17 +123,26 @@ class CascadedPI:
       left, n the samples per update step: the horizon over which a pressure change acts within one
       step). The first step starts from K_P0 = k0 J^+ and K_I0 = 0.
     - ``"reset"`` (the ablation, the previous reading): K_P = k0 J^+ + dK_P and K_I = dK_I afresh at every
-      step, with the error the step starts with for both e(t) and e(t+n), the integral of the step before.
+      step, with the error the step starts with for both e(t) and e(t+n), and the integral as it stands
+      for both e_I(t) and e_I(t+n). The rule resets the gains only; which integral runs is ``integral``.
 
     ``checks`` keeps, per step, the convergence conditions (43)-(44) and how far the gains have moved.
     """
 
     def __init__(self, forward_net: FittedNet, eta: float, w_p: float, w_i: float, k0: float, p_max: float,
-                 block_diagonal: bool = True, rule: str = "accumulating"):  # fmt: skip
+                 block_diagonal: bool = True, rule: str = "accumulating", integral: str = "run_long",
+                 anti_windup: bool = True):  # fmt: skip
         if rule not in GAIN_RULES:
             raise ValueError(f"unknown gain rule {rule!r}; allowed: {GAIN_RULES}")
+        if integral not in INTEGRALS:
+            raise ValueError(f"unknown integral {integral!r}; allowed: {INTEGRALS}")
         self.net, self.eta, self.w_p, self.w_i, self.k0, self.p_max = forward_net, eta, w_p, w_i, k0, p_max
-        self.block_diagonal, self.rule = block_diagonal, rule
+        self.block_diagonal, self.rule, self.integral, self.anti_windup = (
+            block_diagonal,
+            rule,
+            integral,
+            anti_windup,
+        )
         self.e_int = np.zeros(6)
         self.K_P, self.K_P0, self.K_I, self._start = None, None, np.zeros((6, 6)), None
         self.checks: list[dict] = []
@@ -149,13 +162,14 @@ class CascadedPI:
         if self.rule == "reset":
             self.K_P0 = self.k0 * np.linalg.pinv(J, rcond=1e-2)
             self.K_P, self.K_I = self.K_P0 + dK_P, dK_I
-            self.e_int = np.zeros(6)
         else:
             if self.K_P is None:  # K_P0 = k0 J^+ once, at the first step; the gains accumulate from it
                 self.K_P0 = self.k0 * np.linalg.pinv(J, rcond=1e-2)
                 self.K_P = self.K_P0.copy()
             self.K_P, self.K_I = self.K_P + dK_P, self.K_I + dK_I
             self._start = (e_new, self.e_int.copy())
+        if self.integral == "per_update_step":
+            self.e_int = np.zeros(6)
         self.l_d = np.asarray(l_d, float)
         H = J.T @ J
         eta1, eta2 = self.eta * float(e_t @ e_t), self.eta * float(i_t @ i_t)  # eq. (30)
@@ -172,6 +186,6 @@ class CascadedPI:
         e = self.l_d - np.asarray(l_a, float)  # eq. 14
         p_new = np.asarray(p_hat, float) + self.K_P @ e + self.K_I @ (self.e_int + e)  # eqs. 12-13
         clipped = np.clip(p_new, 0.0, self.p_max)
-        if np.array_equal(clipped, p_new):
+        if not self.anti_windup or np.array_equal(clipped, p_new):
             self.e_int = self.e_int + e  # eq. 15; held while a pressure is at its limit (anti-windup)
         return clipped

@@ -63,8 +63,13 @@ show_table(RES, "update_rate_reductions")
 # or the full Jacobian; and the paper's error measures beside the previous readings.
 
 # %%
-for stem in ("ablation_training_poses", "ablation_posture", "ablation_gains", "ablation_base_motion",
-             "ablation_error_measures"):
+for stem in (
+    "ablation_training_poses",
+    "ablation_posture",
+    "ablation_gains",
+    "ablation_base_motion",
+    "ablation_error_measures",
+):
     show_table(RES, stem)
 
 # %% [markdown]

@@ -424,6 +424,7 @@ claims:
       l_open: {table: tables/path_errors.csv, row: lissajous_lissajous_open_0.33, column: abs_e_mean}
       l_closed: {table: tables/path_errors.csv, row: lissajous_lissajous_closed_0.33, column: abs_e_mean}
     holds_if: "c_closed < c_open and d1_closed < d1_open and d2_closed < d2_open and l_closed < l_open"
+    margin: "min(c_open - c_closed, d1_open - d1_closed, d2_open - d2_closed, l_open - l_closed)"
   - id: slower_is_better
     text: '"the accuracy is much better for a lower update frequency" (Sec. VII): 0.33 Hz below 0.5 Hz on every path'
     uses:
@@ -434,12 +435,14 @@ claims:
       l5: {table: tables/path_errors.csv, row: lissajous_lissajous_closed_0.5, column: abs_e_mean}
       l3: {table: tables/path_errors.csv, row: lissajous_lissajous_closed_0.33, column: abs_e_mean}
     holds_if: "c3 < c5 and d3 < d5 and l3 < l5"
+    margin: "min(c5 - c3, d5 - d3, l5 - l3)"
   - id: diminishing_returns
     text: '"by reducing the update frequency from 0.33 Hz to 0.20 Hz ... the normalized error reduced by only 8%" against 53% from 0.5 to 0.33 Hz (Sec. VI-A)'
     uses:
       first: {table: tables/update_rate_reductions.csv, row: circle_0.5_to_0.33, column: reduction_of_range_pct}
       second: {table: tables/update_rate_reductions.csv, row: circle_0.33_to_0.2, column: reduction_of_range_pct}
     holds_if: "second < first"
+    margin: "first - second"
   - id: sl_beats_mlp
     text: '"the inverse solutions with SL algorithm-based NN model gives better result" (Sec. V-A), for all three networks'
     uses:
@@ -450,6 +453,7 @@ claims:
       nn3_sl: {table: tables/table1_networks.csv, row: NN3_SL, column: train_mse_1e5}
       nn3_mlp: {table: tables/table1_networks.csv, row: NN3_MLP, column: train_mse_1e5}
     holds_if: "nn1_sl < nn1_mlp and nn2_sl < nn2_mlp and nn3_sl < nn3_mlp"
+    margin: "min(nn1_mlp - nn1_sl, nn2_mlp - nn2_sl, nn3_mlp - nn3_sl)"
   - id: within_1_5_percent
     text: '"for all the cases taken into account, the maximum normalized error that occurs is within +-1.5% of the manipulator length" (Sec. VII), at the lower update frequency: the largest radial error (e_n r_d per circle; for the Lissajous the planar distance eq. 49 normalises), in mm, against 1.5 % of the simulated trunk''s length L = 215 mm (plant.total_length_mm; the paper gives no L). The paper''s own circle range (+-0.035 of 115 mm: 4.0 mm) passes this only for L >= 269 mm (README)'
     uses:
@@ -458,6 +462,7 @@ claims:
       second: {table: tables/path_errors.csv, row: double_second_closed_0.33, column: radial_error_max_mm}
       lissajous: {table: tables/path_errors.csv, row: lissajous_lissajous_closed_0.33, column: radial_error_max_mm}
     holds_if: "circle <= 0.015 * 215 and first <= 0.015 * 215 and second <= 0.015 * 215 and lissajous <= 0.015 * 215"
+    margin: "0.015 * 215 - max(circle, first, second, lissajous)"
 # Parameters neither the paper nor a datasheet of a named part gives (docs/ARCHITECTURE.md, "Assumptions");
 # the robustness sweep moves each across its range.
 assumptions:
@@ -551,3 +556,82 @@ assumptions:
     range: [140.0, 190.0]
     low_reason: "25 mm below the circle's height, where the workspace reaches 145 mm"
     high_reason: "25 mm above it, where it reaches 103 mm"
+# Readings (docs/ARCHITECTURE.md, "Readings"): where the text leaves a step open or states it two ways,
+# each alternative as the config keys it changes from the default (the config as it is), run through the
+# seed row; the readings matrix (results/p4_bcm_hybrid/readings.md) judges every claim and check row under each.
+readings:
+  - id: training_poses_pcc
+    changes:
+      networks.training_poses: pcc_of_lengths
+    quote: Here, the piecewise constant curvature model is used to find the pose of each PBHA segment from the length
+      of the actuators.
+    section: Sec. III-A
+    why: Sec. V trains on the poses of the OptiTrack rigid bodies ("three rigid bodies ... were used to track the
+      motion of the PBHA backbone"), which carry the self-weight sag, so they are the default; Sec. III-A also lets
+      the segment poses come from PCC of the measured lengths, which never sees the sag.
+  - id: posture_nearest_previous
+    changes:
+      networks.posture_selection: nearest_previous
+    quote: The hybrid method uses penalty parameters in the model-free step so that for a given initial tip pose and
+      segment backbone shapes, the neighborhood pose on the robot tip trajectory is optimally selected from many possible
+      solutions.
+    section: Sec. III-B
+    why: '"the neighborhood pose on the robot tip trajectory" can mean the posture nearest the previous path point''s,
+      rather than nearest NN_1''s own output (the default, which does not drift along the family of postures reaching
+      the same tip).'
+  - id: posture_network_output
+    changes:
+      networks.posture_selection: none
+    quote: The penalty term and the squared network output are added to the empirical risk function to select a particular
+      solution from multiple possible solutions.
+    section: Sec. III-B
+    why: 'Read literally, eq. (9)''s penalty belongs to NN_1''s training risk, so the network''s output would be used
+      as it is and no posture solved at run time. Not the default: the repository''s SL training has no eq. (9) term,
+      so NN_1''s output alone averages over the postures that reach similar tips; the default selects at run time
+      the posture reaching the tip nearest NN_1''s.'
+  - id: gains_reset_each_step
+    changes:
+      controller.gain_rule: reset
+    quote: The K_P and K_I gain values of the controller are adjusted at the start of each update step using (22)
+      and (23), and those are kept constant within an update step, i.e., motion from one point to the other.
+    section: Sec. VI-A
+    why: The gains "adjusted" at each step from the base gains K_P0 = k0 J^+ (K_I0 = 0), nothing carried over, with
+      the error the step starts with for both e(t) and e(t+n). The default reads eq. (19) and "the proposed tuning
+      process is repeated until ... dK_P and dK_I nearly approach zero" as accumulating. Which integral runs is a
+      reading of its own.
+  - id: full_jacobian
+    changes:
+      controller.block_diagonal_jacobian: false
+    quote: Thus, the length of each segment (s_1, s_2) may vary at different instances; however, the total length
+      ($L = s_1 + s_2$) of PBHA remains constant (see Fig. 2(c)).
+    section: Sec. III-A
+    why: Eq. (21) defines all 36 entries dl_mn/dP_op, and the central wire of Sec. III-A couples the segments, because
+      pressurising one segment shortens the other. So the full network Jacobian is a faithful reading. The default
+      follows Sec. IV-B's explicit statement that the off-diagonal 3x3 blocks are null.
+  - id: integral_per_update_step
+    changes:
+      controller.integral: per_update_step
+    quote: It is noted that the path control problem will be treated here as a piece-wise (or step-through) position
+      control problem due to the inherent slow response of the pneumatic actuation system.
+    section: Sec. IV-B
+    why: Eq. (15) sums e from zeta = 1 to t; the default reads that as from the run's first sample. The step-through
+      framing, "the integral control is only used to reduce steady-state error" (Sec. IV-B) and eq. (24)'s adjustable
+      start t1 allow restarting it at each path point. Not the default only because eq. (15) as printed has no restart.
+      Under the accumulating rule eq. (23) then takes the integral over the previous step as e_I(t + n).
+  - id: no_anti_windup
+    changes:
+      controller.anti_windup: false
+    quote: discrete-time integral $\mathbf{e}_I(t)$ are defined as (14) and (15), shown at the bottom of the page.
+    section: Sec. IV-B
+    why: The text defines e_I as the plain sum of eq. (15), with no anti-windup; the default holds the whole integral
+      while any pressure is clipped, which the repository adds so that the integral does not wind up while a pressure
+      sits at 0 or 2 bar.
+  - id: no_base_inertia
+    changes:
+      plant.sway_frequency_hz: 50.0
+    quote: Wherever the base movement will be utilized in this article, it would be assumed to be accurate, and any
+      errors in tip position/trajectory would be assumed to be only due to the pneumatic actuated parts.
+    section: Sec. II
+    why: 'Under Sec. II''s assumption the base''s motion puts no inertia into the tip: a 50 Hz mode deflects by a
+      / w^2, next to nothing. The default keeps the sway because Sec. VI-C blames the Lissajous errors on "inertia
+      forces on the trunk, which is an un-modeled dynamics".'

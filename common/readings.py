@@ -1,0 +1,83 @@
+"""Readings: what a paper's text leaves open, declared and run (docs/ARCHITECTURE.md, "Readings").
+
+A paper's ``published.yaml`` lists, beside its ``assumptions:``, its ``readings:``: each an alternative
+way to read a step the text states ambiguously or not at all, given as the dotted config keys it changes
+from the default (the config as it is), the paper's words it rests on, and why it is or is not the
+default. Each reading runs through the paper's own seed row at the config's seed (rule
+``pN_reading_row``, the same script as the robustness variants), so every check row and every claim is
+computed under every reading; the *readings matrix* sets them side by side.
+
+A README that gives a cause for a deviating row or a failed claim cites the reading or assumption variant
+that changes that cause alone, as ``reading `<id>` `` or ``variant `<assumption>_<low|high>` ``;
+``cited_ids`` finds them for the test that checks each exists.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+
+from common.compare import DEFAULT_READING, verdict
+from common.robustness import value_at, with_value
+from common.seeds import claim_holds, claim_margin
+
+_CITED = re.compile(r"\b(reading|variant)s? `([A-Za-z0-9_.]+)`")
+
+
+def reading_variants(readings: list[dict]) -> dict[str, dict]:
+    """Each reading's id -> the overlay its row applies (``changes``), as a robustness variant carries it."""
+    return {r["id"]: {"reading": r["id"], "changes": dict(r["changes"])} for r in readings}
+
+
+def apply_changes(cfg: dict, changes: dict) -> dict:
+    """A deep copy of ``cfg`` with every dotted key of ``changes`` set (each must exist already)."""
+    out = cfg
+    for key, value in changes.items():
+        out = with_value(out, key, value)
+    return out
+
+
+def _cell(value: float, judged: str) -> str:
+    return f"{value:.4g} ({judged})" if math.isfinite(value) else "nan (deviates)"
+
+
+def matrix(published: dict, default: dict, reading_rows: dict[str, dict], variant_rows: dict[str, dict]):
+    """The readings matrix: one row per claim (holds / fails, with its margin) and per check row the seed
+    row carries (value and verdict), one column per reading with the default first; per check row
+    whether any reading or assumption variant changes its verdict (``discriminates``); and two count rows,
+    the reproduced check rows and the holding claims under each reading."""
+    columns = {DEFAULT_READING: default, **reading_rows}
+    rows, reproduced, holding = [], dict.fromkeys(columns, 0), dict.fromkeys(columns, 0)
+    for c in published["claims"]:
+        cells = {}
+        for name, row in columns.items():
+            holds = claim_holds(c, row["tables"])
+            holding[name] += holds
+            cells[name] = f"{'holds' if holds else 'fails'} ({claim_margin(c, row['tables']):+.3g})"
+        verdicts = {claim_holds(c, r["tables"]) for r in (*columns.values(), *variant_rows.values())}
+        rows.append({"row": f"claim {c['id']}", "published": "", **cells,
+                     "discriminates": "yes" if len(verdicts) > 1 else "no"})  # fmt: skip
+    for n in published["numbers"]:
+        if n["role"] != "check" or not math.isfinite(value_at(default, n["reproduced"])):
+            continue
+        judged = {}
+        for name, row in {**columns, **variant_rows}.items():
+            value = value_at(row, n["reproduced"])
+            judged[name] = (value, verdict(float(n["value"]), value, n.get("scale"))[1])
+        for name in columns:
+            reproduced[name] += judged[name][1] == "reproduced"
+        cells = {name: _cell(*judged[name]) for name in columns}
+        discriminates = len({v for _, v in judged.values()}) > 1
+        rows.append({"row": n["id"], "published": f"{float(n['value']):.4g}", **cells,
+                     "discriminates": "yes" if discriminates else "no"})  # fmt: skip
+    checks = len(rows) - len(published["claims"])
+    rows.append({"row": "check rows reproduced", "published": str(checks),
+                 **{k: str(v) for k, v in reproduced.items()}, "discriminates": ""})  # fmt: skip
+    rows.append({"row": "claims holding", "published": str(len(published["claims"])),
+                 **{k: str(v) for k, v in holding.items()}, "discriminates": ""})  # fmt: skip
+    return rows
+
+
+def cited_ids(text: str) -> list[tuple[str, str]]:
+    """Every ``reading `<id>` `` and ``variant `<id>` `` a README cites: (kind, id) pairs in order."""
+    return [(kind, ident) for kind, ident in _CITED.findall(text)]

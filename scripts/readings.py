@@ -1,0 +1,43 @@
+"""Rule pN_readings: the default seed row, the reading rows and the assumption variants' rows -> the
+readings matrix results/<paper>/readings.csv/.md (``common.readings.matrix``: every claim and check row
+under every declared reading, whether any reading or variant changes its verdict, and the counts of
+reproduced rows and holding claims per reading). A committed sweep's Markdown ends with its inputs' hash."""
+
+import json
+from pathlib import Path
+
+import yaml
+
+from common.readings import matrix
+from common.robustness import HASH_LINE
+from common.tables import markdown_table, write_table
+from common.workflow import rule_logger
+
+
+def main(smk):
+    log = rule_logger(smk)
+    published = yaml.safe_load(Path(smk.input.published).read_text())
+    load = [json.loads(Path(p).read_text()) for p in (*smk.input.readings, *smk.input.variants)]
+    readings = {r["variant"]: r for r in load if "reading" in r}
+    variants = {r["variant"]: r for r in load if "reading" not in r}
+    default = next(r for r in map(json.loads, map(Path.read_text, map(Path, smk.input.seeds)))
+                   if r["seed"] == smk.params.seed)  # fmt: skip
+    rows = matrix(published, default, readings, variants)
+    for r in rows[-2:]:
+        log.info("%s: %s", r["row"], {k: v for k, v in r.items() if k not in ("row", "discriminates")})
+    write_table(rows, Path(smk.output.table).with_suffix(""), title=smk.params.title)
+    legend = markdown_table(
+        ["reading", "changes", "section", "rests on"],
+        [
+            [r["id"], ", ".join(f"{k} = {v}" for k, v in r["changes"].items()), r["section"], r["quote"]]
+            for r in published["readings"]
+        ],  # fmt: skip
+        title="The readings (published.yaml, `readings:`); default: the config as it is",
+    )
+    stamp = HASH_LINE.format(digest=smk.params.inputs_hash, command=smk.params.refresh)
+    md = Path(smk.output.table_md)
+    md.write_text(md.read_text() + "\n" + legend + "\n" + stamp + "\n")
+
+
+if "snakemake" in globals():
+    main(snakemake)  # noqa: F821

@@ -1,0 +1,156 @@
+"""Readings and claim margins (common.readings, common.seeds): each paper's declared readings are one-factor
+overlays of keys its seed row reads and its schema accepts; the readings matrix on known rows; every
+claim's margin agrees in sign with its ``holds_if`` on every seed row; every reading or variant a README
+cites exists."""
+
+import math
+
+import pytest
+import yaml
+
+from common.compare import config_value
+from common.config import load_paper_config
+from common.readings import apply_changes, cited_ids, matrix, reading_variants
+from common.robustness import variants
+from common.seeds import claim_holds, claim_margin, margin_verdict
+from common.tables import read_table
+from papers.robustness_registry import SWEPT
+
+WHERE = {"table": "t.csv", "row": "r", "column": "c"}
+CLAIM = {"id": "small", "uses": {"x": WHERE}, "holds_if": "x < 3", "margin": "3 - x"}
+NUMBER = {"id": "n", "role": "check", "value": 2.5, "reproduced": WHERE}
+
+
+def row(x: float) -> dict:
+    return {"tables": {"t.csv": {"r": {"c": x}}}}
+
+
+def published(paper: str, repo) -> dict:
+    return yaml.safe_load((repo / "papers" / paper / "published.yaml").read_text())
+
+
+@pytest.mark.parametrize("paper", list(SWEPT))
+def test_each_reading_changes_keys_the_seed_row_reads_to_values_the_schema_accepts(repo, paper):
+    cfg = load_paper_config(repo / "papers" / paper)
+    readings = published(paper, repo)["readings"]
+    assert readings, f"{paper} declares no reading"
+    for r in readings:
+        for key, value in r["changes"].items():
+            assert key.split(".")[0] in SWEPT[paper]["sections"], (
+                f"{r['id']}: {key} is not read by the seed row"
+            )
+            assert config_value(cfg, key) != value, f"{r['id']}: {key} = {value} is the default"
+        overrides = {}
+        for key, value in r["changes"].items():
+            *parents, leaf = key.split(".")
+            node = overrides
+            for part in parents:
+                node = node.setdefault(part, {})
+            node[leaf] = value
+        changed = load_paper_config(repo / "papers" / paper, overrides)  # validated against the schema
+        assert changed == apply_changes(cfg, r["changes"]), r["id"]
+
+
+def test_apply_changes_sets_every_key_and_leaves_the_config_alone():
+    cfg = {"a": {"b": 1, "c": {"d": 2}}, "e": 3}
+    out = apply_changes(cfg, {"a.b": 5, "a.c.d": 6})
+    assert out == {"a": {"b": 5, "c": {"d": 6}}, "e": 3} and cfg == {"a": {"b": 1, "c": {"d": 2}}, "e": 3}
+    with pytest.raises(KeyError, match="a.nope"):
+        apply_changes(cfg, {"a.nope": 1})
+    reading = {"id": "r1", "changes": {"a.b": 5}, "quote": "q", "section": "s", "why": "w"}
+    assert reading_variants([reading]) == {"r1": {"reading": "r1", "changes": {"a.b": 5}}}
+
+
+def test_the_matrix_judges_every_claim_and_check_row_under_every_reading():
+    pub = {
+        "claims": [CLAIM],
+        "numbers": [NUMBER, {**NUMBER, "id": "unread", "reproduced": {**WHERE, "row": "q"}}],
+    }
+    rows = {r["row"]: r for r in matrix(pub, row(2.4), {"r1": row(3.5)}, {"v_low": row(2.4)})}
+    assert rows["claim small"]["default"] == "holds (+0.6)" and rows["claim small"]["r1"] == "fails (-0.5)"
+    assert rows["n"]["default"] == "2.4 (reproduced)" and rows["n"]["r1"] == "3.5 (same order)"
+    assert rows["n"]["discriminates"] == "yes" and "unread" not in rows
+    assert rows["check rows reproduced"]["default"] == "1" and rows["check rows reproduced"]["r1"] == "0"
+    assert rows["claims holding"]["default"] == "1" and rows["claims holding"]["r1"] == "0"
+    same = {r["row"]: r for r in matrix(pub, row(2.4), {"r1": row(2.45)}, {"v_low": row(2.3)})}
+    assert same["n"]["discriminates"] == "no" and same["claim small"]["discriminates"] == "no"
+
+
+@pytest.mark.parametrize(
+    ("margins", "verdict"),
+    [
+        ([0.5, 0.6, 0.7, 0.55], "holds"),
+        ([-0.5, -0.6, -0.7], "fails"),
+        ([0.5, -0.6, 0.7, -0.4], "not resolved at 4 seeds"),
+        ([0.2, 0.2, 0.2], "holds"),
+        ([0.3, math.nan, 0.4, 0.35], "holds"),
+        ([0.3], "not resolved at 1 seeds"),
+        ([math.inf, 0.2, math.inf], "holds"),
+        ([-math.inf, 0.2, -math.inf], "not resolved at 3 seeds"),
+    ],
+)
+def test_a_claims_margin_over_seeds_holds_only_where_its_interval_lies_above_zero(margins, verdict):
+    out = margin_verdict(margins)
+    assert out["verdict"] == verdict
+    if verdict in ("holds", "fails") and all(math.isfinite(m) for m in margins if not math.isnan(m)):
+        assert out["ci95_low"] <= out["mean"] <= out["ci95_high"]
+
+
+@pytest.mark.parametrize("paper", list(SWEPT))
+def test_every_claims_margin_is_positive_exactly_where_it_holds_on_every_seed_row(repo, paper):
+    """Read from the seed sweep's table (the workflow's, or the committed one of a sweep `all` does not
+    build): each seed's holds_<claim> against margin_<claim> > 0 (a margin of exactly 0 is a tie, which
+    holds where the claim's comparison is not strict)."""
+    claims = published(paper, repo)["claims"]
+    rows = read_table(repo / "results" / paper / "tables" / "seed_sweep.csv")
+    assert rows
+    for r in rows:
+        for c in claims:
+            margin = float(r[f"margin_{c['id']}"])
+            holds = r[f"holds_{c['id']}"] == "True"
+            tie = margin == 0 and "<=" in c["holds_if"]
+            assert (margin > 0) == holds or (tie and holds), (paper, r["seed"], c["id"], margin)
+
+
+def test_a_claims_margin_follows_its_holds_if_on_known_values():
+    between = {"id": "b", "uses": {"a": WHERE, "b": {**WHERE, "row": "s"}}, "holds_if": "a < b < 3",
+               "margin": "min(b - a, 3 - b)"}  # fmt: skip
+    tables = {"t.csv": {"r": {"c": 1.0}, "s": {"c": 2.5}}}
+    assert claim_holds(between, tables) and claim_margin(between, tables) == pytest.approx(0.5)
+    tables["t.csv"]["s"]["c"] = 3.5
+    assert not claim_holds(between, tables) and claim_margin(between, tables) == pytest.approx(-0.5)
+
+
+@pytest.mark.parametrize("paper", list(SWEPT))
+def test_every_reading_or_variant_a_readme_cites_exists(repo, paper):
+    pub = published(paper, repo)
+    known = {"reading": {r["id"] for r in pub["readings"]}, "variant": set(variants(pub["assumptions"]))}
+    cited = cited_ids((repo / "papers" / paper / "README.md").read_text())
+    assert cited, f"{paper}'s README cites no reading or variant"
+    unknown = [(kind, ident) for kind, ident in cited if ident not in known[kind]]
+    assert not unknown, f"{paper}'s README cites unknown ids: {unknown}"
+
+
+def test_citations_are_found_in_prose():
+    text = "the lift (reading `min_max_lift`: 0.054 rad) and the noise (variant `camera_noise_high`)."
+    assert cited_ids(text) == [("reading", "min_max_lift"), ("variant", "camera_noise_high")]
+
+
+@pytest.mark.parametrize("paper", list(SWEPT))
+def test_the_readings_matrix_starts_from_the_main_tables(repo, paper):
+    """Its default column is the workflow's own claims and reproduced values, one column per reading."""
+    results = repo / "results" / paper
+    matrix_rows = {r["row"]: r for r in read_table(results / "readings.csv")}
+    assert set(matrix_rows["claims holding"]) >= {
+        "default",
+        *(r["id"] for r in published(paper, repo)["readings"]),
+    }
+    for c in read_table(results / "claims.csv"):
+        assert matrix_rows[f"claim {c['id']}"]["default"].startswith(
+            "holds" if c["holds"] == "True" else "fails"
+        )
+    comparison = {r["id"]: r for r in read_table(results / "comparison.csv")}
+    for ident, r in matrix_rows.items():
+        if ident in comparison:
+            value = float(r["default"].split()[0])
+            assert value == pytest.approx(float(comparison[ident]["reproduced"]), rel=1e-3), ident
