@@ -242,6 +242,7 @@ class MPCController:
         self.state.reset()
         self._z_pred: np.ndarray | None = None
         self.disturbance = np.zeros(self.mpc.p)
+        self.u_prev = np.zeros(self.mpc.m)  # the input applied last: what a move-form QP moves from
         self.inaccurate_solves = 0
 
     def step(self, y, r) -> np.ndarray:
@@ -249,7 +250,8 @@ class MPCController:
         z = self.state(y)
         if self.offset_free and self._z_pred is not None:
             self.disturbance = y - self.mpc.C @ self._z_pred
-        u = self.mpc.solve(z, r, self.disturbance)
+        u = self.mpc.solve(z, r, self.disturbance, self.u_prev)
+        self.u_prev = np.asarray(u, float).copy()
         if self.mpc.last_status != "solved":
             self.inaccurate_solves += 1
         self.state.applied(u)

@@ -165,3 +165,31 @@ def test_kalman_mpc_tracks_without_offset_on_a_plant_whose_gain_is_wrong():
         y = x
     assert y == pytest.approx(1.0, abs=1e-4)
     assert ctrl.disturbance[0] == pytest.approx(y - mpc.C[0] @ ctrl._x_pred[:1], abs=0.05)
+
+
+def test_a_move_form_controller_moves_from_the_input_it_applied_last():
+    """MPCController with moves='increments': each solve is the QP from the previous step's input, so its
+    inputs equal LinearMPC.solve with u_prev tracked by hand (0 before the first step)."""
+    from common.mpc import MPCController
+
+    class Identity:
+        def reset(self):
+            pass
+
+        def __call__(self, y):
+            return np.asarray(y, float)
+
+        def applied(self, u):
+            pass
+
+    mpc = LinearMPC([[0.5]], [[0.5]], [[1.0]], 10, 1.0, 0.0, u_min=-10, u_max=10, moves="increments",
+                    control_horizon=2, R_du=0.1)  # fmt: skip
+    ctrl, reference = MPCController(mpc, Identity(), offset_free=False), LinearMPC(
+        [[0.5]], [[0.5]], [[1.0]], 10, 1.0, 0.0, u_min=-10, u_max=10, moves="increments", control_horizon=2,
+        R_du=0.1)  # fmt: skip
+    y, u_prev = 0.0, np.zeros(1)
+    for _ in range(5):
+        u = ctrl.step([y], 1.0)
+        expected = reference.solve(np.array([y]), 1.0, 0.0, u_prev)
+        np.testing.assert_allclose(u, expected, atol=1e-9)
+        u_prev, y = u, 0.5 * y + 0.5 * float(u[0])

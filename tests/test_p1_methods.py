@@ -78,9 +78,10 @@ def test_the_ridge_rule_reads_the_identification_sweep_alone(cfg):
 
 
 def test_kmpc_command_forgets_the_measured_angle_but_the_first_input_does_not(cfg):
-    """The README's reason K-MPC ties with the NN: after Fig. 9's receding steps on a stable predictor the
-    command is the model's equilibrium input for r, whatever angle the tube was measured at; the plain
-    first input of one solve does depend on it."""
+    """Why K-MPC ties with the NN: after Fig. 9's receding steps, each re-lifting the model's next angle,
+    the command no longer depends on the angle the tube was measured at; the plain first input of one
+    solve does, and so does the command when the lifted state propagates between the steps (the
+    reading ``verification.relift: false``)."""
     sweep = ex.collect_sweep(cfg, "slack")
     model = ex.fit_model(cfg, sweep)
     receding, first = ex.kmpc(cfg, model), ex.controller_for(cfg, "kmpc_first_input", model)
@@ -89,6 +90,9 @@ def test_kmpc_command_forgets_the_measured_angle_but_the_first_input_does_not(cf
         assert np.ptp(commands) < 1e-6
         first_inputs = [first.step([r + dy], [r])[0] for dy in (-0.15, 0.15)]
         assert abs(first_inputs[1] - first_inputs[0]) > 1e-3
+    propagated = ex.kmpc({**cfg, "verification": {**cfg["verification"], "relift": False}}, model)
+    commands = [propagated.step([0.2 + dy], [0.2])[0] for dy in (-0.15, 0.15)]
+    assert abs(commands[1] - commands[0]) > 1e-4
 
 
 def test_an_inverse_that_knows_the_loop_and_sees_the_tube_tracks_to_the_camera_noise(cfg):

@@ -167,3 +167,25 @@ def test_base_acceleration_sways_the_tip_and_the_sway_dies_out(rng):
     assert min(sway) < -0.1  # the tip lags the accelerating base
     assert abs(sway[-1]) < 1e-2 * abs(min(sway))
     np.testing.assert_allclose(trunk.base_xy, [20.0, 0.0], atol=1e-3)
+
+
+def test_the_integral_restarts_at_each_update_step_only_in_that_reading(rng, monkeypatch):
+    """controller.integral: run_long sums e from the run's start (eq. 15 as read); per_update_step from
+    each update step's start. Both rules accumulate the same errors within a step."""
+    import papers.p4_bcm_hybrid.control as control
+
+    J = np.diag(rng.uniform(10, 20, 6))
+    monkeypatch.setattr(control, "input_jacobian", lambda net, p: J.copy())
+    sums = {}
+    for integral in ("run_long", "per_update_step"):
+        pi = CascadedPI(None, eta=0.0, w_p=4e-5, w_i=1e-8, k0=0.02, p_max=1e9, integral=integral)
+        p, x = np.zeros(6), np.zeros(6)
+        for _ in range(3):
+            pi.start_step(np.full(6, 2.0), x, p, 1.0)
+            for _ in range(4):
+                p = pi.step(x, p)
+        sums[integral] = pi.e_int.copy()
+    np.testing.assert_allclose(sums["per_update_step"], 4 * 2.0 * np.ones(6))  # one step's four samples
+    np.testing.assert_allclose(sums["run_long"], 12 * 2.0 * np.ones(6))  # all three steps'
+    with pytest.raises(ValueError, match="unknown integral"):
+        CascadedPI(None, eta=0.0, w_p=0, w_i=0, k0=0.02, p_max=1.0, integral="sometimes")

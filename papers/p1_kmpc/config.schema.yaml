@@ -89,21 +89,23 @@ properties:
   mpc:
     type: object
     additionalProperties: false
-    required: [Q, R, horizon, u_max_rad, solver_eps]
+    required: [Q, R, horizon, u_max_rad, solver_eps, command]
     properties:
       Q: {$ref: "#/$defs/pos"}
       R: {$ref: "#/$defs/nonneg"}
       horizon: {type: integer, minimum: 1, maximum: 200}
       u_max_rad: {$ref: "#/$defs/pos"}
       solver_eps: {type: number, exclusiveMinimum: 0, maximum: 0.01}
+      command: {enum: [receding_inverse, first_input]}
   verification:
     type: object
     additionalProperties: false
-    required: [initial_rad, target_rad, receding_steps]
+    required: [initial_rad, target_rad, receding_steps, relift]
     properties:
       initial_rad: {type: number, minimum: -0.5236, maximum: 0.5236}
       target_rad: {type: number, minimum: -0.5236, maximum: 0.5236}
       receding_steps: {type: integer, minimum: 1}
+      relift: {type: boolean}
   cosine:
     type: object
     additionalProperties: false

@@ -49,11 +49,14 @@ mpc:                               # eq. 28, Sec. IV-C
   horizon: 20
   u_max_rad: 0.3490659             # motor-angle bound: the identified range, +-pi/9
   solver_eps: 1.0e-8            # OSQP tolerance: with no active bound there is no polishing, so it sets the accuracy
+  command: receding_inverse        # Secs. IV-C-E: Fig. 9's receding steps from the reference, the last input sent;
+                                   # first_input (Sec. III-B 2: one solve from the lifted measurement) is a reading
 
 verification:                      # Fig. 9: receding steps on the identified model itself
   initial_rad: -0.0085
   target_rad: -0.3975
   receding_steps: 20
+  relift: true                     # the model's next angle lifted again between steps (not in the text; a reading)
 
 cosine:                            # eq. 30: Def_angle = -(210/11) deg cos(pi i / 18)
   amplitude_deg: 19.0909           # 210 / 11

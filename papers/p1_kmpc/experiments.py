@@ -98,8 +98,19 @@ def one_step_prediction(model: KoopmanPredictor, sweep: dict) -> dict[str, np.nd
     return {"measured": x[1:], "predicted": pred, "error": pred - x[1:]}
 
 
+def kmpc_receding(cfg: dict, model: KoopmanPredictor):
+    """Fig. 9's receding steps on the model (``methods.RecedingInverse``)."""
+    v = cfg["verification"]
+    return kmpc_controller(model, cfg["mpc"], v["receding_steps"], v["relift"])
+
+
 def kmpc(cfg: dict, model: KoopmanPredictor):
-    return kmpc_controller(model, cfg["mpc"], cfg["verification"]["receding_steps"])
+    """The command K-MPC sends to the motor (config's ``mpc.command``): the last input of Fig. 9's
+    receding steps (``receding_inverse``, Secs. IV-C to IV-E) or the first input of one solve from the
+    lifted measurement (``first_input``, Sec. III-B 2)."""
+    if cfg["mpc"]["command"] == "first_input":
+        return kmpc_first_input(model, cfg["mpc"])
+    return kmpc_receding(cfg, model)
 
 
 def fit_model(cfg: dict, sweep: dict) -> KoopmanPredictor:
@@ -110,7 +121,7 @@ def fit_model(cfg: dict, sweep: dict) -> KoopmanPredictor:
 def verify_mpc(model: KoopmanPredictor, cfg: dict) -> dict[str, np.ndarray]:
     """Fig. 9: receding-horizon MPC on the identified model itself, from the initial to the target angle."""
     v = cfg["verification"]
-    states, inputs = kmpc(cfg, model).plan(v["initial_rad"], v["target_rad"])
+    states, inputs = kmpc_receding(cfg, model).plan(v["initial_rad"], v["target_rad"])
     return {"state": states, "input": inputs}
 
 

@@ -120,14 +120,14 @@ def fit_kmpc_model(records: np.ndarray, u: np.ndarray, ident: dict) -> KoopmanPr
 class RecedingInverse:
     """K-MPC as p1 uses it: the motor angle for a reference, computed by receding-horizon MPC (eq. 28)
     on the Koopman predictor itself, as Fig. 9 verifies it: start from the lifted measurement
-    z[1] = Y(x[k]), solve, advance the *model* one step with the first input, re-lift, repeat
-    ``receding_steps`` times; the last input is sent to the motor. Applying the first input of one
-    solve to the plant instead (plain KMPC) fails here: the predictor identified from a slow sweep
-    moves its state a little per step, so the optimiser saturates the motor (see README).
+    z[1] = Y(x[k]), solve, advance the *model* one step with the first input, repeat ``receding_steps``
+    times; the last input is sent to the motor. Between the steps the model's next angle is lifted again
+    (``relift``, the repository's reading: the text does not say) or the lifted state propagates as
+    z+ = A z + B u (Sec. III-B 2: "The outputs of the predictive horizon are the lifted states").
     """
 
-    def __init__(self, model: KoopmanPredictor, mpc: LinearMPC, receding_steps: int):
-        self.model, self.mpc, self.n = model, mpc, int(receding_steps)
+    def __init__(self, model: KoopmanPredictor, mpc: LinearMPC, receding_steps: int, relift: bool = True):
+        self.model, self.mpc, self.n, self.relift = model, mpc, int(receding_steps), bool(relift)
         self.lifted = LiftedState(model.lift)
 
     def reset(self) -> None:
@@ -136,10 +136,13 @@ class RecedingInverse:
     def plan(self, x0: float, r: float) -> tuple[np.ndarray, np.ndarray]:
         """Model states and inputs of the receding steps (Fig. 9)."""
         x, xs, us = float(x0), [float(x0)], []
+        z = self.lifted([x])
         for _ in range(self.n):
-            z = self.lifted([x])
             u = self.mpc.solve(z, r, 0.0)
-            x = float((self.model.C @ (self.model.A @ z + self.model.B @ u))[0])
+            z = self.model.A @ z + self.model.B @ u
+            x = float((self.model.C @ z)[0])
+            if self.relift:
+                z = self.lifted([x])
             xs.append(x)
             us.append(float(u[0]))
         return np.array(xs), np.array(us)
@@ -161,15 +164,18 @@ def kmpc_mpc(model: KoopmanPredictor, mcfg: dict) -> LinearMPC:
     )  # fmt: skip
 
 
-def kmpc_controller(model: KoopmanPredictor, mcfg: dict, receding_steps: int) -> RecedingInverse:
+def kmpc_controller(
+    model: KoopmanPredictor, mcfg: dict, receding_steps: int, relift: bool
+) -> RecedingInverse:
     """K-MPC as the paper's Figs. 9-11 use it (``RecedingInverse`` on the MPC of eq. 28)."""
-    return RecedingInverse(model, kmpc_mpc(model, mcfg), receding_steps)
+    return RecedingInverse(model, kmpc_mpc(model, mcfg), receding_steps, relift)
 
 
 def kmpc_first_input(model: KoopmanPredictor, mcfg: dict) -> MPCController:
     """Plain receding-horizon KMPC (Korda and Mezic, the paper's ref. [20]): one solve of eq. (28) per
-    command from the lifted measurement, its first input to the motor, no offset correction. Not the
-    paper's procedure; the seed sweep runs it beside K-MPC to show what feedback alone does (README).
+    command from the lifted measurement, its first input to the motor, no offset correction: Sec. III-B 2's
+    receding-horizon controller, read as the command K-MPC sends (``mpc.command: first_input``, a
+    reading); the seed sweep also runs it beside K-MPC at every seed.
     """
     return MPCController(kmpc_mpc(model, mcfg), LiftedState(model.lift), offset_free=False)
 

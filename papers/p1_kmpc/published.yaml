@@ -434,10 +434,15 @@ readings:
     section: 'Sec. III-B 1), before eq. (18)'
     why: 'The text names no rule for the ridge; both rules are the repository''s. The default takes the least held-out free-run error over the nine sweeps (leave one out); this one the least ridge whose A is stable, after "The stability of the Koopman theory can be judged by the eigenvalues of (18)". At the config seed both pick the same ridge.'
   - id: kmpc_command_first_input
-    changes: {verification.receding_steps: 1}
+    changes: {mpc.command: first_input}
     quote: 'The control input is obtained by solving an open-loop optimal control problem in the finite time domain at each sampling.'
     section: 'Sec. III-B 2)'
     why: 'Sec. III-B 2) and eq. (28) describe a receding-horizon controller started from the lifted measurement, whose first input is sent. The default follows Secs. IV-C to IV-E ("The receding horizon is set as 20"; the motor angles computed "based on the reference trajectory"): 20 receding steps on the model, the last input sent, which is what Fig. 9 verifies.'
+  - id: propagate_lifted_state
+    changes: {verification.relift: false}
+    quote: 'The outputs of the predictive horizon are the lifted states, obtained by the lifted function.'
+    section: 'Sec. III-B 2)'
+    why: 'Between Fig. 9''s receding steps the text does not say whether the model''s next angle is lifted again or the lifted state propagates as z+ = A z + B u. The default re-lifts each predicted angle (the repository''s earlier choice, reading "obtained by the lifted function" as a lift of every state); this reading propagates the lifted states themselves, the other way to read "the outputs of the predictive horizon are the lifted states".'
   - id: mpc_motor_unbounded
     changes: {mpc.u_max_rad: 100.0}
     quote: 'b \in \mathbb{R}^c$ is the bounding constraints'

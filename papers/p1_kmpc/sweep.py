@@ -1,6 +1,7 @@
 """p1's seed sweep (docs/ARCHITECTURE.md, "Seeds"): at one seed, the whole recipe of Table II and Fig. 11
 (the slack sweep, the ridge chosen by config's rule, both fits, the cosine runs, Method 1 with tight wires,
-the 21 targets), so that every claim of published.yaml is judged at that seed as on the result tables."""
+the 21 targets, Fig. 8's one-step prediction and Fig. 9's verification on the model), so that every claim
+and check row of published.yaml is judged at that seed as on the result tables."""
 
 from __future__ import annotations
 
@@ -49,5 +50,13 @@ def seed_row(cfg: dict, seed: int) -> dict:
     for m in ex.TARGET_METHODS:
         row |= {f"fig11_{m}_max_{k}_error": fig11[m][f"max_{k}_error"] for k in ("angle", "x", "y")}
     row["kmpc_command_change_per_rad_measured"] = maps["kmpc"]["command_change_per_rad_of_measured_angle"]
-    row["tables"] = {"tables/table2_angle_error.csv": table2, "tables/fig11_targets.csv": fig11}
+    ver = ex.verify_mpc(model, cfg)
+    analysis = {"one_step_error": ex.one_step_prediction(model, sweep)["error"],
+                "verification_state": ver["state"], "verification_input": ver["input"]}  # fmt: skip
+    row["tables"] = {
+        "tables/table2_angle_error.csv": table2,
+        "tables/fig11_targets.csv": fig11,
+        "tables/fig8_fig9_kmpc.csv": keyed(rt.fig8_fig9_kmpc(cfg, runs, analysis)),
+        "tables/fig6_tight_validation.csv": keyed(rt.fig6_tight_validation(cfg, runs, {})),
+    }
     return row

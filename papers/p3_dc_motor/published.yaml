@@ -386,6 +386,11 @@ readings:
     quote: '\min_{u(k:k+N-1)} \sum_{j=k}^{k+N-1} \|x(j) - x_{ref}\|_Q^2 + \|u(j)\|_R^2'
     section: 'Sec. II-C, eq. (4)'
     why: 'Eq. (4) has no input-rate term; the default keeps the block''s ManipulatedVariablesRate weight (0.1). One block setting moved alone.'
+  - id: mpc_block_lifted_state
+    changes: {mpc.controllers.matlab_default.estimator: lifted_measurement}
+    quote: 'The obtained Koopman predictor is used as the prediction model within the MPC architecture [15].'
+    section: 'Sec. II-C'
+    why: 'Koopman MPC (ref. [15]) starts each solve from the lifted measurement, with the last prediction error as the output offset; the default keeps the MPC block''s own state estimator (an output-disturbance Kalman filter), which a Simulink MPC block given the predictor as its plant model uses unless told otherwise. One block setting moved alone.'
   - id: trig_lift_rad_per_s
     changes: {predictors.Koopman_2: [{kind: trigonometric, frequency: 0.10471976}]}
     quote: '$[x, \sin x, \cos x]^T$'
