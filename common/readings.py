@@ -38,7 +38,7 @@ def apply_changes(cfg: dict, changes: dict) -> dict:
 
 
 def _cell(value: float, judged: str) -> str:
-    return f"{value:.4g} ({judged})" if math.isfinite(value) else "nan (deviates)"
+    return f"{value:.4g} ({judged})"
 
 
 def matrix(published: dict, default: dict, reading_rows: dict[str, dict], variant_rows: dict[str, dict]):
@@ -58,7 +58,7 @@ def matrix(published: dict, default: dict, reading_rows: dict[str, dict], varian
         rows.append({"row": f"claim {c['id']}", "published": "", **cells,
                      "discriminates": "yes" if len(verdicts) > 1 else "no"})  # fmt: skip
     for n in published["numbers"]:
-        if n["role"] != "check" or not math.isfinite(value_at(default, n["reproduced"])):
+        if n["role"] != "check" or math.isnan(value_at(default, n["reproduced"])):  # NaN: not carried
             continue
         judged = {}
         for name, row in {**columns, **variant_rows}.items():

@@ -41,6 +41,15 @@ def variants_of(repo, paper: str) -> list[str]:
     )
 
 
+def readings_of(repo, paper: str) -> list[str]:
+    """A paper's declared readings (published.yaml, ``readings:``)."""
+    import yaml
+
+    return [
+        r["id"] for r in yaml.safe_load((repo / "papers" / paper / "published.yaml").read_text())["readings"]
+    ]
+
+
 def dry_run(repo, *args) -> list[dict]:
     """The jobs `snakemake -n all` would run: rule, wildcards and reason of each."""
     out = subprocess.run(
@@ -101,13 +110,15 @@ def test_changing_p1s_horizon_reruns_exactly_what_reads_the_mpc(repo):
     mpc_runs = {f"experiment={name}" for name, run in p1.RUNS.items() if "mpc" in run.sections}
     seeds = {f"seed={s}" for s in p1.SWEEP_SEEDS}
     p1_variants = {("p1_kmpc_variant_row", f"variant={v}") for v in variants_of(repo, "p1_kmpc")}
+    p1_variants |= {("p1_kmpc_reading_row", f"variant={r}") for r in readings_of(repo, "p1_kmpc")}
     # rules whose inputs did not change rerun for their params; p1_ablation also reads the MPC, but
     # Snakemake names only its first reason (its input runs are rerun too)
     assert direct == ({("p1_run", w) for w in mpc_runs} | {("p1_seed_row", w) for w in seeds}
                       | {("p1_analysis", "")} | p1_variants)  # fmt: skip
     assert {j["rule"] for j in jobs} == {"p1_run", "p1_seed_row", "p1_analysis", "p1_ablation", "p1_tables",
                                          "p1_seeds", "p1_figures", "p1_compare", "p1_kmpc_variant_row",
-                                         "p1_kmpc_robustness", "report", "all"}  # fmt: skip
+                                         "p1_kmpc_robustness", "p1_kmpc_reading_row", "p1_kmpc_readings",
+                                         "report", "all"}  # fmt: skip
     assert "experiment=cosine_method1" not in {j["wildcards"] for j in jobs}
 
 
@@ -115,11 +126,14 @@ def test_editing_a_library_module_reruns_exactly_the_rules_that_import_it(repo):
     scripts = rule_scripts(repo)
     importers = {rule for rule, s in scripts.items() if "common/koopman.py" in code_inputs(s, root=repo)}
     importers |= {
-        f"{p}_variant_row" for p in SWEPT if "common/koopman.py" in code_inputs(module_path(p), root=repo)
+        f"{p}_{kind}_row"
+        for p in SWEPT
+        for kind in ("variant", "reading")
+        if "common/koopman.py" in code_inputs(module_path(p), root=repo)
     }
     assert {"p1_identify", "p3_identify"} <= importers
     assert not any(r.startswith(("p2_", "p4_")) for r in importers)
-    assert {"p1_kmpc_variant_row", "p3_dc_motor_variant_row"} <= importers
+    assert {"p1_kmpc_variant_row", "p3_dc_motor_variant_row", "p1_kmpc_reading_row"} <= importers
     with edited(repo / "common" / "koopman.py"):
         jobs = dry_run(repo)
     rules = {j["rule"] for j in jobs}
