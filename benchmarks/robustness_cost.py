@@ -1,7 +1,7 @@
-"""The robustness sweep's cost from its per-job benchmark files (run `bash run.sh robustness` first):
-jobs (each paper's variant rows and seed rows), total CPU time, and the wall time projected at -j 2 and on
-a cluster of N nodes from the per-job times (each job one core; the rows of a sweep are independent, its
-summary runs after them, in a second).
+"""The robustness and readings sweeps' cost from their per-job benchmark files (run `bash run.sh robustness`
+first): jobs (each paper's variant rows, reading rows and seed rows), total CPU time, and the wall time
+projected at -j 2 and on a cluster of N nodes from the per-job times (each job one core; the rows of a
+sweep are independent, its summary runs after them, in a second).
 
     python benchmarks/robustness_cost.py [--nodes 50] [--cores-per-node 2]
 """
@@ -19,14 +19,18 @@ def seconds(tsv: Path) -> float:
 
 
 def job_times(root: Path) -> dict[str, dict[str, list[float]]]:
-    """Per swept paper, the wall seconds of each variant job and of each seed-row job."""
+    """Per swept paper, the wall seconds of each variant job, each reading job and each seed-row job."""
     out = {}
     for paper_dir in sorted((root / "results" / "variants").glob("*")):
+        paper = paper_dir.name
         variants = [seconds(f) for f in sorted((paper_dir / "benchmarks").glob("*.tsv"))]
-        seed_rows = [
-            seconds(f) for f in sorted((root / "results" / paper_dir.name / "benchmarks").rglob("seed_*.tsv"))
+        readings = [
+            seconds(f) for f in sorted((root / "results" / "readings" / paper / "benchmarks").glob("*.tsv"))
         ]
-        out[paper_dir.name] = {"variant": variants, "seed": seed_rows}
+        seed_rows = [
+            seconds(f) for f in sorted((root / "results" / paper / "benchmarks").rglob("seed_*.tsv"))
+        ]
+        out[paper] = {"variant": variants, "reading": readings, "seed": seed_rows}
     return out
 
 
@@ -48,12 +52,13 @@ def main() -> None:
         raise SystemExit("no results/variants/*/benchmarks/*.tsv: run `snakemake robustness` first")
     every = [t for kinds in times.values() for ts in kinds.values() for t in ts]
     for paper, kinds in times.items():
-        ts = kinds["variant"] + kinds["seed"]
+        ts = kinds["variant"] + kinds["reading"] + kinds["seed"]
         if not ts:
             print(f"{paper}: no finished jobs")
             continue
-        print(f"{paper}: {len(kinds['variant'])} variant and {len(kinds['seed'])} seed-row jobs, "
-              f"{sum(ts):.1f} s in all, longest {max(ts):.1f} s")  # fmt: skip
+        print(f"{paper}: {len(kinds['variant'])} variant, {len(kinds['reading'])} reading and "
+              f"{len(kinds['seed'])} seed-row jobs, {sum(ts):.1f} s in all "
+              f"({sum(kinds['reading']):.1f} s the readings), longest {max(ts):.1f} s")  # fmt: skip
     slots = args.nodes * args.cores_per_node
     print(
         f"all: {len(every)} jobs, {sum(every):.1f} CPU s; "

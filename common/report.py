@@ -52,8 +52,8 @@ def paper_section(name: str, title: str, results_dir: Path, readme: str, figures
         counts = readings[-2:]
         lines += [f"Claims under each declared reading (config seed; the readings and the paper's words "
                   f"they rest on: [{name}/readings.md]({name}/readings.md)):", ""]  # fmt: skip
-        lines.append(markdown_table(["claim", *names], [[r["row"][6:], *(r[n] for n in names)]
-                                                       for r in claim_rows + counts]))  # fmt: skip
+        cells = [[r["row"].removeprefix("claim "), *(r[n] for n in names)] for r in claim_rows + counts]
+        lines.append(markdown_table(["claim", *names], cells))
     discriminates = {r["row"]: r["discriminates"] for r in readings}
     cols = ["id", "published", "reproduced", "unit", "deviation", "verdict"]
     judged = [r for r in rows if not r["verdict"].startswith("setting")]

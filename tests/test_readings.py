@@ -125,7 +125,8 @@ def test_a_claims_margin_follows_its_holds_if_on_known_values():
 def test_every_reading_or_variant_a_readme_cites_exists(repo, paper):
     pub = published(paper, repo)
     known = {"reading": {r["id"] for r in pub["readings"]}, "variant": set(variants(pub["assumptions"]))}
-    cited = cited_ids((repo / "papers" / paper / "README.md").read_text())
+    text = " ".join((repo / "papers" / paper / "README.md").read_text().split())  # citations across lines
+    cited = cited_ids(text)
     assert cited, f"{paper}'s README cites no reading or variant"
     unknown = [(kind, ident) for kind, ident in cited if ident not in known[kind]]
     assert not unknown, f"{paper}'s README cites unknown ids: {unknown}"

@@ -305,17 +305,6 @@ readings:
       0-300 deg, so only its own range clips them (and the integral hold fires far less often). Not the default: "the
       amplitudes should be chosen to cover all the feasible workspace of the system" (Sec. 3.1) makes the excited
       0-100 deg the feasible, identified range, and past it the NARX extrapolates.'
-  - id: excitation_full_servo_range
-    changes:
-      excitation.centre_deg: 150.0
-      excitation.amplitude_deg: 150.0
-      control.servo_max_deg: 300.0
-    quote: In addition, the amplitudes should be chosen to cover all the feasible workspace of the system.
-    section: Sec. 3.1
-    why: 'The feasible workspace of six AX-12s is their whole 0-300 deg range, so the multi-sine spans it, the home
-      pose is its middle (150 deg) and the controller may use all of it. Not the default: the README chose 50 +- 50
-      deg (a stroke the tendons and the arm''s model stand; the paper gives no amplitude), under which the near target
-      lies inside the covered region.'
   - id: base_below_near_target
     changes:
       plant.base_x_mm: 100.0
