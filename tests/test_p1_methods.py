@@ -77,6 +77,18 @@ def test_the_ridge_rule_reads_the_identification_sweep_alone(cfg):
     assert ex.fit_model(alone, sweep).ridge in cfg["identification"]["ridge_grid"]
 
 
+def test_the_smallest_stable_rule_says_when_no_ridge_of_its_grid_is_stable(cfg):
+    """The min-max lift at ridge 0.1 has an unstable A: the rule raises NoStableRidge (the seed row then
+    records no ridge for it), and picks that ridge once the grid holds a stable one."""
+    from papers.p1_kmpc.methods import NoStableRidge, choose_ridge
+
+    sweep = ex.collect_sweep(cfg, "slack")
+    ident = {**cfg["identification"], "lift_normalisation": "min_max", "ridge_rule": "smallest_stable"}
+    with pytest.raises(NoStableRidge):
+        choose_ridge(sweep["measured"], sweep["u"][1:], {**ident, "ridge_grid": [0.1]})
+    assert choose_ridge(sweep["measured"], sweep["u"][1:], {**ident, "ridge_grid": [0.1, 1.0]}) == 1.0
+
+
 def test_kmpc_command_forgets_the_measured_angle_but_the_first_input_does_not(cfg):
     """Why K-MPC ties with the NN: after Fig. 9's receding steps, each re-lifting the model's next angle,
     the command no longer depends on the angle the tube was measured at; the plain first input of one

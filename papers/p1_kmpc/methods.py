@@ -20,6 +20,10 @@ def sweep_signal(n_half: int = 40, step_pulses: int = 1000, start_pulses: int = 
     return np.where(x <= n_half, up, 2 * (start_pulses + step_pulses * n_half) - up)
 
 
+class NoStableRidge(ValueError):
+    """The smallest-stable ridge rule found no ridge in the grid whose A is stable."""
+
+
 class Method1:
     """Eq. (6) with i = 1: the motor angle u = -(r / R1) phi_ref for the reference bending angle."""
 
@@ -101,7 +105,7 @@ def choose_ridge(records: np.ndarray, u: np.ndarray, ident: dict) -> float:
         for ridge in grid:
             if np.abs(fit_predictor(mean, u, order, normalisation, ridge).eigenvalues).max() < 1.0:
                 return float(ridge)
-        raise ValueError(f"no ridge in {grid} gives a stable Koopman predictor; extend ridge_grid")
+        raise NoStableRidge(f"no ridge in {grid} gives a stable Koopman predictor; extend ridge_grid")
     raise ValueError(f"unknown ridge_rule {rule!r}; allowed: {RIDGE_RULES}")
 
 

@@ -428,6 +428,11 @@ readings:
     quote: 'The obtained experimental data which is the continuum manipulator''s deformation angle is normalized by the maximum value (e).'
     section: 'Sec. III-B 1), eq. (27)'
     why: 'The default takes eq. (27) as printed (x / e with e = max |x|, the observables scaled back by e). Min-max onto [-1, 1] is the usual Legendre domain and the repository''s previous reading; the text does not say it.'
+  - id: lift_min_max_ridge_fixed
+    changes: {identification.lift_normalisation: min_max, identification.ridge_grid: [0.1]}
+    quote: 'The obtained experimental data which is the continuum manipulator''s deformation angle is normalized by the maximum value (e).'
+    section: 'Sec. III-B 1), eq. (27)'
+    why: 'The min-max lift (reading lift_min_max) together with the ridge held at the one the default picks (0.1): the two choices interact through the ridge rule, so their combination is declared beside each alone, to tell the lift''s effect from the ridge''s.'
   - id: ridge_smallest_stable
     changes: {identification.ridge_rule: smallest_stable}
     quote: 'Regularization may need to be carried out to obtain the unique solution [24].'

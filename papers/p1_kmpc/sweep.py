@@ -9,7 +9,7 @@ import numpy as np
 
 from papers.p1_kmpc import experiments as ex
 from papers.p1_kmpc import result_tables as rt
-from papers.p1_kmpc.methods import choose_ridge
+from papers.p1_kmpc.methods import NoStableRidge, choose_ridge
 
 #: beside the paper's three cosine methods: the plain receding-horizon KMPC that uses the measurement
 SEED_COSINE_METHODS = (*ex.COSINE_METHODS, "kmpc_first_input")
@@ -32,9 +32,12 @@ def seed_row(cfg: dict, seed: int) -> dict:
     table2, fig11 = keyed(rt.table2_angle_error(cfg, runs, {})), keyed(rt.fig11_targets(cfg, runs, {}))
     first_input = ex.error_stats(ex.tracking_errors(runs["cosine_kmpc_first_input"]))
     maps = keyed(ex.inverse_map_summary(ex.inverse_maps(cfg, model, net)))
-    stable = choose_ridge(
-        sweep["measured"], sweep["u"][1:], {**cfg["identification"], "ridge_rule": "smallest_stable"}
-    )
+    try:  # which ridge the other rule would pick: none where no ridge of the grid gives a stable A
+        stable = choose_ridge(
+            sweep["measured"], sweep["u"][1:], {**cfg["identification"], "ridge_rule": "smallest_stable"}
+        )
+    except NoStableRidge:
+        stable = float("nan")
     row = {
         "seed": int(seed),
         "ridge": model.ridge,
