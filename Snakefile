@@ -32,7 +32,7 @@ include: "papers/p4_bcm_hybrid/workflow.smk"
 
 # ---- robustness (docs/ARCHITECTURE.md, "Robustness"): each assumption at both ends of its range, one at a
 # time, through the paper's own seed row, beside its seed sweep. Variant rows are not committed. `all`
-# builds the sweeps marked in_all; the others (p4's: about an hour on 2 cores) are built by `robustness`,
+# builds the sweeps marked in_all; the others (p4's: about 40 minutes on 2 cores) are built by `robustness`,
 # committed, and carry the hash of their inputs, which `bash run.sh test` checks (scripts/sweep_hash.py).
 import yaml as _yaml
 

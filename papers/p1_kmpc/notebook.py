@@ -76,9 +76,10 @@ show_table(RES, "fig11_targets")
 # ## Why K-MPC and the NN tie here
 # Each method's command as a function of the reference, drawn over the slack loop's two branches (from
 # the plant's equations). K-MPC is asked twice, with the tube measured 0.1 rad above and below r: after
-# Fig. 9's receding steps the stable predictor has settled at its own equilibrium, so both commands are
-# the same. Like the NN and Method 1, K-MPC is then a static inverse r -> u, and a static inverse can at
-# best sit on the loop's midline, half a loop width from the branch the motor needs.
+# Fig. 9's receding steps, each re-lifting the model's predicted angle, both commands are the same (with
+# the lifted state propagated instead, the reading `propagate_lifted_state`, they are not). Like the NN
+# and Method 1, K-MPC is then a static inverse r -> u, and a static inverse can at best sit on the loop's
+# midline, half a loop width from the branch the motor needs.
 
 # %%
 show_figure(RES, "fig10s_inverse_maps")
@@ -115,3 +116,14 @@ scalars = read_scalars(RES / "recordings" / "cosine_kmpc.rrd")
 run = Trajectory.load(RES / "runs" / "cosine_kmpc.npz")
 assert np.allclose(scalars["/cosine/kmpc/angle_rad"], run.y[:, 0])
 print(sorted(scalars))
+
+
+# %% [markdown]
+# ## Every claim and check row under each declared reading
+# What the text leaves open, or states two ways, is declared in `published.yaml` (`readings:`) and run
+# through the seed row at the config's seed; the matrix sets the rows side by side (`discriminates`: does
+# any reading or assumption variant change the row's verdict). The README cites these readings by id
+# wherever it gives a cause.
+
+# %%
+show_table(RES, "readings")

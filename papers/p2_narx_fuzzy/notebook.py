@@ -84,3 +84,14 @@ scalars = read_scalars(RES / "recordings" / "control_arm_near_fuzzy.rrd")
 run = Trajectory.load(RES / "runs" / "control_arm_near_fuzzy.npz")
 assert np.allclose(scalars["/near_target/arm_fuzzy/x_mm"], run.y[:, 0])
 print(sorted(scalars)[:6], "...")
+
+
+# %% [markdown]
+# ## Every claim and check row under each declared reading
+# What the text leaves open, or states two ways, is declared in `published.yaml` (`readings:`) and run
+# through the seed row at the config's seed; the matrix sets the rows side by side (`discriminates`: does
+# any reading or assumption variant change the row's verdict). The README cites these readings by id
+# wherever it gives a cause.
+
+# %%
+show_table(RES, "readings")

@@ -112,3 +112,14 @@ print(sorted(scalars))
 assert np.allclose(scalars["/mpc_matlab_default/TF/speed_rpm"], run.y[:, 0])
 print("verdicts:", {v: sum(r["verdict"] == v for r in read_table(RES / "comparison.csv"))
                     for v in ("reproduced", "same order", "deviates")})  # fmt: skip
+
+
+# %% [markdown]
+# ## Every claim and check row under each declared reading
+# What the text leaves open, or states two ways, is declared in `published.yaml` (`readings:`) and run
+# through the seed row at the config's seed; the matrix sets the rows side by side (`discriminates`: does
+# any reading or assumption variant change the row's verdict). The README cites these readings by id
+# wherever it gives a cause.
+
+# %%
+show_table(RES, "readings")

@@ -60,7 +60,9 @@ show_table(RES, "update_rate_reductions")
 # ## The readings beside the method (README)
 # Training poses from the OptiTrack's rigid bodies or from PCC of the lengths; eq. (9)'s posture
 # selection; eq. (19)'s accumulating gains against re-tuning from scratch each step, with the block-diagonal
-# or the full Jacobian; and the paper's error measures beside the previous readings.
+# or the full Jacobian (the gain drift the seed row does not compute); and the paper's error measures
+# beside the previous readings. Which integral runs (from the run's start, or from each update step) is
+# the reading that decides the closed loop's error: see the readings matrix at the end.
 
 # %%
 for stem in (
@@ -78,3 +80,14 @@ for stem in (
 # %%
 show_table(RES, "comparison")
 show_table(RES, "claims")
+
+
+# %% [markdown]
+# ## Every claim and check row under each declared reading
+# What the text leaves open, or states two ways, is declared in `published.yaml` (`readings:`) and run
+# through the seed row at the config's seed; the matrix sets the rows side by side (`discriminates`: does
+# any reading or assumption variant change the row's verdict). The README cites these readings by id
+# wherever it gives a cause.
+
+# %%
+show_table(RES, "readings")
