@@ -20,7 +20,7 @@ from papers.p2_narx_fuzzy.fuzzy import (
     memberships,
     schedule,
 )
-from papers.p2_narx_fuzzy.narx import regressors
+from papers.p2_narx_fuzzy.narx import free_run, regressors
 from papers.p2_narx_fuzzy.plant import equilibrium, make_plant, tendon_geometry
 
 
@@ -158,6 +158,51 @@ def test_narx_regressors_have_18_inputs():
     phi, target = regressors(q, x)
     assert phi.shape == (8, 18) and target.shape == (8, 3)
     np.testing.assert_array_equal(phi[0], np.concatenate([q[1], q[0], x[1], x[0]]))
+
+
+def test_the_regressor_with_the_current_input_recovers_a_known_delay(rng):
+    """Linear systems fitted by least squares on the regressors (the NARX with its hidden layer removed
+    is that fit): with the current input in the regressor, a system that answers within the step,
+    x(k) = 0.5 x(k-1) + 0.3 q(k) + 0.2 q(k-1), is recovered exactly, and one with a one-sample delay,
+    x(k) = 0.5 x(k-1) + 0.4 q(k-1), comes out with a zero weight on q(k): the fit finds the delay. Without
+    the current input the first system is not in the model class."""
+    n = 400
+    q = rng.normal(size=(n, 1))
+    for b0, b1 in ((0.3, 0.2), (0.0, 0.4)):
+        x = np.zeros((n, 1))
+        for k in range(1, n):
+            x[k] = 0.5 * x[k - 1] + b0 * q[k] + b1 * q[k - 1]
+        phi, target = regressors(q, x, current_input=True)  # [q(k), q(k-1), x(k-1), x(k-2)]
+        w = np.linalg.lstsq(phi, target, rcond=None)[0][:, 0]
+        np.testing.assert_allclose(w, [b0, b1, 0.5, 0.0], atol=1e-10)
+        if b0:
+            phi, target = regressors(q, x)  # [q(k-1), q(k-2), x(k-1), x(k-2)]
+            residual = target - phi @ np.linalg.lstsq(phi, target, rcond=None)[0]
+            assert np.sqrt(np.mean(residual**2)) > 0.1
+
+
+def test_the_free_run_feeds_the_inputs_as_the_regressor_was_trained(rng):
+    """A model whose one-step prediction is exact has a free run equal to the record, with either
+    regressor (the free run takes q(k) or q(k-1) into its first slot as ``regressors`` does)."""
+
+    class Linear:
+        def __init__(self, w):
+            self.w = w
+
+        def predict(self, phi):
+            return phi @ self.w
+
+    n = 50
+    q = rng.normal(size=(n, 1))
+    x = np.zeros((n, 1))
+    for k in range(2, n):
+        x[k] = 0.5 * x[k - 1] + 0.3 * q[k] + 0.2 * q[k - 1]
+    for current, w in ((True, [0.3, 0.2, 0.5, 0.0]), (False, None)):
+        if w is None:  # a system in the other model class: x(k) = 0.5 x(k-1) + 0.3 q(k-1) + 0.2 q(k-2)
+            for k in range(2, n):
+                x[k] = 0.5 * x[k - 1] + 0.3 * q[k - 1] + 0.2 * q[k - 2]
+            w = [0.3, 0.2, 0.5, 0.0]
+        np.testing.assert_allclose(free_run(Linear(np.array(w)[:, None]), q, x[:2], current), x, atol=1e-12)
 
 
 def diagonal_model(a1, a2, b1, b2):

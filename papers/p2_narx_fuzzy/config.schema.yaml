@@ -49,9 +49,10 @@ properties:
   narx:
     type: object
     additionalProperties: false
-    required: [delays, hidden, network, division, max_epochs, val_fraction, test_fraction]
+    required: [delays, current_input, hidden, network, division, max_epochs, val_fraction, test_fraction]
     properties:
       delays: {const: 2}
+      current_input: {type: boolean}
       hidden: {type: integer, minimum: 1}
       network: {enum: [cascade, feedforward]}
       division: {enum: [separate_record, random]}

@@ -31,6 +31,7 @@ excitation:                          # eq. 1, one multi-sine per servo
 
 narx:                                # Table II, Sec. 3.3
   delays: 2
+  current_input: false               # regressors q(k-1), q(k-2); true: q(k), q(k-1), Sec. 3.3's words (a reading)
   hidden: 10
   network: cascade                   # "CFFNN (cascade feed forward neural network)"; feedforward: ablation
   division: separate_record          # train on all 2798 pairs, validation stop on the separate record

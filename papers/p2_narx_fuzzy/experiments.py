@@ -42,7 +42,9 @@ def collect(cfg: dict, record: str) -> dict[str, np.ndarray]:
 
 
 def narx_io(record: dict) -> tuple[np.ndarray, np.ndarray]:
-    """(q(k), x(k)) aligned so that x(k) depends on q(k-1), q(k-2): the servo goal of the previous step."""
+    """(q(k), x(k)) of a record: x(k) is measured after the goal q(k) has acted (the arm answers within
+    the step), so x(k) depends on q(k), q(k-1), ...; which of them the regressor takes is the reading
+    ``narx.current_input`` (``narx.regressors``)."""
     return record["q"], record["x"]
 
 
@@ -55,16 +57,18 @@ def train(cfg: dict, record: dict, validation: dict, progress=None):
     q, x = narx_io(record)
     separate = None
     if c["division"] == "separate_record":
-        separate = regressors(*narx_io(validation), delays=c["delays"])
-    return fit_narx(q, x, c["hidden"], rng_for(cfg["seed"], "narx"), max_epochs=c["max_epochs"],
+        separate = regressors(*narx_io(validation), delays=c["delays"], current_input=c["current_input"])
+    return fit_narx(q, x, c["hidden"], rng_for(cfg["seed"], "narx"), c["current_input"],
+                    max_epochs=c["max_epochs"],
                     val_fraction=c["val_fraction"], test_fraction=c["test_fraction"],
                     progress=progress, cascade=c["network"] == "cascade", validation=separate)  # fmt: skip
 
 
-def validate(net, record: dict) -> dict[str, np.ndarray]:
+def validate(cfg: dict, net, record: dict) -> dict[str, np.ndarray]:
     """Figs. 10-12: one-step (series-parallel) and free-run (parallel) estimates of a record."""
-    q, x = narx_io(record)
-    return {"measured": x, "one_step": one_step(net, q, x), "free_run": free_run(net, q, x[:2])}
+    q, x, current = *narx_io(record), cfg["narx"]["current_input"]
+    return {"measured": x, "one_step": one_step(net, q, x, current),
+            "free_run": free_run(net, q, x[:2], current)}  # fmt: skip
 
 
 def fit_quality(measured: np.ndarray, estimated: np.ndarray) -> dict[str, np.ndarray]:
@@ -262,7 +266,7 @@ def seed_row(cfg: dict, seed: int) -> dict:
     cfg = {**cfg, "seed": int(seed)}
     training, validation = collect(cfg, "training"), collect(cfg, "validation")
     net = train(cfg, training, validation)
-    est = validate(net, validation)
+    est = validate(cfg, net, validation)
     rmse_mm = fit_quality(est["measured"], est["free_run"])["rmse_mm"]
     q_home, x_home = home_of(cfg, net)
     dt, damping = cfg["plant"]["sample_time_s"], cfg["control"]["jacobian_damping"]

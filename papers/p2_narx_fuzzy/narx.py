@@ -1,6 +1,12 @@
 """p2's NARX model (Sec. 3.3, Table II): x(k) = f(q(k-1), q(k-2), x(k-1), x(k-2)), a 18-10-3 tanh network
 trained by Levenberg-Marquardt on the MSE in series-parallel form (measured outputs as regressors) and
 used either one step ahead or in free run (its own outputs fed back), as MATLAB's ``narxnet`` does.
+
+``current_input`` (config ``narx.current_input``, a reading): the regressor takes the current and the
+previous input, x(k) = f(q(k), q(k-1), x(k-1), x(k-2)), as Sec. 3.3 words it ("contains previous and
+current process input"); still 18 inputs. A record's x(k) is measured after q(k) has acted, and the
+model used as a plant (``NarxPlant``) feeds the goal it has just been sent into the first input slot, so
+with ``current_input`` training and use agree; without it the model is trained with q(k-1) in that slot.
 """
 
 from __future__ import annotations
@@ -11,35 +17,38 @@ from common.nn import FittedNet, input_jacobian
 from papers.p2_narx_fuzzy.registry import SERVO_SIGNALS, TIP_SIGNALS
 
 
-def regressors(q: np.ndarray, x: np.ndarray, delays: int = 2) -> tuple[np.ndarray, np.ndarray]:
-    """Rows phi(k) = [q(k-1)..q(k-d), x(k-1)..x(k-d)] and targets x(k), for k = d..n-1."""
-    n = len(x)
-    cols = [q[delays - i : n - i] for i in range(1, delays + 1)] + [
+def regressors(
+    q: np.ndarray, x: np.ndarray, delays: int = 2, current_input: bool = False
+) -> tuple[np.ndarray, np.ndarray]:
+    """Rows phi(k) = [q(k-1)..q(k-d), x(k-1)..x(k-d)] (with ``current_input``: q(k)..q(k-d+1)) and
+    targets x(k), for k = d..n-1."""
+    n, first = len(x), 0 if current_input else 1
+    cols = [q[delays - i : n - i] for i in range(first, first + delays)] + [
         x[delays - i : n - i] for i in range(1, delays + 1)
     ]
     return np.hstack(cols), x[delays:]
 
 
-def fit_narx(q, x, hidden: int, rng, **lm) -> FittedNet:
+def fit_narx(q, x, hidden: int, rng, current_input: bool = False, **lm) -> FittedNet:
     """Series-parallel training (Sec. 3.3): 2 delays of the 6 inputs and 3 outputs = 18 inputs."""
     from common.lm import train_lm  # torch: imported by the rules that train, not by every rule
 
-    phi, target = regressors(np.asarray(q, float), np.asarray(x, float))
+    phi, target = regressors(np.asarray(q, float), np.asarray(x, float), current_input=current_input)
     return train_lm(phi, target, hidden, rng, **lm)
 
 
-def one_step(net: FittedNet, q, x) -> np.ndarray:
+def one_step(net: FittedNet, q, x, current_input: bool = False) -> np.ndarray:
     """Series-parallel prediction: x_hat(k) from the measured x(k-1), x(k-2); first two samples copied."""
-    phi, _ = regressors(np.asarray(q, float), np.asarray(x, float))
+    phi, _ = regressors(np.asarray(q, float), np.asarray(x, float), current_input=current_input)
     return np.vstack([x[:2], net.predict(phi)])
 
 
-def free_run(net: FittedNet, q, x0: np.ndarray) -> np.ndarray:
+def free_run(net: FittedNet, q, x0: np.ndarray, current_input: bool = False) -> np.ndarray:
     """Parallel (free-run) simulation from the first two measured outputs, its own outputs fed back."""
-    q = np.asarray(q, float)
+    q, first = np.asarray(q, float), 0 if current_input else 1
     out = [np.asarray(x0[0], float), np.asarray(x0[1], float)]
     for k in range(2, len(q)):
-        phi = np.concatenate([q[k - 1], q[k - 2], out[k - 1], out[k - 2]])
+        phi = np.concatenate([q[k - first], q[k - first - 1], out[k - 1], out[k - 2]])
         out.append(net.predict(phi[None, :])[0])
     return np.array(out)
 

@@ -251,6 +251,12 @@ readings:
       pseudo-inverse is the previous reading (Ku 0.31, Tu 2.3 samples at the default seed). Not the default: it is
       not the loop the controller closes (that one uses the damped J^+, axis by axis), and its Ku is set by the near-singular
       z direction of the straight home pose.'
+  - id: narx_current_input
+    changes:
+      narx.current_input: true
+    quote: 'Where,  $\varphi(k)$  is the regression vector, which contains previous and current process input, previous model outputs, and previous prediction errors.'
+    section: Sec. 3.3
+    why: 'The text''s regressor holds the current input: x(k) = f(q(k), q(k-1), x(k-1), x(k-2)), still the 18 inputs of Table II, and a record''s x(k) is measured after q(k) has acted. The default keeps the repository''s earlier regressor, q(k-1) and q(k-2), which the model used as a plant then fills with the goal it has just been sent: the reading aligns training with use.'
   - id: feedforward
     changes:
       narx.network: feedforward

@@ -31,7 +31,7 @@ def main(smk):
     rows = []
     estimates = {}
     for name, record in (("training", training), ("validation", validation)):
-        est = validate(net, record)
+        est = validate(cfg, net, record)
         estimates.update({f"{name}_{k}": v for k, v in est.items()})
         for mode in ("one_step", "free_run"):
             q = fit_quality(est["measured"], est[mode])

@@ -19,7 +19,7 @@ def main(smk):
     training, validation = dict(np.load(smk.input.training)), dict(np.load(smk.input.validation))
     with stage(log, f"NARX training, {variant}"):
         net = train(cfg, training, validation, Progress(log, f"{variant} training, epoch"))
-    est = validate(net, validation)
+    est = validate(cfg, net, validation)
     q = fit_quality(est["measured"], est["free_run"])
     row = {"variant": variant, "network": cfg["narx"]["network"], "division": cfg["narx"]["division"],
            "epochs": net.record.epochs, "stop": net.record.stop_reason,
