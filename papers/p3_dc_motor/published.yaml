@@ -281,7 +281,7 @@ claims:
     holds_if: "abs(k3 - tf) <= 0.25 * max(k3, tf)"
     margin: "0.25 * max(k3, tf) - abs(k3 - tf)"
   - id: koopman1_best_steady_rmse
-    text: '"the steady-state results using Koopman models are better than those of the transfer function model" (Sec. V); Table II has Koopman_1 the lowest closed-loop RMSE'
+    text: '"the steady-state results using Koopman models are better than those of the transfer function model" (Sec. V); read as Koopman_1''s closed-loop RMSE below the TF''s (Table II, where Koopman_1 has the lowest of the four)'
     uses:
       koopman_1: {table: tables/table2_closed_loop.csv, row: Koopman_1, column: rmse_rpm}
       koopman_2: {table: tables/table2_closed_loop.csv, row: Koopman_2, column: rmse_rpm}
