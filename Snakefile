@@ -101,51 +101,31 @@ rule robustness:
 
 for _paper, _spec in ROBUSTNESS.items():
 
-    rule:
-        name:
-            f"{_paper}_variant_row"
-        input:
-            code=code_inputs("scripts/variant_row.py") + code_inputs(_module_path(_paper)),
-        output:
-            row=f"results/variants/{_paper}/{{variant}}.json",
-        wildcard_constraints:
-            variant="|".join(VARIANTS[_paper]),
-        params:
-            cfg=sections(CFG[_paper], *_spec["sections"]),
-            module=_spec["module"],
-            seed=CFG[_paper]["seed"],
-            variant=lambda wc, p=_paper: VARIANTS[p][wc.variant],
-        log:
-            f"results/variants/{_paper}/logs/{{variant}}.log",
-        benchmark:
-            f"results/variants/{_paper}/benchmarks/{{variant}}.tsv"
-        conda:
-            "environment.yml"
-        script:
-            "scripts/variant_row.py"
+    # one seed row per overlay: each assumption's ends (variant rows) and each declared reading (reading rows)
+    for _kind, _overlays, _dir in (("variant", VARIANTS, "variants"), ("reading", READINGS, "readings")):
 
-    rule:
-        name:
-            f"{_paper}_reading_row"
-        input:
-            code=code_inputs("scripts/variant_row.py") + code_inputs(_module_path(_paper)),
-        output:
-            row=f"results/readings/{_paper}/{{variant}}.json",
-        wildcard_constraints:
-            variant="|".join(READINGS[_paper]),
-        params:
-            cfg=sections(CFG[_paper], *_spec["sections"]),
-            module=_spec["module"],
-            seed=CFG[_paper]["seed"],
-            variant=lambda wc, p=_paper: READINGS[p][wc.variant],
-        log:
-            f"results/readings/{_paper}/logs/{{variant}}.log",
-        benchmark:
-            f"results/readings/{_paper}/benchmarks/{{variant}}.tsv"
-        conda:
-            "environment.yml"
-        script:
-            "scripts/variant_row.py"
+        rule:
+            name:
+                f"{_paper}_{_kind}_row"
+            input:
+                code=code_inputs("scripts/variant_row.py") + code_inputs(_module_path(_paper)),
+            output:
+                row=f"results/{_dir}/{_paper}/{{variant}}.json",
+            wildcard_constraints:
+                variant="|".join(_overlays[_paper]),
+            params:
+                cfg=sections(CFG[_paper], *_spec["sections"]),
+                module=_spec["module"],
+                seed=CFG[_paper]["seed"],
+                variant=lambda wc, p=_paper, o=_overlays: o[p][wc.variant],
+            log:
+                f"results/{_dir}/{_paper}/logs/{{variant}}.log",
+            benchmark:
+                f"results/{_dir}/{_paper}/benchmarks/{{variant}}.tsv"
+            conda:
+                "environment.yml"
+            script:
+                "scripts/variant_row.py"
 
     rule:
         name:

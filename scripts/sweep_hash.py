@@ -17,7 +17,14 @@ from pathlib import Path
 
 from common.config import load_paper_config
 from common.robustness import committed_hash
-from papers.robustness_registry import REFRESH_COMMAND, SWEPT, sweep_hash, sweep_outputs
+from papers.robustness_registry import (
+    REFRESH_COMMAND,
+    SWEPT,
+    readings_outputs,
+    robustness_outputs,
+    sweep_hash,
+    sweep_outputs,
+)
 
 
 def kept_papers() -> list[str]:
@@ -30,7 +37,7 @@ def stale_papers() -> list[str]:
     stale = []
     for paper in kept_papers():
         today = sweep_hash(paper, load_paper_config(f"papers/{paper}", None))
-        for md in [f for f in sweep_outputs(paper) if f.endswith(".md") and "/tables/seed_" not in f]:
+        for md in [f for f in robustness_outputs(paper) + readings_outputs(paper) if f.endswith(".md")]:
             path = Path(md)
             committed = committed_hash(path.read_text()) if path.exists() else None
             if committed != today:
