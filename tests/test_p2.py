@@ -183,26 +183,20 @@ def test_the_regressor_with_the_current_input_recovers_a_known_delay(rng):
 
 def test_the_free_run_feeds_the_inputs_as_the_regressor_was_trained(rng):
     """A model whose one-step prediction is exact has a free run equal to the record, with either
-    regressor (the free run takes q(k) or q(k-1) into its first slot as ``regressors`` does)."""
+    regressor: the free run takes q(k) (current input) or q(k-1) into its first slot as ``regressors``
+    does. Each system below is the weights [0.3, 0.2, 0.5, 0] on its regressor."""
 
     class Linear:
-        def __init__(self, w):
-            self.w = w
-
         def predict(self, phi):
-            return phi @ self.w
+            return phi @ np.array([[0.3], [0.2], [0.5], [0.0]])
 
     n = 50
     q = rng.normal(size=(n, 1))
-    x = np.zeros((n, 1))
-    for k in range(2, n):
-        x[k] = 0.5 * x[k - 1] + 0.3 * q[k] + 0.2 * q[k - 1]
-    for current, w in ((True, [0.3, 0.2, 0.5, 0.0]), (False, None)):
-        if w is None:  # a system in the other model class: x(k) = 0.5 x(k-1) + 0.3 q(k-1) + 0.2 q(k-2)
-            for k in range(2, n):
-                x[k] = 0.5 * x[k - 1] + 0.3 * q[k - 1] + 0.2 * q[k - 2]
-            w = [0.3, 0.2, 0.5, 0.0]
-        np.testing.assert_allclose(free_run(Linear(np.array(w)[:, None]), q, x[:2], current), x, atol=1e-12)
+    for current, lag in ((True, 0), (False, 1)):  # x(k) = 0.5 x(k-1) + 0.3 q(k-lag) + 0.2 q(k-lag-1)
+        x = np.zeros((n, 1))
+        for k in range(2, n):
+            x[k] = 0.5 * x[k - 1] + 0.3 * q[k - lag] + 0.2 * q[k - lag - 1]
+        np.testing.assert_allclose(free_run(Linear(), q, x[:2], current), x, atol=1e-12)
 
 
 def diagonal_model(a1, a2, b1, b2):
