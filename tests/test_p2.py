@@ -20,7 +20,7 @@ from papers.p2_narx_fuzzy.fuzzy import (
     memberships,
     schedule,
 )
-from papers.p2_narx_fuzzy.narx import free_run, regressors
+from papers.p2_narx_fuzzy.narx import NarxPlant, free_run, regressors
 from papers.p2_narx_fuzzy.plant import equilibrium, make_plant, tendon_geometry
 
 
@@ -199,6 +199,61 @@ def test_the_free_run_feeds_the_inputs_as_the_regressor_was_trained(rng):
         np.testing.assert_allclose(free_run(Linear(), q, x[:2], current), x, atol=1e-12)
 
 
+class LinearArm:
+    """x(k) = 0.5 x(k-1) + b0 q(k) + b1 q(k-1): a plant whose output, measured after the goal q(k) has been
+    sent, answers it within the sample (b0) or one sample later (b1), in the Plant interface."""
+
+    dt, outputs, inputs = 0.05, ("x_mm",), ("q_deg",)
+
+    def __init__(self, b0, b1):
+        self.b0, self.b1 = b0, b1
+
+    def reset(self, rng):
+        self.x, self.q_prev = np.zeros(1), np.zeros(1)
+        return self.x.copy()
+
+    def step(self, q):
+        self.x = 0.5 * self.x + self.b0 * np.asarray(q, float) + self.b1 * self.q_prev
+        self.q_prev = np.asarray(q, float)
+        return self.x.copy()
+
+    @property
+    def true_state(self):
+        return {}
+
+
+@pytest.mark.parametrize("b0, b1", [(0.3, 0.2), (0.0, 0.4)])
+def test_a_record_fitted_with_the_current_input_recovers_the_plants_delay(rng, b0, b1):
+    """Records made as the arm's are (``open_loop_record``), fitted by least squares on the text's regressor
+    q(k), q(k-1), x(k-1), x(k-2) (the NARX with its hidden layer removed): a plant that answers within the
+    sample keeps its weight on q(k), one with a one-sample delay gets a zero weight there and its weight
+    on q(k-1). The alignment neither hides a delay nor invents one. (A plant with b1 = 0 would make q(k-1)
+    a combination of x(k-1) and x(k-2), and the fit not unique.)"""
+    q = np.vstack([np.zeros((1, 1)), rng.normal(size=(300, 1))])
+    record = ex.open_loop_record(LinearArm(b0, b1), q, rng)
+    phi, target = regressors(*ex.narx_io(record), current_input=True)
+    w = np.linalg.lstsq(phi, target, rcond=None)[0][:, 0]
+    np.testing.assert_allclose(w, [b0, b1, 0.5, 0.0], atol=1e-10)
+
+
+@pytest.mark.parametrize("current", [True, False])
+def test_the_model_used_as_a_plant_feeds_its_inputs_as_it_was_trained(rng, current):
+    """A model that is exact on its regressor, run as the loop's plant (``NarxPlant``), answers a sequence
+    of goals as the plant it models does: with the current input the goal just sent enters now, with the
+    previous inputs one step later (the plant is then the delayed one)."""
+
+    class Linear:
+        def predict(self, phi):
+            return phi @ np.array([[0.4], [0.0], [0.5], [0.0]])  # x = 0.4 q(first slot) + 0.5 x(k-1)
+
+    arm = LinearArm(0.4, 0.0) if current else LinearArm(0.0, 0.4)
+    arm.reset(rng)
+    model = NarxPlant(Linear(), 0.05, np.zeros(1), np.zeros(1), current_input=current)
+    model.reset(rng)
+    for q in rng.normal(size=(40, 1)):
+        np.testing.assert_allclose(model.step(q), arm.step(q), atol=1e-12)
+
+
 def diagonal_model(a1, a2, b1, b2):
     """x(k) = a1 x(k-1) + a2 x(k-2) + b1 u(k-1) + b2 u(k-2) per axis, u = Jp g, the servos' part folded in."""
     I3 = np.eye(3)
@@ -256,3 +311,43 @@ def test_eq7_multiplies_the_whole_integral_by_the_current_ki():
     ki3, ki2 = 0.16 / 0.03, 0.16 / 0.02
     np.testing.assert_allclose(outs["eq7"], 0.4 + ki2 * 6 * 0.05, rtol=1e-12)
     np.testing.assert_allclose(outs["of_ki_e"], 0.4 + (5 * ki3 + ki2) * 0.05, rtol=1e-12)
+
+
+def test_the_pid_terms_and_the_anti_windup_do_what_they_say():
+    """Fixed gains, constant error, servos mapped 1:1: ``pd`` has no integral (g = Kp e), ``pi`` no
+    derivative kick on the first step; without anti-windup the integral grows while a goal is clipped."""
+    J = np.hstack([np.eye(3), np.zeros((3, 3))])
+
+    def pid(**kw):
+        return TaskSpacePID(0.05, (0.4, 0.4), (0.01, 0.01), 50.0, 500.0, lambda q, x: J, np.zeros(6),
+                            kw.pop("q_min", -1e3), kw.pop("q_max", 1e3), scheduler=None, fixed_alpha=3.0,
+                            damping=0.0, **kw)  # fmt: skip
+
+    e0 = np.array([2.0, -1.0, 0.5])
+    pd = pid(terms="pd")
+    for _ in range(5):
+        q = pd.step(np.zeros(3), e0)
+    np.testing.assert_allclose(q[:3], 0.4 * e0, rtol=1e-12)
+    pi, full = pid(terms="pi"), pid()
+    pi.step(np.zeros(3), e0), full.step(np.zeros(3), e0)
+    y = np.array([1.0, 0.0, 0.0])  # the error falls on x: only the full PID has a derivative term
+    dq = full.step(y, e0)[0] - pi.step(y, e0)[0]
+    assert dq == pytest.approx(0.01 * (-1.0 / 0.05), rel=1e-9)
+    for anti_windup in (True, False):
+        clipped = pid(q_min=-1.0, q_max=1.0, anti_windup=anti_windup)
+        for _ in range(20):
+            clipped.step(np.zeros(3), e0)
+        assert (clipped.integral[0] == 0.0) == anti_windup
+
+
+def test_the_far_target_is_reachable_and_far_from_the_training_record(cfg):
+    """The reachable placement: at rest under some goals inside the excited range, and farther from the
+    record's tips than the near target; the published placement keeps the paper's point."""
+    far = ex.target_of(cfg, "far")
+    record = ex.collect(cfg, "training")
+    rows = {r["row"]: r for r in ex.target_rows(cfg, record)}
+    assert rows["far"]["to_reachable_mm"] == pytest.approx(0.0, abs=1e-6)
+    assert rows["far"]["to_training_mm"] > 10 * rows["near"]["to_training_mm"]
+    np.testing.assert_allclose([rows["far"][f"{a}_mm"] for a in "xyz"], far)
+    published = {**cfg, "control": cfg["control"] | {"far_placement": "as_published"}}
+    np.testing.assert_array_equal(ex.target_of(published, "far"), cfg["control"]["far_target_mm"])

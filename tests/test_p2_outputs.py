@@ -63,8 +63,9 @@ def test_the_controllers_gain_ranges_are_zti_of_the_tabled_ultimate_gains(result
     table = {r["row"]: r for r in read_table(results / "tables" / "ultimate_gain.csv")}
     q_home, x_home = ex.home_of(cfg, net)
     pid = ex.controller(cfg, net, x_home, "fuzzy")
+    c = cfg["control"]
     for i, axis in enumerate("xyz"):
-        row = table[f"{axis}, per axis, damped J+ (the loop)"]
+        row = table[f"{axis}, controller ({c['ultimate_cycle']}, {c['ultimate_gain']})"]
         assert pid.kp_range[0][i] == pytest.approx(float(row["Kp_min"]), rel=1e-3)
         assert pid.kd_range[1][i] == pytest.approx(float(row["Kd_max"]), rel=1e-3)
 

@@ -62,17 +62,26 @@ properties:
   control:
     type: object
     additionalProperties: false
-    required: [iterations, near_target_mm, far_target_mm, servo_min_deg, servo_max_deg, fixed_alpha, settle_band_mm,
-               scheduler, jacobian_damping, ultimate_gain, integral]
+    required: [iterations, near_target_mm, far_target_mm, far_placement, far_margin_deg, servo_min_deg, servo_max_deg,
+               fixed_alpha, settle_band_mm, scheduler, jacobian_damping, integral, terms, anti_windup, ultimate_cycle,
+               ultimate_gain, relay_amplitude_mm, relay_hysteresis_mm, relay_samples]
     properties:
       iterations: {type: integer, minimum: 1}
       near_target_mm: {$ref: "#/$defs/point"}
       far_target_mm: {$ref: "#/$defs/point"}
+      far_placement: {enum: [reachable, as_published]}
+      far_margin_deg: {type: number, minimum: 0, maximum: 50}
       servo_min_deg: {type: number, minimum: 0, maximum: 300}
       servo_max_deg: {type: number, minimum: 0, maximum: 300}
       fixed_alpha: {type: number, minimum: 2, maximum: 5}
       settle_band_mm: {$ref: "#/$defs/pos"}
       scheduler: {enum: [mamdani, zti, singleton]}
       jacobian_damping: {$ref: "#/$defs/nonneg"}
-      ultimate_gain: {enum: [per_axis, common_undamped]}
       integral: {enum: [eq7, of_ki_e]}
+      terms: {enum: [pid, pi, pd]}
+      anti_windup: {type: boolean}
+      ultimate_cycle: {enum: [relay_arm, relay_narx, narx_linearised]}
+      ultimate_gain: {enum: [common, per_axis, common_undamped]}
+      relay_amplitude_mm: {$ref: "#/$defs/pos"}
+      relay_hysteresis_mm: {$ref: "#/$defs/nonneg"}
+      relay_samples: {type: integer, minimum: 20}

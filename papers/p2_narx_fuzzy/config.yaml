@@ -31,7 +31,8 @@ excitation:                          # eq. 1, one multi-sine per servo
 
 narx:                                # Table II, Sec. 3.3
   delays: 2
-  current_input: false               # regressors q(k-1), q(k-2); true: q(k), q(k-1), Sec. 3.3's words (a reading)
+  current_input: true                # q(k), q(k-1): Sec. 3.3's "previous and current process input";
+                                     # false: q(k-1), q(k-2) (a reading)
   hidden: 10
   network: cascade                   # "CFFNN (cascade feed forward neural network)"; feedforward: ablation
   division: separate_record          # train on all 2798 pairs, validation stop on the separate record
@@ -44,14 +45,24 @@ narx:                                # Table II, Sec. 3.3
 control:                             # Sec. 4
   iterations: 300
   near_target_mm: [100.0, 200.0, 550.0]   # Fig. 13
-  far_target_mm: [200.0, 400.0, 100.0]    # Fig. 14
+  far_target_mm: [200.0, 400.0, 100.0]    # Fig. 14 (beyond the arm's reach in our frame: see far_placement)
+  far_placement: reachable           # the reachable tip nearest far_target_mm, servo goals inside the excited
+                                     # range; as_published: far_target_mm itself (a reading)
+  far_margin_deg: 5.0                # the far target's goals stay this far inside the excited range
   servo_min_deg: 0.0                 # the excitation's range: the identified region
   servo_max_deg: 100.0
   fixed_alpha: 3.0                   # the fixed-gain PID: mid-range Kp, Kd and this alpha
-  settle_band_mm: 2.0                # "converged": within this of the target on every axis
+  settle_band_mm: 2.0                # "converged": x within this of the target (and, second measure, every axis)
   scheduler: mamdani                 # Sec. 4's triangular sets in MATLAB's Mamdani defaults (min, min, max,
                                      # centroid); zti and singleton are ablations (fuzzy.py)
   jacobian_damping: 0.01             # J^T (J J^T + lambda I)^-1 [mm^2/deg^2], in the loop and in its Ku
-  integral: eq7                      # eq. 7: Ki times the integral of e; of_ki_e: the integral of Ki e (ablation)
-  ultimate_gain: per_axis            # Ku, Tu of each axis' loop through the damped J^+ (the loop the PID
-                                     # closes); common_undamped: one Ku for all axes, undamped J^+ (ablation)
+  integral: eq7                      # eq. 7: Ki times the integral of e; of_ki_e: the integral of Ki e (a reading)
+  terms: pid                         # eq. 7 whole; pi / pd drop the derivative / the integral term (readings)
+  anti_windup: true                  # hold the integral while a goal would leave the servo range (not in the text)
+  ultimate_cycle: relay_arm          # Ku, Tu from a relay experiment on the arm; relay_narx: on the model;
+                                     # narx_linearised: the model linearised at home (readings)
+  ultimate_gain: common              # eq. 6's one range: the smallest Ku over the axes, its Tu; per_axis: each
+                                     # axis its own; common_undamped: linearised, all axes, undamped J^+
+  relay_amplitude_mm: 5.0            # the relay's +-d on one axis' task-space output (about 1.6 deg on a servo)
+  relay_hysteresis_mm: 1.0           # twice the cameras' noise
+  relay_samples: 600                 # 30 s at 0.05 s: a transient and about 60 cycles of the arm's mode

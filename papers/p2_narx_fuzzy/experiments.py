@@ -3,9 +3,12 @@
 from __future__ import annotations
 
 import numpy as np
+from scipy.optimize import minimize
+from scipy.spatial import cKDTree
 
 from common.metrics import rmse
 from common.nn import input_jacobian
+from common.relay import RelayCycle, relay_experiment
 from common.simulate import Trajectory, run_closed_loop, run_open_loop
 from common.workflow import rng_for
 from papers.p2_narx_fuzzy.fuzzy import TaskSpacePID
@@ -32,19 +35,25 @@ def multisine(cfg: dict, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarr
     return q, f, A
 
 
+def open_loop_record(plant, q: np.ndarray, rng: np.random.Generator) -> dict[str, np.ndarray]:
+    """The goals q sent to ``plant`` one per sample and its outputs: x[k] is measured after q[k] (k >= 1)
+    has been applied for one sample; x[0] is measured at the start, where q[0] stands for the rest state."""
+    traj = run_open_loop(plant, q[1:], rng)
+    tip = {"tip": traj.extras["tip_mm"]} if "tip_mm" in traj.extras else {}  # the true tip, if any
+    return {"q": q, "x": traj.y, "t": traj.t, **tip}
+
+
 def collect(cfg: dict, record: str) -> dict[str, np.ndarray]:
     """A multi-sine record on the arm (``record`` = 'training' or 'validation': independent draws)."""
     q, f, A = multisine(cfg, rng_for(cfg["seed"], f"excitation_{record}"))
-    traj = run_open_loop(make_plant(cfg["plant"]), q[1:], rng_for(cfg["seed"], f"camera_{record}"))
-    # traj.y[k] is measured after q[k] (k >= 1) has been applied for one sample; q[0] is the start
-    return {"q": q, "x": traj.y, "tip": traj.extras["tip_mm"], "frequencies_hz": f, "amplitudes_deg": A,
-            "t": traj.t}  # fmt: skip
+    data = open_loop_record(make_plant(cfg["plant"]), q, rng_for(cfg["seed"], f"camera_{record}"))
+    return data | {"frequencies_hz": f, "amplitudes_deg": A}
 
 
 def narx_io(record: dict) -> tuple[np.ndarray, np.ndarray]:
-    """(q(k), x(k)) of a record: x(k) is measured after the goal q(k) has acted (the arm answers within
-    the step), so x(k) depends on q(k), q(k-1), ...; which of them the regressor takes is the reading
-    ``narx.current_input`` (``narx.regressors``)."""
+    """(q(k), x(k)) of a record: x(k) is measured after the goal q(k) has been sent and the arm has moved
+    for one sample, so x(k) depends on q(k), q(k-1), ... (how much on q(k) is the arm's, the servos'
+    speed and the bending mode's); which of them the regressor takes is ``narx.current_input``."""
     return record["q"], record["x"]
 
 
@@ -91,9 +100,9 @@ def narx_plant(cfg: dict, net, x_start: np.ndarray) -> NarxPlant:
     """The identified model as the loop's plant, at rest at the home goals, started from x_start (the
     arm's measured tip there) and run to its own steady state."""
     q_home = np.full(6, cfg["excitation"]["centre_deg"])
-    dt = cfg["plant"]["sample_time_s"]
-    x_home = NarxPlant(net, dt, q_home, x_start).steady_state(q_home)
-    return NarxPlant(net, dt, q_home, x_home)
+    dt, current = cfg["plant"]["sample_time_s"], cfg["narx"]["current_input"]
+    x_home = NarxPlant(net, dt, q_home, x_start, current).steady_state(q_home)
+    return NarxPlant(net, dt, q_home, x_home, current)
 
 
 def damped_pinv(J: np.ndarray, damping: float) -> np.ndarray:
@@ -139,12 +148,12 @@ def ultimate_gain(A1, A2, B1, B2, Jp, dt: float, axis: int | None, k_max: float 
     return hi, (2 * np.pi * dt / angle if angle > 1e-9 else np.inf)
 
 
-def ultimate_gains(net, q_home: np.ndarray, x_home: np.ndarray, dt: float, damping: float,
-                   mode: str = "per_axis"):  # fmt: skip
+def linearised_ultimate_gains(net, q_home: np.ndarray, x_home: np.ndarray, dt: float, damping: float,
+                              mode: str = "per_axis"):  # fmt: skip
     """Ku, Tu per axis (arrays of 3) at home, of the identified model linearised there behind the
-    pseudo-inverse of its static Jacobian. ``per_axis``: each axis' loop through the controller's damped
-    J^+ (the loop it closes); ``common_undamped``: one Ku, Tu for the three axes fed back together
-    through the undamped J^+ (the previous reading), repeated per axis."""
+    pseudo-inverse of its static Jacobian. ``per_axis``: each axis' loop through the damped J^+ (the loop
+    the controller closes); ``common_undamped``: one Ku, Tu for the three axes fed back together through
+    the undamped J^+, repeated per axis."""
     D = input_jacobian(net, np.concatenate([q_home, q_home, x_home, x_home]))
     B1, B2, A1, A2 = D[:, :6], D[:, 6:12], D[:, 12:15], D[:, 15:18]
     J = static_gain(net, q_home, x_home)
@@ -154,6 +163,76 @@ def ultimate_gains(net, q_home: np.ndarray, x_home: np.ndarray, dt: float, dampi
     Jp = damped_pinv(J, damping)
     ku, tu = zip(*(ultimate_gain(A1, A2, B1, B2, Jp, dt, axis) for axis in range(3)), strict=True)
     return np.array(ku), np.array(tu)
+
+
+#: where Ku and Tu come from (config ``control.ultimate_cycle``): a relay experiment on the simulated arm
+#: (as ZTI would run it on the rig), the same experiment on the identified model, or the model linearised
+ULTIMATE_CYCLES = ("relay_arm", "relay_narx", "narx_linearised")
+
+
+def relay_cycles(cfg: dict, net, plant_kind: str) -> list[RelayCycle]:
+    """The relay experiment (``common.relay``) on each axis at home, on the simulated arm or on the
+    identified model: the relay's +-d [mm] on one axis' task-space output, mapped to the servos through
+    the controller's damped J^+ at home (the loop the PID closes, the other axes open), goals clipped to
+    the servo range, about the tip measured at home."""
+    c, dt = cfg["control"], cfg["plant"]["sample_time_s"]
+    q_home, x_home = home_of(cfg, net)
+    Jp = damped_pinv(static_gain(net, q_home, x_home), c["jacobian_damping"])
+    cycles = []
+    for axis in range(3):
+        arm = arm_at_home(cfg)
+        plant = _Continue(arm) if plant_kind == "arm" else narx_plant(cfg, net, arm.tip())
+        y0 = plant.reset(rng_for(cfg["seed"], f"relay_{plant_kind}_{axis}"))[axis]
+
+        def step(u, axis=axis, plant=plant):
+            return plant.step(np.clip(q_home + Jp[:, axis] * u, c["servo_min_deg"], c["servo_max_deg"]))[axis]
+
+        cycles.append(relay_experiment(step, y0, y0, c["relay_amplitude_mm"], c["relay_hysteresis_mm"],
+                                       c["relay_samples"], dt))  # fmt: skip
+    return cycles
+
+
+def axis_ultimate_gains(cfg: dict, net, source: str) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(Ku, Tu [s], found) per axis from ``source`` (``ULTIMATE_CYCLES``); found: the relay detected a
+    cycle (``RelayCycle.detected``), or the linearised loop has a finite Ku and Tu."""
+    c, dt = cfg["control"], cfg["plant"]["sample_time_s"]
+    if source == "narx_linearised":
+        q_home, x_home = home_of(cfg, net)
+        ku, tu = linearised_ultimate_gains(net, q_home, x_home, dt, c["jacobian_damping"])
+        return ku, tu, np.isfinite(ku) & np.isfinite(tu)
+    if source not in ULTIMATE_CYCLES:
+        raise ValueError(f"control.ultimate_cycle must be one of {ULTIMATE_CYCLES}, got {source!r}")
+    cycles = relay_cycles(cfg, net, source.removeprefix("relay_"))
+    return (np.array([r.ku for r in cycles]), np.array([r.tu_s for r in cycles]),
+            np.array([r.detected for r in cycles]))  # fmt: skip
+
+
+def ultimate_gains(cfg: dict, net) -> tuple[np.ndarray, np.ndarray]:
+    """Ku, Tu (arrays of 3) the controller's gain ranges are set from, by ``control.ultimate_cycle`` (the
+    source) and ``control.ultimate_gain`` (the rule):
+
+    - ``common``: eq. (6)'s one range "K in [K_min, K_max]": the smallest Ku over the axes where a cycle
+      was found, with that axis' Tu, for all three axes (the ranges then suit every axis' loop);
+    - ``per_axis``: each axis its own Ku, Tu;
+    - ``common_undamped`` (with ``narx_linearised`` only): the three axes fed back together through the
+      undamped J^+ of the linearised model.
+    """
+    c = cfg["control"]
+    source, rule = c["ultimate_cycle"], c["ultimate_gain"]
+    if rule == "common_undamped":
+        if source != "narx_linearised":
+            raise ValueError("control.ultimate_gain common_undamped is a rule of the linearised model: it "
+                             f"needs control.ultimate_cycle narx_linearised, not {source!r}")  # fmt: skip
+        q_home, x_home = home_of(cfg, net)
+        return linearised_ultimate_gains(net, q_home, x_home, cfg["plant"]["sample_time_s"], 0.0, rule)
+    ku, tu, found = axis_ultimate_gains(cfg, net, source)
+    if rule == "per_axis":
+        return ku, tu
+    if not found.any():
+        raise ValueError(f"no ultimate cycle found on any axis by {source} (Ku {ku}, Tu {tu}): "
+                         "Zhao-Tomizuka-Isaka's ranges are undefined")  # fmt: skip
+    axis = int(np.argmin(np.where(found, ku, np.inf)))
+    return np.full(3, ku[axis]), np.full(3, tu[axis])
 
 
 def gain_ranges(ku, tu):
@@ -172,7 +251,7 @@ def controller(cfg: dict, net, x_home: np.ndarray, gains: str) -> TaskSpacePID:
     c = cfg["control"]
     dt = cfg["plant"]["sample_time_s"]
     q_home = np.full(6, cfg["excitation"]["centre_deg"])
-    ku, tu = ultimate_gains(net, q_home, x_home, dt, c["jacobian_damping"], c["ultimate_gain"])
+    ku, tu = ultimate_gains(cfg, net)
     if not np.all(np.isfinite(ku) & np.isfinite(tu)):
         raise ValueError(f"no finite ultimate gain and period on every axis (Ku {ku}, Tu {tu}): "
                          "Zhao-Tomizuka-Isaka's ranges are undefined")  # fmt: skip
@@ -182,7 +261,8 @@ def controller(cfg: dict, net, x_home: np.ndarray, gains: str) -> TaskSpacePID:
     q_min, q_max = c["servo_min_deg"], c["servo_max_deg"]
     return TaskSpacePID(dt, kp, kd, e_range, e_range / tu, jac, q_home, q_min, q_max,
                         scheduler=None if gains == "fixed" else c["scheduler"], fixed_alpha=c["fixed_alpha"],
-                        damping=c["jacobian_damping"], integral=c["integral"])  # fmt: skip
+                        damping=c["jacobian_damping"], integral=c["integral"], terms=c["terms"],
+                        anti_windup=c["anti_windup"])  # fmt: skip
 
 
 def run_control(cfg: dict, net, plant_kind: str, target: str, gains: str) -> Trajectory:
@@ -195,7 +275,7 @@ def run_control(cfg: dict, net, plant_kind: str, target: str, gains: str) -> Tra
     model = narx_plant(cfg, net, arm.tip())
     plant = model if plant_kind == "narx" else _Continue(arm)
     n = cfg["control"]["iterations"]
-    ref = np.tile(cfg["control"][f"{target}_target_mm"], (n + 1, 1))
+    ref = np.tile(target_of(cfg, target), (n + 1, 1))
     ctl = controller(cfg, net, model.x0, gains)
     return run_closed_loop(plant, ctl, ref, n, rng_for(cfg["seed"], f"{plant_kind}_{target}_{gains}"))
 
@@ -209,6 +289,8 @@ class _Continue:
         self.arm, self.dt = arm, arm.dt
 
     def reset(self, rng):
+        """Measure where the arm stands; the cameras' noise from here on is drawn from ``rng``."""
+        self.arm.rng = rng
         return self.arm._measure()
 
     def step(self, q):
@@ -219,18 +301,77 @@ class _Continue:
         return self.arm.true_state
 
 
-def response_metrics(traj: Trajectory, band_mm: float) -> dict[str, float]:
-    """Iterations until every axis stays in the band (inf: not within the run, the last sample outside),
-    x overshoot (Figs. 13, 14 show x), final error."""
-    err = np.abs(traj.y - traj.r)
-    inside = np.all(err <= band_mm, axis=1)
+def settling_iteration(inside: np.ndarray) -> float:
+    """The first iteration from which ``inside`` holds to the end of the run (inf: the last sample is
+    outside, the run never settled)."""
     outside = np.nonzero(~inside)[0]
-    settle = 0 if outside.size == 0 else (np.inf if outside[-1] == len(inside) - 1 else int(outside[-1] + 1))
+    if outside.size == 0:
+        return 0.0
+    return np.inf if outside[-1] == len(inside) - 1 else float(outside[-1] + 1)
+
+
+def response_metrics(traj: Trajectory, band_mm: float) -> dict[str, float]:
+    """Figs. 13, 14 show x, and Sec. 5 judges x ("converges to the desired position (x=100mm)"): the
+    iterations until x stays within the band, x's overshoot and final error; beside them the three-axis
+    measures (every axis within the band, the final error's norm)."""
+    err = np.abs(traj.y - traj.r)
     x, r = traj.y[:, 0], traj.r[0, 0]
     step = r - x[0]
     over = max(0.0, 100.0 * float(np.max((x - r) * np.sign(step))) / abs(step)) if step != 0 else 0.0
-    return {"settling_iterations": float(settle), "x_overshoot_pct": over,
+    return {"settling_iterations": settling_iteration(err[:, 0] <= band_mm), "x_overshoot_pct": over,
+            "final_error_x_mm": float(err[-1, 0]),
+            "settling_iterations_xyz": settling_iteration(np.all(err <= band_mm, axis=1)),
             "final_error_mm": float(np.linalg.norm(traj.y[-1] - traj.r[-1]))}  # fmt: skip
+
+
+#: where the far target is put (config ``control.far_placement``): ``reachable``, the paper's point moved
+#: to the nearest tip the arm reaches with its goals inside the excited servo range; ``as_published``, the
+#: paper's coordinates in our frame (beyond any stroke the servos give)
+FAR_PLACEMENTS = ("reachable", "as_published")
+
+
+def reachable_nearest(cfg: dict, point) -> np.ndarray:
+    """The tip at rest (``TendonArm.static_tip``) nearest ``point`` over servo goals inside the excited
+    range, ``far_margin_deg`` within its ends: bounded least squares from the best of the range's 64
+    corners."""
+    e = cfg["excitation"]
+    lo = e["centre_deg"] - e["amplitude_deg"] + cfg["control"]["far_margin_deg"]
+    hi = e["centre_deg"] + e["amplitude_deg"] - cfg["control"]["far_margin_deg"]
+    arm, point = make_plant(cfg["plant"]), np.asarray(point, float)
+
+    def cost(q):
+        return float(np.sum((arm.static_tip(q) - point) ** 2))
+
+    corners = lo + (hi - lo) * np.array(np.meshgrid(*[[0.0, 1.0]] * 6)).reshape(6, -1).T
+    start = min(corners, key=cost)
+    best = minimize(cost, start, method="L-BFGS-B", bounds=[(lo, hi)] * 6)
+    return arm.static_tip(best.x)
+
+
+def target_of(cfg: dict, target: str) -> np.ndarray:
+    """The target [mm] of the ``near`` or ``far`` loop (Sec. 5's points in our frame; the far one placed
+    by ``control.far_placement``)."""
+    c = cfg["control"]
+    point = np.asarray(c[f"{target}_target_mm"], float)
+    if target == "near" or c["far_placement"] == "as_published":
+        return point
+    if c["far_placement"] != "reachable":
+        raise ValueError(f"control.far_placement must be one of {FAR_PLACEMENTS}, got {c['far_placement']!r}")
+    return reachable_nearest(cfg, point)
+
+
+def target_rows(cfg: dict, training: dict) -> list[dict]:
+    """Each target, its distance to the nearest measured tip of the training record and to the nearest
+    tip the arm reaches with goals in the excited servo range (0: reachable there)."""
+    tree = cKDTree(training["x"])
+    rows = []
+    for target in ("near", "far"):
+        p = target_of(cfg, target)
+        reach = np.linalg.norm(reachable_nearest(cfg, p) - p)
+        rows.append({"row": target, "published_mm": str(cfg["control"][f"{target}_target_mm"]),
+                     "x_mm": p[0], "y_mm": p[1], "z_mm": p[2], "to_training_mm": float(tree.query(p)[0]),
+                     "to_reachable_mm": float(reach)})  # fmt: skip
+    return rows
 
 
 def home_of(cfg: dict, net) -> tuple[np.ndarray, np.ndarray]:
@@ -239,24 +380,40 @@ def home_of(cfg: dict, net) -> tuple[np.ndarray, np.ndarray]:
 
 
 def ultimate_gain_rows(cfg: dict, net) -> list[dict]:
-    """Ku, Tu and ZTI's ranges per axis: each axis through the controller's damped pseudo-inverse (the
-    loop it closes, the paper's reading), each axis through the undamped one, and one Ku for all axes
-    through the undamped one (the previous reading). ``Ti_mid_samples``: the PID's integral time
-    Kp / Ki = alpha Kd / Kp (eq. 9) at mid-range gains and the fixed alpha, in samples."""
+    """Ku, Tu and ZTI's ranges per axis from every source: the relay experiment on the arm and on the
+    model (with the cycle's amplitude and whether it was found), the model linearised at home (through
+    the damped J^+, and all axes through the undamped one), and what the controller uses (the config's
+    source and rule). Each with the ultimate frequency 1 / Tu against the excitation's band (``above_band``:
+    the cycle is faster than anything the identification data held). ``Ti_mid_samples``: the PID's integral
+    time Kp / Ki = alpha Kd / Kp (eq. 9) at mid-range gains and the fixed alpha, in samples."""
     c, dt = cfg["control"], cfg["plant"]["sample_time_s"]
+    band_hz = cfg["excitation"]["max_frequency_hz"]
+    sources = {}
+    for kind in ("arm", "narx"):
+        cycles = relay_cycles(cfg, net, kind)
+        sources[f"relay on the {kind}"] = tuple(
+            [getattr(r, name) for r in cycles] for name in ("ku", "tu_s", "amplitude", "detected")
+        )
     q_home, x_home = home_of(cfg, net)
+    linearised = (("linearised model, damped J+", c["jacobian_damping"], "per_axis"),
+                  ("linearised model, all axes, undamped J+", 0.0, "common_undamped"))  # fmt: skip
+    for name, damping, mode in linearised:
+        ku, tu = linearised_ultimate_gains(net, q_home, x_home, dt, damping, mode)
+        sources[name] = (ku, tu, [np.nan] * 3, list(np.isfinite(ku) & np.isfinite(tu)))
+    ku, tu = ultimate_gains(cfg, net)
+    sources[f"controller ({c['ultimate_cycle']}, {c['ultimate_gain']})"] = (ku, tu, [np.nan] * 3, [True] * 3)
     rows = []
-    readings = (("per axis, damped J+ (the loop)", c["jacobian_damping"], "per_axis"),
-                ("per axis, undamped J+", 0.0, "per_axis"),
-                ("all axes, undamped J+ (previous)", 0.0, "common_undamped"))  # fmt: skip
-    for reading, damping, mode in readings:
-        ku, tu = ultimate_gains(net, q_home, x_home, dt, damping, mode)
+    for source, (ku, tu, amplitude, found) in sources.items():
+        ku, tu = np.asarray(ku, float), np.asarray(tu, float)
         (kp_lo, kp_hi), (kd_lo, kd_hi) = gain_ranges(ku, tu)
         ti = c["fixed_alpha"] * (kd_lo + kd_hi) / (kp_lo + kp_hi) / dt
         for i, axis in enumerate("xyz"):
-            rows.append({"row": f"{axis}, {reading}", "axis": axis, "reading": reading, "Ku": ku[i],
-                         "Tu_s": tu[i], "Tu_samples": tu[i] / dt, "Kp_min": kp_lo[i], "Kp_max": kp_hi[i],
-                         "Kd_min": kd_lo[i], "Kd_max": kd_hi[i], "Ti_mid_samples": ti[i]})  # fmt: skip
+            f_u = 1.0 / tu[i] if np.isfinite(tu[i]) and tu[i] > 0 else np.nan
+            rows.append({"row": f"{axis}, {source}", "axis": axis, "source": source, "found": bool(found[i]),
+                         "Ku": ku[i], "Tu_s": tu[i], "Tu_samples": tu[i] / dt, "f_u_hz": f_u,
+                         "above_band": bool(f_u > band_hz), "relay_amplitude_mm": amplitude[i],
+                         "Kp_min": kp_lo[i], "Kp_max": kp_hi[i], "Kd_min": kd_lo[i], "Kd_max": kd_hi[i],
+                         "Ti_mid_samples": ti[i]})  # fmt: skip
     return rows
 
 
@@ -268,9 +425,7 @@ def seed_row(cfg: dict, seed: int) -> dict:
     net = train(cfg, training, validation)
     est = validate(cfg, net, validation)
     rmse_mm = fit_quality(est["measured"], est["free_run"])["rmse_mm"]
-    q_home, x_home = home_of(cfg, net)
-    dt, damping = cfg["plant"]["sample_time_s"], cfg["control"]["jacobian_damping"]
-    ku, tu = ultimate_gains(net, q_home, x_home, dt, damping)
+    ku, tu = ultimate_gains(cfg, net)
     row = {"seed": int(seed), "epochs": net.record.epochs,
            **{f"free_run_rmse_{a}_mm": float(rmse_mm[i]) for i, a in enumerate("xyz")},
            **{f"Ku_{a}": float(ku[i]) for i, a in enumerate("xyz")},

@@ -57,6 +57,7 @@ def parse_table(text: str) -> np.ndarray:
 KP_RULES, KD_RULES, ALPHA_RULES = (parse_table(t) for t in (KP_TABLE, KD_TABLE, ALPHA_TABLE))
 CENTRES = np.linspace(-1.0, 1.0, 7)
 SCHEDULERS = ("mamdani", "zti", "singleton")
+TERMS = ("pid", "pi", "pd")  # eq. (7) whole, without its derivative, without its integral
 
 #: the output universes, sampled as MATLAB's evalfis does by default (101 points)
 GAIN_UNIVERSE = np.linspace(0.0, 1.0, 101)
@@ -115,20 +116,26 @@ class TaskSpacePID:
 
     The PID's task-space output g(e) [mm] (eq. 7) moves the servos incrementally through the identified
     model's static Jacobian at the current goals and measurement, q(k) = q(k-1) + J^+ (g(k) - g(k-1))
-    (damped pseudo-inverse J^T (J J^T + damping I)^-1), clipped to the identified servo range; the
-    integral is held while clipped. ``scheduler`` names the fuzzy inference (``SCHEDULERS``); None runs
-    the fixed-gain PID (mid-range Kp', Kd' and ``fixed_alpha``).
+    (damped pseudo-inverse J^T (J J^T + damping I)^-1), clipped to the identified servo range. With
+    ``anti_windup`` (not in the text) the integral is held while a goal would leave that range.
+    ``terms``: ``pid`` is eq. (7); ``pi`` and ``pd`` drop its derivative or its integral term (the gains
+    are scheduled as before), to isolate each term's part in the loop. ``scheduler`` names the fuzzy
+    inference (``SCHEDULERS``); None runs the fixed-gain PID (mid-range Kp', Kd' and ``fixed_alpha``).
     ``integral``: ``eq7`` as eq. (7) writes it, the current Ki times the integral of e; ``of_ki_e`` the
     integral of Ki e dt (the usual gain-scheduled form, in which a scheduled change of Ki does not kick
-    the output; the previous reading, kept as an ablation).
+    the output; a reading).
     """
 
     def __init__(self, dt, kp_range, kd_range, e_range_mm, de_range_mm_s, jacobian, q_home, q_min, q_max,
                  scheduler: str | None = "mamdani", fixed_alpha: float = 3.0,
-                 damping: float = 1e-2, integral: str = "eq7"):  # fmt: skip
+                 damping: float = 1e-2, integral: str = "eq7", terms: str = "pid",
+                 anti_windup: bool = True):  # fmt: skip
         if integral not in ("eq7", "of_ki_e"):
             raise ValueError(f"integral must be 'eq7' or 'of_ki_e', got {integral!r}")
+        if terms not in TERMS:
+            raise ValueError(f"terms must be one of {TERMS}, got {terms!r}")
         self.dt, self.scheduler, self.fixed_alpha, self.integral_form = dt, scheduler, fixed_alpha, integral
+        self.use_i, self.use_d, self.anti_windup = terms != "pd", terms != "pi", anti_windup
         # (lo, hi) per axis: scalars or arrays of 3
         self.kp_range = tuple(np.broadcast_to(np.asarray(v, float), (3,)) for v in kp_range)
         self.kd_range = tuple(np.broadcast_to(np.asarray(v, float), (3,)) for v in kd_range)
@@ -172,12 +179,13 @@ class TaskSpacePID:
         else:  # the integral of Ki e: no bump when Ki changes
             trial = self.integral + K[:, 1] * e * self.dt
             ki = 1.0
-        g = K[:, 0] * e + ki * trial + K[:, 2] * de  # eq. 7
+        ki, kd = ki * self.use_i, K[:, 2] * self.use_d
+        g = K[:, 0] * e + ki * trial + kd * de  # eq. 7
         J = self.jacobian(self.q, y)
         J_pinv = J.T @ np.linalg.inv(J @ J.T + self.damping * np.eye(3))
         q = self.q + J_pinv @ (g - self.g_prev)
-        if np.any((q < self.q_min) | (q > self.q_max)):
-            g = K[:, 0] * e + ki * self.integral + K[:, 2] * de  # hold the integral while saturated
+        if self.anti_windup and np.any((q < self.q_min) | (q > self.q_max)):
+            g = K[:, 0] * e + ki * self.integral + kd * de  # hold the integral while saturated
             q = self.q + J_pinv @ (g - self.g_prev)
         else:
             self.integral = trial

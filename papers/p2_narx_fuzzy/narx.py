@@ -1,12 +1,13 @@
-"""p2's NARX model (Sec. 3.3, Table II): x(k) = f(q(k-1), q(k-2), x(k-1), x(k-2)), a 18-10-3 tanh network
+"""p2's NARX model (Sec. 3.3, Table II): x(k) = f(q(k), q(k-1), x(k-1), x(k-2)), a 18-10-3 tanh network
 trained by Levenberg-Marquardt on the MSE in series-parallel form (measured outputs as regressors) and
 used either one step ahead or in free run (its own outputs fed back), as MATLAB's ``narxnet`` does.
 
-``current_input`` (config ``narx.current_input``, a reading): the regressor takes the current and the
-previous input, x(k) = f(q(k), q(k-1), x(k-1), x(k-2)), as Sec. 3.3 words it ("contains previous and
-current process input"); still 18 inputs. A record's x(k) is measured after q(k) has acted, and the
-model used as a plant (``NarxPlant``) feeds the goal it has just been sent into the first input slot, so
-with ``current_input`` training and use agree; without it the model is trained with q(k-1) in that slot.
+``current_input`` (config ``narx.current_input``): true, the default, takes the current and the previous
+input, as Sec. 3.3 words the regressor ("contains previous and current process input"); false takes
+q(k-1), q(k-2) (a reading). Both have Table II's 18 inputs. A record's x(k) is measured after the goal
+q(k) has acted for one sample, and every user of the regressor (``regressors``, ``one_step``,
+``free_run``, ``NarxPlant``) puts q(k) or q(k-1) into its first slot by the same flag, so training and
+use agree under either reading.
 """
 
 from __future__ import annotations
@@ -70,8 +71,9 @@ class NarxPlant:
     outputs = TIP_SIGNALS
     inputs = SERVO_SIGNALS
 
-    def __init__(self, net: FittedNet, dt: float, q0: np.ndarray, x0: np.ndarray):
+    def __init__(self, net: FittedNet, dt: float, q0: np.ndarray, x0: np.ndarray, current_input: bool = True):
         self.net, self.dt, self.q0, self.x0 = net, float(dt), np.asarray(q0, float), np.asarray(x0, float)
+        self.current_input = current_input
 
     def reset(self, rng) -> np.ndarray:
         self.q_hist = [self.q0.copy(), self.q0.copy()]
@@ -79,9 +81,12 @@ class NarxPlant:
         return self.x0.copy()
 
     def step(self, q) -> np.ndarray:
-        self.q_hist = [np.asarray(q, float), self.q_hist[0]]
-        x = self.net.predict(np.concatenate([*self.q_hist, *self.x_hist])[None, :])[0]
-        self.x_hist = [x, self.x_hist[0]]
+        """x(k) after the goal q(k) has been sent: q(k) enters the regressor now (``current_input``) or,
+        with the previous-inputs regressor, from the next step on."""
+        sent = [np.asarray(q, float), self.q_hist[0]]
+        inputs = sent if self.current_input else self.q_hist
+        x = self.net.predict(np.concatenate([*inputs, *self.x_hist])[None, :])[0]
+        self.q_hist, self.x_hist = sent, [x, self.x_hist[0]]
         return x
 
     @property

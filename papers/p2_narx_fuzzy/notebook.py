@@ -52,11 +52,15 @@ for stem in ("fig10_narx_x", "fig11_narx_y", "fig12_narx_z"):
 
 # %% [markdown]
 # ## Fuzzy-scheduled PID (Figs. 13, 14)
-# Kmin and Kmax come from Zhao, Tomizuka and Isaka's rule on the ultimate gain and period of the loop
-# the PID closes, axis by axis. The period is two samples: the loop oscillates at the Nyquist frequency.
+# Kmin and Kmax come from Zhao, Tomizuka and Isaka's rule on an ultimate gain and period, which a relay
+# experiment finds on the simulated arm, axis by axis through the controller's pseudo-inverse at home
+# (x and y cycle at the arm's bending mode, about 7 samples; z, straight at home, gives no cycle). The
+# smallest Ku, with its Tu, sets the one range of eq. (6). The identified model, relayed or linearised,
+# answers within a sample and cycles at 2 samples: faster than anything in the excitation's band.
 
 # %%
 show_table(RES, "ultimate_gain")
+show_table(RES, "targets")
 show_figure(RES, "fig13_control_near")
 show_figure(RES, "fig14_control_far")
 show_table(RES, "control_response")

@@ -146,9 +146,16 @@ class TendonArm:
         self.q = np.where(np.abs(err) <= p.servo_margin_units * res, self.q, self.q + step)
 
     def tip(self) -> np.ndarray:
-        u = self.mode[:4]
+        return self.tip_of(self.mode[:4])
+
+    def tip_of(self, u: np.ndarray) -> np.ndarray:
+        """The tip [mm] of the arm bent by u = [u1x, u1y, u2x, u2y] (piecewise constant curvature)."""
         L = self.p.section_length_mm
         return (self.base @ cc_transform(u[:2], L) @ cc_transform(u[2:], L))[:3, 3]
+
+    def static_tip(self, q: np.ndarray) -> np.ndarray:
+        """The tip [mm] at rest under the servo positions q [deg]: the equilibrium bend's tip."""
+        return self.tip_of(self.equilibrium_bend(np.asarray(q, float)))
 
     def backbone(self) -> np.ndarray:
         u = self.mode[:4]

@@ -100,12 +100,19 @@ numbers:
   role: check
   reproduced: {table: tables/narx_fit.csv, row: validation_free_run_z, column: rmse_mm}
 - id: control.near_iterations
-  what: Iterations to converge to the near target (NARX loop, fuzzy PID)
-  source: Sec. 5, Fig. 13 ('about 10 iterations')
+  what: Iterations until x converges to the near target (NARX loop, fuzzy PID)
+  source: Sec. 5, Fig. 13 ('converges to the desired position (x=100mm) ... after about 10 iterations')
   value: 10
   unit: "iterations"
   role: check
   reproduced: {table: tables/control_response.csv, row: narx_near_fuzzy, column: settling_iterations}
+- id: control.near_iterations_xyz
+  what: Iterations until all three axes converge to the near target (NARX loop, fuzzy PID; the text judges x only)
+  source: Sec. 5, Fig. 13 ('about 10 iterations')
+  value: 10
+  unit: "iterations"
+  role: check
+  reproduced: {table: tables/control_response.csv, row: narx_near_fuzzy, column: settling_iterations_xyz}
 claims:
   - id: near_no_overshoot
     text: '"the controller ... converges to the desired position (x=100mm) without any overshoot" (Sec. 5, Fig. 13); read as x overshoot below 1 %'
@@ -114,15 +121,27 @@ claims:
     holds_if: "overshoot < 1"
     margin: "1 - overshoot"
   - id: near_fast
-    text: '"converges ... after about 10 iterations" (Sec. 5); read as within 20 iterations'
+    text: '"converges to the desired position (x=100mm) ... after about 10 iterations" (Sec. 5); read as x within the band from iteration 20 on'
     uses:
       iterations: {table: tables/control_response.csv, row: narx_near_fuzzy, column: settling_iterations}
     holds_if: "iterations <= 20"
     margin: "20 - iterations"
+  - id: near_fast_xyz
+    text: 'The same on all three axes (a second measure: Sec. 5 and Fig. 13 judge x)'
+    uses:
+      iterations: {table: tables/control_response.csv, row: narx_near_fuzzy, column: settling_iterations_xyz}
+    holds_if: "iterations <= 20"
+    margin: "20 - iterations"
   - id: far_not_settled
-    text: '"in the second case, the steady state is not reached completely even after 200 iteration" (Sec. 5, Fig. 14)'
+    text: '"in the second case, the steady state is not reached completely even after 200 iteration" (Sec. 5, Fig. 14, "controller response in X direction"); x not within the band from iteration 200 on'
     uses:
       iterations: {table: tables/control_response.csv, row: narx_far_fuzzy, column: settling_iterations}
+    holds_if: "not iterations <= 200"
+    margin: "iterations - 200"
+  - id: far_not_settled_xyz
+    text: 'The same on all three axes (a second measure)'
+    uses:
+      iterations: {table: tables/control_response.csv, row: narx_far_fuzzy, column: settling_iterations_xyz}
     holds_if: "not iterations <= 200"
     margin: "iterations - 200"
   - id: far_no_overshoot
@@ -132,7 +151,14 @@ claims:
     holds_if: "overshoot < 1"
     margin: "1 - overshoot"
   - id: near_better_than_far
-    text: '"the performance of the controller for the points near to the trained positions is much better" (Sec. 5)'
+    text: '"the performance of the controller for the points near to the trained positions is much better" (Sec. 5); read as a smaller final x error near than far'
+    uses:
+      near: {table: tables/control_response.csv, row: narx_near_fuzzy, column: final_error_x_mm}
+      far: {table: tables/control_response.csv, row: narx_far_fuzzy, column: final_error_x_mm}
+    holds_if: "near < far"
+    margin: "far - near"
+  - id: near_better_than_far_xyz
+    text: 'The same on the final error''s norm over the three axes (a second measure)'
     uses:
       near: {table: tables/control_response.csv, row: narx_near_fuzzy, column: final_error_mm}
       far: {table: tables/control_response.csv, row: narx_far_fuzzy, column: final_error_mm}
@@ -201,6 +227,36 @@ assumptions:
     range: [2, 8]
     low_reason: "eq. (1) is a sum of sines: two is the fewest that makes it one"
     high_reason: "eight sines, past which the record's band is covered densely anyway"
+  - id: excitation_band
+    key: excitation.max_frequency_hz
+    value: 0.5
+    range: [0.25, 3.0]
+    low_reason: "half the default: a slower record, nearer Sec. 3.2's semi-static sampling ('severe vibrations are prevented')"
+    high_reason: "past the arm's first mode (2.5 Hz), so that the record holds the frequencies the relay finds the arm's ultimate cycle at (about 2.9 Hz)"
+  - id: relay_amplitude
+    key: control.relay_amplitude_mm
+    value: 5.0
+    range: [3.0, 10.0]
+    low_reason: "the smallest relay whose swing (about 2 deg on a servo) clears the AX-12's 0.29 deg steps and compliance margin"
+    high_reason: "a relay whose cycle (about 35 mm peak to peak) is still small against the workspace"
+  - id: relay_hysteresis
+    key: control.relay_hysteresis_mm
+    value: 1.0
+    range: [0.5, 2.0]
+    low_reason: "the cameras' noise (0.5 mm): the least hysteresis that keeps noise from switching the relay"
+    high_reason: "four times the noise, still well below the cycle's amplitude"
+  - id: relay_samples
+    key: control.relay_samples
+    value: 600
+    range: [300, 1200]
+    low_reason: "15 s: a transient and about 30 cycles of the arm's mode"
+    high_reason: "a minute of relay cycling, as long as a rig test would reasonably run"
+  - id: far_margin
+    key: control.far_margin_deg
+    value: 5.0
+    range: [0.0, 15.0]
+    low_reason: "the far target on the edge of what the excited servo range reaches"
+    high_reason: "its goals well inside the range, the target still far outside the training record"
   - id: jacobian_damping
     key: control.jacobian_damping
     value: 0.01
@@ -244,19 +300,91 @@ readings:
       e(t)": the current Ki times the integral of e.'
   - id: fuzzy_common_ku
     changes:
+      control.ultimate_cycle: narx_linearised
       control.ultimate_gain: common_undamped
     quote: 'These coefficients are considered to be bounded and normalized as follows:'
     section: Sec. 4, eq. (6)
-    why: 'The paper gives no Kmin, Kmax and no rule; one Ku, Tu for the three axes closed together through the undamped
-      pseudo-inverse is the previous reading (Ku 0.31, Tu 2.3 samples at the default seed). Not the default: it is
-      not the loop the controller closes (that one uses the damped J^+, axis by axis), and its Ku is set by the near-singular
-      z direction of the straight home pose.'
-  - id: narx_current_input
+    why: 'An earlier reading of this repository: one Ku, Tu for the three axes closed together through the undamped
+      pseudo-inverse of the model linearised at home. Not the default: it is not an experiment on the plant, and its
+      Ku is set by the near-singular z direction of the straight home pose.'
+  - id: ultimate_narx_linearised
     changes:
-      narx.current_input: true
+      control.ultimate_cycle: narx_linearised
+    quote: the rule base is generated based on the previous knowledge of the system from the experiments conducted in the laboratory
+    section: Sec. 4
+    why: 'The paper gives no Kmin, Kmax and names no ultimate gain; Ku and Tu of the identified model linearised at home
+      (each axis through the damped J^+, spectral radius 1 by bisection) are what a controller linked to the SI model
+      could be set from without an experiment. Not the default: Zhao, Tomizuka and Isaka take Ku and Tu from an
+      ultimate-gain test on the plant under control, and the model answers a step within one sample where the arm does
+      not.'
+  - id: ultimate_relay_model
+    changes:
+      control.ultimate_cycle: relay_narx
+    quote: Then the control signals from PID controller are sent to the plant, which is the NARX model of the system.
+    section: Sec. 4, Fig. 8
+    why: 'The Simulink loop of Figs. 13, 14 runs on the NARX model, so the relay test could be run on the model the
+      loop closes. Not the default: the ranges are the controller''s, meant for the robot (Sec. 5: "capable to be
+      implemented in real-time"), and ZTI take them from the physical plant.'
+  - id: ultimate_per_axis
+    changes:
+      control.ultimate_gain: per_axis
+    quote: the output of the fuzzy logic controller generates the tuning parameters for the PID coefficients, which are labeled as  $K_p, K_d$  and  $KI$  in the figure
+    section: Sec. 4, Fig. 9
+    why: 'Three loops (x, y, z), so each could have its own ranges from its own relay test. Not the default: eq. (6) gives
+      one range "K in [K_min, K_max]", and at the straight home pose the z loop has no cycle the relay can find (dz/dq
+      = 0 there), so its Ku, Tu are not an ultimate cycle.'
+  - id: ultimate_narx_linearised_pi
+    changes:
+      control.ultimate_cycle: narx_linearised
+      control.terms: pi
+    quote: G_c = K_p + \frac{K_i}{S} + K_d S
+    section: Sec. 4, eq. (5)
+    why: 'A combination: the linearised model''s Ku, Tu (reading ultimate_narx_linearised) with the derivative term
+      dropped, to isolate the derivative''s part in that loop. Not a reading of the text, which keeps all three terms.'
+  - id: ultimate_narx_linearised_pd
+    changes:
+      control.ultimate_cycle: narx_linearised
+      control.terms: pd
+    quote: G_c = K_p + \frac{K_i}{S} + K_d S
+    section: Sec. 4, eq. (5)
+    why: 'A combination: the linearised model''s Ku, Tu with the integral term dropped, to isolate the integral''s part
+      in that loop. Not a reading of the text.'
+  - id: terms_pi
+    changes:
+      control.terms: pi
+    quote: G_c = K_p + \frac{K_i}{S} + K_d S
+    section: Sec. 4, eq. (5)
+    why: 'The derivative term dropped (gains scheduled as before), to isolate its part. Not a reading of the text,
+      which keeps all three terms: a measurement.'
+  - id: terms_pd
+    changes:
+      control.terms: pd
+    quote: G_c = K_p + \frac{K_i}{S} + K_d S
+    section: Sec. 4, eq. (5)
+    why: 'The integral term dropped, to isolate its part. Not a reading of the text: a measurement.'
+  - id: no_anti_windup
+    changes:
+      control.anti_windup: false
+    quote: g(e) = K_p e(t) + K_i \int_0^t e(t) dt + K_d \frac{d}{dt} e(t)
+    section: Sec. 4, eq. (7)
+    why: 'Eq. (7) integrates the error without exception. Not the default: the goals are clipped to the servo range, and
+      an integral that keeps growing while a goal is clipped winds up; holding it there is the usual practice, not
+      the text''s.'
+  - id: narx_previous_inputs
+    changes:
+      narx.current_input: false
     quote: 'Where,  $\varphi(k)$  is the regression vector, which contains previous and current process input, previous model outputs, and previous prediction errors.'
     section: Sec. 3.3
-    why: 'The text''s regressor holds the current input: x(k) = f(q(k), q(k-1), x(k-1), x(k-2)), still the 18 inputs of Table II, and a record''s x(k) is measured after q(k) has acted. The default keeps the repository''s earlier regressor, q(k-1) and q(k-2), which the model used as a plant then fills with the goal it has just been sent: the reading aligns training with use.'
+    why: 'Table II''s 18 inputs are also two delays q(k-1), q(k-2) (the earlier regressor of this repository), a NARX
+      with no direct term. Not the default: the text''s regressor "contains previous and current process input".'
+  - id: far_as_published
+    changes:
+      control.far_placement: as_published
+    quote: The second reference point is considered to be (200,400,100) mm, which is not trained and far from the trained workspace
+    section: Sec. 5, Fig. 14
+    why: 'The paper''s coordinates as they stand in our frame. Not the default: there the point is 130 mm above the
+      base and 300 mm out, beyond any stroke the servos give, so "not settled" would hold for any controller; Sec. 5
+      calls it "far from the trained workspace", not unreachable.'
   - id: feedforward
     changes:
       narx.network: feedforward

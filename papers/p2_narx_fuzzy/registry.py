@@ -15,7 +15,7 @@ GAINS = ("fuzzy", "fixed")  # the configured fuzzy scheduler, or the fixed mid-r
 GAIN_ABLATIONS = {
     "fuzzy_zti": {"scheduler": "zti"},
     "fuzzy_singleton": {"scheduler": "singleton"},
-    "fuzzy_common_ku": {"ultimate_gain": "common_undamped"},
+    "fuzzy_common_ku": {"ultimate_cycle": "narx_linearised", "ultimate_gain": "common_undamped"},
     "fuzzy_integral_of_ki_e": {"integral": "of_ki_e"},
 }
 
@@ -50,6 +50,7 @@ TABLES = {
     "narx_fit": "NARX fit: RMSE and regression R per axis",
     "control_response": "Figs. 13, 14: closed-loop responses",
     "ultimate_gain": "Ultimate gain and period per axis of the loop at home, and ZTI's gain ranges",
+    "targets": "Sec. 5's targets: where the loops run to, how far from the training record and the reach",
     "ablation_narx": "Ablation: the network's form and data division, free-run RMSE on the validation record",
     "seed_sweep": "Seed sweep: NARX free-run RMSE, Ku, iterations to converge and the claims, per seed",
     "seed_summary": "Seed sweep summary: mean and 95 % interval over the seeds, claims held",

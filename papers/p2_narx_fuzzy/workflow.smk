@@ -134,7 +134,7 @@ rule p2_control:
         target="|".join(p2.TARGETS),
         gains="|".join((*p2.GAINS, *p2.GAIN_ABLATIONS)),
     params:
-        cfg=sections(P2, "seed", "plant", "excitation", "control"),
+        cfg=sections(P2, "seed", "plant", "excitation", "narx", "control"),
     log:
         f"{P2R}/logs/control_{{plant}}_{{target}}_{{gains}}.log",
     benchmark:
@@ -148,6 +148,7 @@ rule p2_control:
 rule p2_tables:
     input:
         runs=expand(f"{P2R}/runs/{{r}}.npz", r=p2.RUNS),
+        training=f"{P2R}/data/training.npz",
         model=rules.p2_identify.output.model,
         fit=rules.p2_identify.output.fit,
         ablations=[f"{P2R}/runs/narx_ablation_{v}.json" for v in p2.NARX_ABLATIONS],
@@ -157,6 +158,8 @@ rule p2_tables:
         table_md=f"{P2R}/tables/control_response.md",
         gains=f"{P2R}/tables/ultimate_gain.csv",
         gains_md=f"{P2R}/tables/ultimate_gain.md",
+        targets=f"{P2R}/tables/targets.csv",
+        targets_md=f"{P2R}/tables/targets.md",
         ablation=f"{P2R}/tables/ablation_narx.csv",
         ablation_md=f"{P2R}/tables/ablation_narx.md",
     params:

@@ -27,17 +27,16 @@ def fig04_excitation(d, out):
 
 
 def fig05_workspace(d, out):
-    training, cfg = d.training, d.cfg
+    training = d.training
     fig = new_figure(figsize=(6.0, 5.0))[0]
     fig.clf()
     ax = fig.add_subplot(projection="3d")
     x = training["x"]
     ax.plot(x[:, 0], x[:, 1], x[:, 2], ".", ms=1, alpha=0.4, label="training record (tip)")
     for name, marker in (("near", "o"), ("far", "s")):
-        p = cfg["control"][f"{name}_target_mm"]
-        ax.scatter(
-            *p, marker=marker, s=40, color="C3" if name == "far" else "C2", label=f"{name} target {tuple(p)}"
-        )
+        p = d.runs[f"narx_{name}_fuzzy"].r[0]  # the target the loops ran to
+        label = f"{name} target ({', '.join(f'{v:.0f}' for v in p)}) mm"
+        ax.scatter(*p, marker=marker, s=40, color="C3" if name == "far" else "C2", label=label)
     ax.set(
         xlabel="x [mm]", ylabel="y [mm]", zlabel="z [mm]", title="Fig. 5: workspace covered by the excitation"
     )

@@ -1,14 +1,17 @@
 """Rule p2_tables: the response of every closed loop (Figs. 13, 14) as numbers, the ultimate gain per axis
-behind ZTI's gain ranges, and the network ablation beside the paper's network."""
+behind ZTI's gain ranges, the two targets against the training record, and the network ablation beside
+the paper's network."""
 
 import json
 from pathlib import Path
+
+import numpy as np
 
 from common.nn import FittedNet
 from common.simulate import Trajectory
 from common.tables import read_table, write_table
 from common.workflow import rule_logger
-from papers.p2_narx_fuzzy.experiments import response_metrics, ultimate_gain_rows
+from papers.p2_narx_fuzzy.experiments import response_metrics, target_rows, ultimate_gain_rows
 from papers.p2_narx_fuzzy.registry import RUNS, TABLES
 
 
@@ -29,6 +32,8 @@ def main(smk):
     for g in gains:
         log.info("%s: Ku %.4g, Tu %.3g s (%.2f samples)", g["row"], g["Ku"], g["Tu_s"], g["Tu_samples"])
     write_table(gains, Path(smk.output.gains).with_suffix(""), title=TABLES["ultimate_gain"])
+    targets = target_rows(cfg, dict(np.load(smk.input.training)))
+    write_table(targets, Path(smk.output.targets).with_suffix(""), title=TABLES["targets"])
     fit = {r["row"]: r for r in read_table(smk.input.fit)}
     model = FittedNet.load(smk.input.model)
     paper = {
