@@ -155,8 +155,11 @@ def test_pulling_a_proximal_tendon_bends_the_arm_towards_it(cfg):
 
 def test_narx_regressors_have_18_inputs():
     q, x = np.arange(60.0).reshape(10, 6), np.arange(30.0).reshape(10, 3)
-    phi, target = regressors(q, x)
+    phi, target = regressors(q, x)  # the text's: current and previous input
     assert phi.shape == (8, 18) and target.shape == (8, 3)
+    np.testing.assert_array_equal(phi[0], np.concatenate([q[2], q[1], x[1], x[0]]))
+    phi, _ = regressors(q, x, current_input=False)  # the reading: two previous inputs
+    assert phi.shape == (8, 18)
     np.testing.assert_array_equal(phi[0], np.concatenate([q[1], q[0], x[1], x[0]]))
 
 
@@ -176,7 +179,7 @@ def test_the_regressor_with_the_current_input_recovers_a_known_delay(rng):
         w = np.linalg.lstsq(phi, target, rcond=None)[0][:, 0]
         np.testing.assert_allclose(w, [b0, b1, 0.5, 0.0], atol=1e-10)
         if b0:
-            phi, target = regressors(q, x)  # [q(k-1), q(k-2), x(k-1), x(k-2)]
+            phi, target = regressors(q, x, current_input=False)  # [q(k-1), q(k-2), x(k-1), x(k-2)]
             residual = target - phi @ np.linalg.lstsq(phi, target, rcond=None)[0]
             assert np.sqrt(np.mean(residual**2)) > 0.1
 

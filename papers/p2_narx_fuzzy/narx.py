@@ -19,9 +19,9 @@ from papers.p2_narx_fuzzy.registry import SERVO_SIGNALS, TIP_SIGNALS
 
 
 def regressors(
-    q: np.ndarray, x: np.ndarray, delays: int = 2, current_input: bool = False
+    q: np.ndarray, x: np.ndarray, delays: int = 2, current_input: bool = True
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Rows phi(k) = [q(k-1)..q(k-d), x(k-1)..x(k-d)] (with ``current_input``: q(k)..q(k-d+1)) and
+    """Rows phi(k) = [q(k)..q(k-d+1), x(k-1)..x(k-d)] (without ``current_input``: q(k-1)..q(k-d)) and
     targets x(k), for k = d..n-1."""
     n, first = len(x), 0 if current_input else 1
     cols = [q[delays - i : n - i] for i in range(first, first + delays)] + [
@@ -30,7 +30,7 @@ def regressors(
     return np.hstack(cols), x[delays:]
 
 
-def fit_narx(q, x, hidden: int, rng, current_input: bool = False, **lm) -> FittedNet:
+def fit_narx(q, x, hidden: int, rng, current_input: bool = True, **lm) -> FittedNet:
     """Series-parallel training (Sec. 3.3): 2 delays of the 6 inputs and 3 outputs = 18 inputs."""
     from common.lm import train_lm  # torch: imported by the rules that train, not by every rule
 
@@ -38,13 +38,13 @@ def fit_narx(q, x, hidden: int, rng, current_input: bool = False, **lm) -> Fitte
     return train_lm(phi, target, hidden, rng, **lm)
 
 
-def one_step(net: FittedNet, q, x, current_input: bool = False) -> np.ndarray:
+def one_step(net: FittedNet, q, x, current_input: bool = True) -> np.ndarray:
     """Series-parallel prediction: x_hat(k) from the measured x(k-1), x(k-2); first two samples copied."""
     phi, _ = regressors(np.asarray(q, float), np.asarray(x, float), current_input=current_input)
     return np.vstack([x[:2], net.predict(phi)])
 
 
-def free_run(net: FittedNet, q, x0: np.ndarray, current_input: bool = False) -> np.ndarray:
+def free_run(net: FittedNet, q, x0: np.ndarray, current_input: bool = True) -> np.ndarray:
     """Parallel (free-run) simulation from the first two measured outputs, its own outputs fed back."""
     q, first = np.asarray(q, float), 0 if current_input else 1
     out = [np.asarray(x0[0], float), np.asarray(x0[1], float)]
