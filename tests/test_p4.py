@@ -189,3 +189,27 @@ def test_the_integral_restarts_at_each_update_step_only_in_that_reading(rng, mon
     np.testing.assert_allclose(sums["run_long"], 12 * 2.0 * np.ones(6))  # all three steps'
     with pytest.raises(ValueError, match="unknown integral"):
         CascadedPI(None, eta=0.0, w_p=0, w_i=0, k0=0.02, p_max=1.0, integral="sometimes")
+
+
+def test_the_controller_leaves_eq11_to_the_valves_unless_it_clips_per_channel(monkeypatch):
+    """With ``saturation: eq11`` the cascaded PI returns P_hat as it is and the valves' eq. (11) scales
+    every channel by the one factor P_allowable / P_max (epsilon < 1); ``per_channel`` clips each channel
+    first, so eq. (11) has nothing to scale (epsilon 1). Either way the integral is held while saturated."""
+    import papers.p4_bcm_hybrid.control as control
+
+    monkeypatch.setattr(control, "input_jacobian", lambda net, p: np.eye(6))
+    out = {}
+    for saturation in ("eq11", "per_channel"):
+        pi = CascadedPI(None, eta=0.0, w_p=0.0, w_i=0.0, k0=0.5, p_max=2.0, saturation=saturation)
+        pi.start_step(np.zeros(6), np.zeros(6), np.ones(6), 1.0)
+        l_a = -np.array([3.0, 1.0, 0.5, -4.0, 1.0, 0.0])  # errors e = l_d - l_a = -l_a
+        out[saturation] = pi.step(l_a, np.ones(6))  # P_hat = 1 + 0.5 e
+        np.testing.assert_array_equal(pi.e_int, np.zeros(6))  # saturated: the integral held
+    p_hat = 1.0 + 0.5 * np.array([3.0, 1.0, 0.5, -4.0, 1.0, 0.0])
+    np.testing.assert_allclose(out["eq11"], p_hat)
+    applied, eps = saturate(out["eq11"], 2.0)
+    assert eps == pytest.approx(2.0 / 2.5)
+    np.testing.assert_allclose(applied, np.maximum(p_hat, 0.0) * 2.0 / 2.5)  # one factor for all channels
+    applied, eps = saturate(out["per_channel"], 2.0)
+    assert eps == 1.0
+    np.testing.assert_allclose(applied, np.clip(p_hat, 0.0, 2.0))

@@ -80,11 +80,12 @@ properties:
   controller:
     type: object
     additionalProperties: false
-    required: [eta, w_p, w_i, block_diagonal_jacobian, gain_rule, integral, anti_windup, k0]
+    required: [eta, w_p, w_i, block_diagonal_jacobian, gain_rule, integral, anti_windup, saturation, k0]
     properties:
       gain_rule: {enum: [accumulating, reset]}
       integral: {enum: [run_long, per_update_step]}
       anti_windup: {type: boolean}
+      saturation: {enum: [eq11, per_channel]}
       eta: {$ref: "#/$defs/pos"}
       w_p: {$ref: "#/$defs/nonneg"}
       w_i: {$ref: "#/$defs/nonneg"}

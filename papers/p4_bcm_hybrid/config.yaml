@@ -52,9 +52,11 @@ controller:                          # Sec. IV-B, V-B
   w_i: 1.0e-8                        # W_I = w_i I
   block_diagonal_jacobian: true      # Sec. IV-B: dl_mn / dP_op = 0 across segments; the full J is the variant
   gain_rule: accumulating            # eq. (19): K <- K + dK each update step, e(t+n) n samples on; reset: ablation
-  integral: run_long                 # eq. (15) summed from the run's start; per_update_step: a reading
-  anti_windup: true                  # e_I held while a pressure is clipped (not in the text; a reading)
-  k0: 0.02                           # base gains K_P0 = K_I0 / 10 = k0 J^-1: critical damping with the pressure lag
+  integral: per_update_step          # eq. (15) summed from each update step's start (Sec. IV-B's step-through
+                                     # position control); run_long: from the run's start (a reading)
+  anti_windup: true                  # e_I held while the pressures are saturated (not in the text; a reading)
+  saturation: eq11                   # Sec. IV-A: P_hat scaled by eq. (11) in the valves; per_channel (a reading)
+  k0: 0.02                           # base gains K_P0 = k0 J^+, K_I0 = 0: critical damping with the pressure lag
 
 paths:                               # Sec. VI; the runs and their update rates are named in registry.py
   circle: {radius_mm: 115.0, z_mm: 165.0, step_deg: 10}

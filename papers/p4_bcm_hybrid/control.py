@@ -102,15 +102,23 @@ def length_jacobian(forward_net: FittedNet, pressures: np.ndarray, block_diagona
 
 
 GAIN_RULES = ("accumulating", "reset")
-INTEGRALS = ("run_long", "per_update_step")
+INTEGRALS = ("per_update_step", "run_long")
+SATURATIONS = ("eq11", "per_channel")
 
 
 class CascadedPI:
     """Eqs. (12)-(15): P_hat(t) = P_hat(t-1) + K_P e(t) + K_I e_I(t), e = l_d - l_a, every sample, the
-    integral e_I of eq. (15) summed from the run's start (``integral="run_long"``, eq. 15's sum from
-    zeta = 1 read as the run's first sample) or from each update step's start (``"per_update_step"``, the
-    sum restarted with each point of the "piece-wise (or step-through) position control" of Sec. IV-B),
-    held while a pressure is at a limit (``anti_windup``, not in the text).
+    integral e_I of eq. (15) summed from each update step's start (``integral="per_update_step"``: each
+    point of Sec. IV-B's "piece-wise (or step-through) position control" is a position problem of its own,
+    and "the integral control is only used to reduce steady-state error" in it) or from the run's start
+    (``"run_long"``, eq. 15's sum from zeta = 1 read as the run's first sample), held while the pressures
+    are saturated (``anti_windup``, not in the text).
+
+    ``saturation``: ``"eq11"`` (Sec. IV-A) returns the controller's P_hat as it is, for the valves' low-level
+    controller to bring into [0, p_max] by eq. (11) (``plant.saturate``: negatives to 0, all scaled by
+    p_max / P_max when one exceeds p_max), so that the epsilon of eqs. (20)-(23) is P_allowable / P_max
+    there; ``"per_channel"`` (a reading) clips each channel of P_hat to [0, p_max] first, so that eq. (11)
+    never scales.
 
     The gains change at the start of each update step only (Sec. VI-A: "adjusted at the start of each
     update step ... kept constant within an update step"), with J = dl/dP (eq. 21) from the forward
@@ -130,12 +138,15 @@ class CascadedPI:
     """
 
     def __init__(self, forward_net: FittedNet, eta: float, w_p: float, w_i: float, k0: float, p_max: float,
-                 block_diagonal: bool = True, rule: str = "accumulating", integral: str = "run_long",
-                 anti_windup: bool = True):  # fmt: skip
+                 block_diagonal: bool = True, rule: str = "accumulating", integral: str = "per_update_step",
+                 anti_windup: bool = True, saturation: str = "eq11"):  # fmt: skip
         if rule not in GAIN_RULES:
             raise ValueError(f"unknown gain rule {rule!r}; allowed: {GAIN_RULES}")
         if integral not in INTEGRALS:
             raise ValueError(f"unknown integral {integral!r}; allowed: {INTEGRALS}")
+        if saturation not in SATURATIONS:
+            raise ValueError(f"unknown saturation {saturation!r}; allowed: {SATURATIONS}")
+        self.saturation = saturation
         self.net, self.eta, self.w_p, self.w_i, self.k0, self.p_max = forward_net, eta, w_p, w_i, k0, p_max
         self.block_diagonal, self.rule, self.integral, self.anti_windup = (
             block_diagonal,
@@ -185,7 +196,7 @@ class CascadedPI:
     def step(self, l_a, p_hat) -> np.ndarray:
         e = self.l_d - np.asarray(l_a, float)  # eq. 14
         p_new = np.asarray(p_hat, float) + self.K_P @ e + self.K_I @ (self.e_int + e)  # eqs. 12-13
-        clipped = np.clip(p_new, 0.0, self.p_max)
-        if not self.anti_windup or np.array_equal(clipped, p_new):
-            self.e_int = self.e_int + e  # eq. 15; held while a pressure is at its limit (anti-windup)
-        return clipped
+        saturated = bool(np.any(p_new < 0.0) or np.any(p_new > self.p_max))
+        if not self.anti_windup or not saturated:
+            self.e_int = self.e_int + e  # eq. 15; held while the pressures are saturated (anti-windup)
+        return np.clip(p_new, 0.0, self.p_max) if self.saturation == "per_channel" else p_new

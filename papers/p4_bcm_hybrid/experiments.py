@@ -391,7 +391,8 @@ def cascaded_pi(cfg: dict, nets: dict) -> CascadedPI:
     p_max = cfg["plant"]["max_pressure_bar"]
     return CascadedPI(nets["forward"], c["eta"], c["w_p"], c["w_i"], c["k0"], p_max,
                       block_diagonal=c["block_diagonal_jacobian"], rule=c["gain_rule"],
-                      integral=c["integral"], anti_windup=c["anti_windup"])  # fmt: skip
+                      integral=c["integral"], anti_windup=c["anti_windup"],
+                      saturation=c["saturation"])  # fmt: skip
 
 
 def run_path(

@@ -535,9 +535,15 @@ assumptions:
   - id: weight_p
     key: controller.w_p
     value: 4.0e-5
-    range: [1.0e-5, 1.6e-4]
+    range: [1.0e-5, 1.0e-3]
     low_reason: "a quarter: the gain tuning of eq. (19) barely moves the gains"
-    high_reason: "four times: the tuning's step outgrows the loop it tunes (condition 43 near its bound)"
+    high_reason: "25 times: the paper's W_P is 'trial and error', and at the default the tuning's step eps eta_1 w_p lambda(H) is about 1e-3, so condition (43) sits near 0.998 and the gains hardly move; here the step is a few hundredths, where eq. (19) moves the gains visibly"
+  - id: weight_i
+    key: controller.w_i
+    value: 1.0e-8
+    range: [1.0e-9, 1.0e-7]
+    low_reason: "a tenth: the integral's tuning (eq. 23) inert beside the proportional's"
+    high_reason: "ten times: with e_I about n e over an update step of n = 40 to 100 samples, dK_I then outgrows dK_P (they match at w_i = w_p / n^2, 4e-9 to 2.5e-8)"
   - id: base_gain
     key: controller.k0
     value: 0.02
@@ -608,16 +614,24 @@ readings:
     why: Eq. (21) defines all 36 entries dl_mn/dP_op, and the central wire of Sec. III-A couples the segments, because
       pressurising one segment shortens the other. So the full network Jacobian is a faithful reading. The default
       follows Sec. IV-B's explicit statement that the off-diagonal 3x3 blocks are null.
-  - id: integral_per_update_step
+  - id: integral_run_long
     changes:
-      controller.integral: per_update_step
-    quote: It is noted that the path control problem will be treated here as a piece-wise (or step-through) position
-      control problem due to the inherent slow response of the pneumatic actuation system.
-    section: Sec. IV-B
-    why: Eq. (15) sums e from zeta = 1 to t; the default reads that as from the run's first sample. The step-through
-      framing, "the integral control is only used to reduce steady-state error" (Sec. IV-B) and eq. (24)'s adjustable
-      start t1 allow restarting it at each path point. Not the default only because eq. (15) as printed has no restart.
-      Under the accumulating rule eq. (23) then takes the integral over the previous step as e_I(t + n).
+      controller.integral: run_long
+    quote: '$$\mathbf{e}_I(t) = \sum \mathbf{e}(t) = \left[\sum_{\zeta=1}^t \mathbf{e}_{11}(\zeta),'
+    section: Sec. IV-B, eq. (15)
+    why: 'Eq. (15) sums e from zeta = 1 to t, read here as from the run''s first sample, so that the integral
+      carries every earlier point''s error into the current one. Not the default (the integral restarted at
+      each update step): Sec. IV-B treats the path "as a piece-wise (or step-through) position control problem",
+      each point a position problem of its own, "the integral control is only used to reduce steady-state
+      error" in it, and eq. (24) lets the integral start at an adjustable t1.'
+  - id: saturation_per_channel
+    changes:
+      controller.saturation: per_channel
+    quote: If any $P_{mn} < 0$ bar then the particular input command is converted to 0 bar
+    section: Sec. IV-A, eqs. (10)-(11)
+    why: 'Each channel clipped to [0, 2] bar on its own, as a valve would clip it: then no pressure ever exceeds 2
+      bar, eq. (11)''s uniform scaling never acts and epsilon is 1 throughout (the earlier code here). Not the
+      default: eq. (11) scales the whole set by P_allowable / P_max when "one or more P_mn > 2 bar".'
   - id: no_anti_windup
     changes:
       controller.anti_windup: false
