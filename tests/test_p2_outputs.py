@@ -87,3 +87,38 @@ def test_the_seed_sweep_has_ten_seeds_and_judges_every_claim_at_each(results, re
     fit = {r["row"]: r for r in read_table(results / "tables" / "narx_fit.csv")}
     rmse = float(fit["validation_free_run_x"]["rmse_mm"])
     assert float(default["free_run_rmse_x_mm"]) == pytest.approx(rmse, rel=1e-3)
+
+
+def test_the_common_range_comes_from_the_smallest_ku_the_relay_found_on_the_arm(results, repo):
+    """The controller's Ku and Tu (the config's default rule) are the smallest Ku among the axes on which the
+    relay on the arm found a cycle, with that axis' Tu, for all three axes; every found cycle is tabled
+    against the excitation's band."""
+    from common.config import load_paper_config
+
+    cfg = load_paper_config(repo / "papers" / "p2_narx_fuzzy")
+    c = cfg["control"]
+    assert (c["ultimate_cycle"], c["ultimate_gain"]) == ("relay_arm", "common")
+    rows = read_table(results / "tables" / "ultimate_gain.csv")
+    arm = [r for r in rows if r["source"] == "relay on the arm" and r["found"] == "True"]
+    assert arm, "the relay found no cycle on the arm"
+    smallest = min(arm, key=lambda r: float(r["Ku"]))
+    used = [r for r in rows if r["source"].startswith("controller")]
+    assert len(used) == 3
+    for r in used:
+        assert float(r["Ku"]) == pytest.approx(float(smallest["Ku"]))
+        assert float(r["Tu_s"]) == pytest.approx(float(smallest["Tu_s"]))
+    band = cfg["excitation"]["max_frequency_hz"]
+    for r in arm:
+        assert (r["above_band"] == "True") == (1.0 / float(r["Tu_s"]) > band)
+
+
+def test_the_far_target_the_loops_ran_to_is_the_tabled_one_and_far_from_the_training_record(results):
+    """The far loops' reference is the targets table's far row, and that row lies farther from the
+    training record's tips than the near one (reachable: distance 0 to the arm's reach)."""
+    targets = {r["row"]: r for r in read_table(results / "tables" / "targets.csv")}
+    for name in ("near", "far"):
+        run = Trajectory.load(results / "runs" / f"control_narx_{name}_fuzzy.npz")
+        tabled = [float(targets[name][f"{a}_mm"]) for a in "xyz"]
+        np.testing.assert_allclose(run.r[0], tabled, rtol=1e-3)
+    assert float(targets["far"]["to_training_mm"]) > 10 * float(targets["near"]["to_training_mm"])
+    assert float(targets["far"]["to_reachable_mm"]) < 1e-3
