@@ -1,12 +1,15 @@
 """Paper configs: load ``config.yaml``, merge command-line overrides, validate against the JSON schema.
 
 Called by the Snakefile before any rule runs, so a bad config stops the workflow with a message that
-names the key and what it allows.
+names the key and what it allows. Every number must be finite: NaN passes every ``minimum`` and
+``maximum``, so the schemas' ``number`` type is read as a finite number, and a key whose value may be NaN
+or infinite says so with the type ``any_number`` (and a comment why).
 """
 
 from __future__ import annotations
 
 import copy
+import math
 import re
 from pathlib import Path
 
@@ -69,16 +72,35 @@ def _allowed(error: jsonschema.ValidationError) -> str:
     if error.validator == "enum":
         return f"allowed values: {s['enum']}"
     parts = [
-        f"{k} {s[k]}"
+        f"{k} {s[k]}" + (" (finite)" if k == "type" and "number" in str(s[k]) else "")
         for k in ("type", "minimum", "exclusiveMinimum", "maximum", "exclusiveMaximum")
         if k in s
     ]
     return "expected " + ", ".join(parts) if parts else f"schema: {error.validator} {error.validator_value}"
 
 
+_JSON_TYPES = jsonschema.Draft202012Validator.TYPE_CHECKER
+
+
+def _is_any_number(checker, instance) -> bool:
+    return _JSON_TYPES.is_type(instance, "number")
+
+
+def _is_finite_number(checker, instance) -> bool:
+    return _JSON_TYPES.is_type(instance, "number") and math.isfinite(instance)
+
+
+#: JSON Schema 2020-12 with ``number`` a finite number and ``any_number`` any (NaN and infinities too)
+FiniteValidator = jsonschema.validators.extend(
+    jsonschema.Draft202012Validator,
+    type_checker=_JSON_TYPES.redefine_many({"number": _is_finite_number, "any_number": _is_any_number}),
+)
+
+
 def validate(cfg: dict, schema: dict, name: str) -> None:
-    """Raise ConfigError listing every violation as ``name.key.path: message (allowed ...)``."""
-    validator = jsonschema.Draft202012Validator(schema)
+    """Raise ConfigError listing every violation as ``name.key.path: message (allowed ...)``; a NaN or
+    infinite value where the schema says ``number`` is one (``FiniteValidator``)."""
+    validator = FiniteValidator(schema)
     errors = sorted(validator.iter_errors(cfg), key=lambda e: list(e.absolute_path))
     if errors:
         lines = []

@@ -64,3 +64,47 @@ def test_command_line_scalars_get_their_yaml_types():
     raw = parse_config(["p1_kmpc={seed: 4, mpc: {R: 0.5, polish: false}, tags: [a, 2]}"])["p1_kmpc"]
     assert raw["seed"] == "4"  # what snakemake hands over
     assert typed(raw) == {"seed": 4, "mpc": {"R": 0.5, "polish": False}, "tags": ["a", 2]}
+
+
+def number_keys(schema: dict, root: dict, path=()):
+    """Every dotted path in a schema whose value is a JSON ``number`` (following ``$ref`` into ``$defs``)."""
+    if "$ref" in schema:
+        schema = root["$defs"][schema["$ref"].rsplit("/", 1)[1]]
+    if schema.get("type") == "number":
+        yield path
+    for key, sub in schema.get("properties", {}).items():
+        yield from number_keys(sub, root, (*path, key))
+
+
+PAPERS = ("p1_kmpc", "p2_narx_fuzzy", "p3_dc_motor", "p4_bcm_hybrid")
+
+
+@pytest.mark.parametrize("paper", PAPERS)
+@pytest.mark.parametrize("bad", [float("nan"), float("inf"), float("-inf")])
+def test_every_number_key_refuses_nan_and_infinities_naming_the_key(repo, paper, bad):
+    """NaN passes every minimum and maximum, so ``number`` means a finite number: each scalar number key
+    of each paper's schema, set to NaN or an infinity, is refused with its dotted key in the message."""
+    from common.config import load_yaml
+
+    schema = load_yaml((repo / "papers" / paper / "config.schema.yaml").read_text())
+    keys = list(number_keys(schema, schema))
+    assert keys, f"{paper}'s schema has no number keys"
+    for path in keys:
+        override: dict = {}
+        node = override
+        for key in path[:-1]:
+            node = node.setdefault(key, {})
+        node[path[-1]] = bad
+        with pytest.raises(ConfigError) as err:
+            load_paper_config(repo / "papers" / paper, override)
+        assert ".".join((paper, *path)) in str(err.value) and "finite" in str(err.value)
+
+
+def test_a_key_declared_any_number_takes_nan():
+    """``any_number`` is the one way a schema lets a value be NaN (p4's cited Table 2 leaves cells empty)."""
+    from common.config import validate
+
+    schema = {"type": "object", "properties": {"cited": {"type": "any_number"}, "gain": {"type": "number"}}}
+    validate({"cited": float("nan"), "gain": 1.0}, schema, "demo")
+    with pytest.raises(ConfigError, match="demo.gain"):
+        validate({"cited": 1.0, "gain": float("nan")}, schema, "demo")

@@ -17,8 +17,8 @@ properties:
         work: {type: string}
         robot: {type: string}
         model: {type: string}
-        fk_mm: {type: number}
-        ik_mm: {type: number}
+        fk_mm: {type: any_number}  # .nan: the cited work reports no FK error
+        ik_mm: {type: any_number}  # .nan: the cited work reports no IK error
   seed: {type: integer, minimum: 0}
   plant:
     type: object
