@@ -108,3 +108,35 @@ def test_a_key_declared_any_number_takes_nan():
     validate({"cited": float("nan"), "gain": 1.0}, schema, "demo")
     with pytest.raises(ConfigError, match="demo.gain"):
         validate({"cited": 1.0, "gain": float("nan")}, schema, "demo")
+
+
+#: integer keys that set no amount of work, so they need no maximum
+UNBOUNDED = {("seed",): "a seed picks which draws are made, not how many"}
+
+
+def amount_keys(schema: dict, root: dict, path=()):
+    """(dotted path, schema) of every integer key and every run length (``duration_s``) in a schema."""
+    if "$ref" in schema:
+        schema = root["$defs"][schema["$ref"].rsplit("/", 1)[1]]
+    if schema.get("type") == "integer" or (path and path[-1].endswith("duration_s")):
+        yield path, schema
+    for key, sub in schema.get("properties", {}).items():
+        yield from amount_keys(sub, root, (*path, key))
+
+
+@pytest.mark.parametrize("paper", PAPERS)
+def test_every_amount_of_work_has_a_maximum(repo, paper):
+    """A typo such as ``preposition_steps: 1e9`` must stop before it starts a run of days: every integer
+    key and every run length has a maximum in its schema (each with its reason in a comment), unless it
+    is a seed."""
+    from common.config import load_yaml
+
+    schema = load_yaml((repo / "papers" / paper / "config.schema.yaml").read_text())
+    unbounded = [
+        ".".join(path)
+        for path, s in amount_keys(schema, schema)
+        if path not in UNBOUNDED and not ({"maximum", "exclusiveMaximum", "const", "enum"} & set(s))
+    ]
+    assert not unbounded, f"{paper}: no maximum for {unbounded}"
+    with pytest.raises(ConfigError, match="preposition_steps"):
+        load_paper_config(repo / "papers" / "p4_bcm_hybrid", {"paths": {"preposition_steps": 10**9}})

@@ -40,7 +40,7 @@ properties:
         additionalProperties: false
         required: [image_width_px, horizontal_fov_deg, working_distance_mm, edge_accuracy_px]
         properties:
-          image_width_px: {type: integer, minimum: 1}
+          image_width_px: {type: integer, minimum: 1, maximum: 20000}  # a camera's pixels; bounds no work
           horizontal_fov_deg: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 180}
           working_distance_mm: {$ref: "#/$defs/pos"}
           edge_accuracy_px: {$ref: "#/$defs/nonneg"}
@@ -64,7 +64,7 @@ properties:
     required: [pulses_per_rad, repetitions, legendre_order, lift_normalisation, ridge_rule, ridge_grid]
     properties:
       pulses_per_rad: {$ref: "#/$defs/pos"}
-      repetitions: {type: integer, minimum: 1}
+      repetitions: {type: integer, minimum: 1, maximum: 100}  # about 10 x the paper's 9 sweeps
       legendre_order: {type: integer, minimum: 1, maximum: 60}
       lift_normalisation: {enum: [max_abs, min_max]}
       ridge_rule: {enum: [held_out_repetition, smallest_stable]}
@@ -82,8 +82,8 @@ properties:
     additionalProperties: false
     required: [hidden, max_epochs, val_fraction, test_fraction]
     properties:
-      hidden: {type: integer, minimum: 1}
-      max_epochs: {type: integer, minimum: 1}
+      hidden: {type: integer, minimum: 1, maximum: 200}  # 20 x the paper's 10 neurons
+      max_epochs: {type: integer, minimum: 1, maximum: 100000}  # 100 x trainlm's 1000
       val_fraction: {type: number, minimum: 0, maximum: 0.5}
       test_fraction: {type: number, minimum: 0, maximum: 0.5}
   mpc:
@@ -104,7 +104,7 @@ properties:
     properties:
       initial_rad: {type: number, minimum: -0.5236, maximum: 0.5236}
       target_rad: {type: number, minimum: -0.5236, maximum: 0.5236}
-      receding_steps: {type: integer, minimum: 1}
+      receding_steps: {type: integer, minimum: 1, maximum: 200}  # 10 x the paper's horizon of 20
       relift: {type: boolean}
   cosine:
     type: object
@@ -112,13 +112,13 @@ properties:
     required: [amplitude_deg, steps]
     properties:
       amplitude_deg: {type: number, exclusiveMinimum: 0, maximum: 30}
-      steps: {type: integer, minimum: 2}
+      steps: {type: integer, minimum: 2, maximum: 720}  # 10 x the cosine's 72 commands
   targets:
     type: object
     additionalProperties: false
     required: [count, max_abs_angle_rad]
     properties:
-      count: {type: integer, minimum: 1}
+      count: {type: integer, minimum: 1, maximum: 210}  # 10 x Fig. 11's 21 targets
       max_abs_angle_rad: {type: number, exclusiveMinimum: 0, maximum: 0.5236}
   selective:
     type: object
@@ -131,4 +131,4 @@ properties:
     additionalProperties: false
     required: [random_steps]
     properties:
-      random_steps: {type: integer, minimum: 30}
+      random_steps: {type: integer, minimum: 30, maximum: 4000}  # 10 x the ablation's 400

@@ -30,7 +30,7 @@ properties:
       mode_damping: {type: number, exclusiveMinimum: 0, maximum: 1}
       servo_speed_deg_s: {$ref: "#/$defs/pos"}
       servo_resolution_deg: {$ref: "#/$defs/pos"}
-      servo_margin_units: {type: integer, minimum: 0}
+      servo_margin_units: {type: integer, minimum: 0, maximum: 1023}  # the AX-12's range; bounds no work
       camera_noise_mm: {$ref: "#/$defs/nonneg"}
       base_x_mm: {type: number}
       base_y_mm: {type: number}
@@ -40,8 +40,8 @@ properties:
     additionalProperties: false
     required: [samples, sines_per_servo, min_frequency_hz, max_frequency_hz, centre_deg, amplitude_deg]
     properties:
-      samples: {type: integer, minimum: 10}
-      sines_per_servo: {type: integer, minimum: 1}
+      samples: {type: integer, minimum: 10, maximum: 28000}  # 10 x the paper's 2800
+      sines_per_servo: {type: integer, minimum: 1, maximum: 64}  # 16 x the default's 4
       min_frequency_hz: {$ref: "#/$defs/pos"}
       max_frequency_hz: {$ref: "#/$defs/pos"}
       centre_deg: {type: number, minimum: 0, maximum: 300}
@@ -53,10 +53,10 @@ properties:
     properties:
       delays: {const: 2}
       current_input: {type: boolean}
-      hidden: {type: integer, minimum: 1}
+      hidden: {type: integer, minimum: 1, maximum: 100}  # 10 x Table II's 10
       network: {enum: [cascade, feedforward]}
       division: {enum: [separate_record, random]}
-      max_epochs: {type: integer, minimum: 1}
+      max_epochs: {type: integer, minimum: 1, maximum: 10000}  # 10 x trainlm's 1000
       val_fraction: {type: number, minimum: 0, maximum: 0.5}
       test_fraction: {type: number, minimum: 0, maximum: 0.5}
   control:
@@ -66,7 +66,7 @@ properties:
                fixed_alpha, settle_band_mm, scheduler, jacobian_damping, integral, terms, anti_windup, ultimate_cycle,
                ultimate_gain, relay_amplitude_mm, relay_hysteresis_mm, relay_samples]
     properties:
-      iterations: {type: integer, minimum: 1}
+      iterations: {type: integer, minimum: 1, maximum: 3000}  # 15 x Fig. 14's 200
       near_target_mm: {$ref: "#/$defs/point"}
       far_target_mm: {$ref: "#/$defs/point"}
       far_placement: {enum: [reachable, as_published]}
@@ -84,4 +84,4 @@ properties:
       ultimate_gain: {enum: [common, per_axis, common_undamped]}
       relay_amplitude_mm: {$ref: "#/$defs/pos"}
       relay_hysteresis_mm: {$ref: "#/$defs/nonneg"}
-      relay_samples: {type: integer, minimum: 20}
+      relay_samples: {type: integer, minimum: 20, maximum: 6000}  # 10 x the default's 600

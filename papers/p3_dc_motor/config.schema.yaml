@@ -36,21 +36,21 @@ properties:
     additionalProperties: false
     required: [sample_time_s, count_window_samples, lowpass_time_constant_s, supply_voltage_sd_v, friction_sd]
     properties:
-      sample_time_s: {$ref: "#/$defs/pos"}
-      count_window_samples: {type: integer, minimum: 1}
+      sample_time_s: {type: number, minimum: 0.001}  # a 100th of the paper's 0.1 s: more samples per run
+      count_window_samples: {type: integer, minimum: 1, maximum: 100}  # a window of 10 s at 0.1 s
       lowpass_time_constant_s: {$ref: "#/$defs/nonneg"}
       rated_voltage_v: {$ref: "#/$defs/pos"}
       rated_speed_rpm: {$ref: "#/$defs/pos"}
       gear_ratio: {$ref: "#/$defs/pos"}
-      pulses_per_motor_rev: {type: integer, minimum: 1}
+      pulses_per_motor_rev: {type: integer, minimum: 1, maximum: 100000}  # an encoder's pulses; bounds no work
       full_duty_voltage_v: {$ref: "#/$defs/pos"}
-      pwm_levels: {type: integer, minimum: 1}
+      pwm_levels: {type: integer, minimum: 1, maximum: 65535}  # a PWM's resolution; bounds no work
       resistance_ohm: {$ref: "#/$defs/pos"}
       inductance_h: {$ref: "#/$defs/pos"}
       no_load_current_a: {$ref: "#/$defs/nonneg"}
       coulomb_share: {type: number, minimum: 0, maximum: 1}
       mechanical_time_constant_s: {$ref: "#/$defs/pos"}
-      substep_s: {$ref: "#/$defs/pos"}
+      substep_s: {type: number, minimum: 1.0e-5}  # a 100th of the default 1 ms: more sub-steps per sample
       supply_voltage_sd_v: {$ref: "#/$defs/nonneg"}
       friction_sd: {type: number, minimum: 0, maximum: 0.5}
   collect:
@@ -58,7 +58,7 @@ properties:
     additionalProperties: false
     required: [duration_s, pwm_duty]
     properties:
-      duration_s: {$ref: "#/$defs/pos"}
+      duration_s: {type: number, exclusiveMinimum: 0, maximum: 100}  # 10 x the paper's 10 s record
       pwm_duty: {type: integer, minimum: 1, maximum: 255}
   predictors:
     type: object
@@ -90,7 +90,7 @@ properties:
                paper_controller, controllers]
     properties:
       reference_rpm: {type: number, exclusiveMinimum: 0, maximum: 260}
-      duration_s: {$ref: "#/$defs/pos"}
+      duration_s: {type: number, exclusiveMinimum: 0, maximum: 100}  # 10 x the paper's 10 s record
       u_min_v: {type: number, minimum: 0}
       u_max_v: {type: number, exclusiveMinimum: 0}
       x_min_rpm: {type: number}

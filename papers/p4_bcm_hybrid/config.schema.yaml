@@ -51,14 +51,14 @@ properties:
                cluster_sets_bar, cluster_repeats]
     properties:
       levels_bar: {type: array, items: {type: number, minimum: 0, maximum: 2}, minItems: 2}
-      settle_samples: {type: integer, minimum: 1}
+      settle_samples: {type: integer, minimum: 1, maximum: 600}  # 10 x the default's 60 (3 s)
       validation_fraction: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 0.5}
-      validation_samples: {type: integer, minimum: 10}
-      ik_check_samples: {type: integer, minimum: 10}
+      validation_samples: {type: integer, minimum: 10, maximum: 6000}  # 10 x the default's 600
+      ik_check_samples: {type: integer, minimum: 10, maximum: 2000}  # 10 x the default's 200
       cluster_sets_bar:
         type: array
         items: {type: array, items: {type: number, minimum: 0, maximum: 2}, minItems: 6, maxItems: 6}
-      cluster_repeats: {type: integer, minimum: 1}
+      cluster_repeats: {type: integer, minimum: 1, maximum: 100}  # 10 x Fig. 4's 10
   networks:
     type: object
     additionalProperties: false
@@ -67,16 +67,16 @@ properties:
     properties:
       training_poses: {enum: [rigid_bodies, pcc_of_lengths]}
       posture_selection: {enum: [nearest_network, nearest_previous, none]}
-      hidden_min: {type: integer, minimum: 1}
-      hidden_max: {type: integer, minimum: 1}
-      hidden_step: {type: integer, minimum: 1}
+      hidden_min: {type: integer, minimum: 1, maximum: 128}  # within hidden_max's bound
+      hidden_max: {type: integer, minimum: 1, maximum: 128}  # 4 x Table 1's grid up to 32
+      hidden_step: {type: integer, minimum: 1, maximum: 128}  # the grid's count is bounded by hidden_max
       sl_lambda: {$ref: "#/$defs/nonneg"}
-      sl_iterations: {type: integer, minimum: 1}
+      sl_iterations: {type: integer, minimum: 1, maximum: 400}  # 10 x the default's 40 rounds
       mlp_learning_rate: {$ref: "#/$defs/pos"}
       mlp_momentum: {type: number, minimum: 0, exclusiveMaximum: 1}
-      mlp_epochs: {type: integer, minimum: 1}
-      lm_hidden: {type: integer, minimum: 1}
-      lm_epochs: {type: integer, minimum: 1}
+      mlp_epochs: {type: integer, minimum: 1, maximum: 10000}  # 10 x the default's 1000
+      lm_hidden: {type: integer, minimum: 1, maximum: 200}  # 10 x the default's 20
+      lm_epochs: {type: integer, minimum: 1, maximum: 2000}  # 10 x the default's 200
   controller:
     type: object
     additionalProperties: false
@@ -96,7 +96,7 @@ properties:
     additionalProperties: false
     required: [preposition_steps, circle, double_circle, lissajous]
     properties:
-      preposition_steps: {type: integer, minimum: 0}
+      preposition_steps: {type: integer, minimum: 0, maximum: 20}  # 10 x the default's 2 update steps
       circle:
         type: object
         additionalProperties: false
@@ -118,7 +118,7 @@ properties:
         additionalProperties: false
         required: [points, A1, B1, A2, B2, a, b, delta, z_mm]
         properties:
-          points: {type: integer, minimum: 2}
+          points: {type: integer, minimum: 2, maximum: 1930}  # 10 x the Lissajous' 193
           A1: {type: number}
           B1: {type: number}
           A2: {type: number}
