@@ -274,7 +274,18 @@ claims:
     holds_if: "max(koopman_1, koopman_2) < min(koopman_3, tf)"
     margin: "min(koopman_3, tf) - max(koopman_1, koopman_2)"
   - id: k3_tf_similar
-    text: '"the Koopman_3 and TF models have lower overshoot and approximately similar closed-loop characteristics" (Sec. IV); similar read as overshoot within 25 % of each other'
+    text: '"the Koopman_3 and TF models have lower overshoot and approximately similar closed-loop characteristics" (Sec. IV), on the characteristics Table II compares beside the overshoot the same sentence judges: rise time, settling time and RMSE each within 25 % of each other; the margin is the least of 0.25 minus their relative differences'
+    uses:
+      k3_rise: {table: tables/table2_closed_loop.csv, row: Koopman_3, column: rise_time_s}
+      tf_rise: {table: tables/table2_closed_loop.csv, row: TF, column: rise_time_s}
+      k3_settle: {table: tables/table2_closed_loop.csv, row: Koopman_3, column: settling_time_s}
+      tf_settle: {table: tables/table2_closed_loop.csv, row: TF, column: settling_time_s}
+      k3_rmse: {table: tables/table2_closed_loop.csv, row: Koopman_3, column: rmse_rpm}
+      tf_rmse: {table: tables/table2_closed_loop.csv, row: TF, column: rmse_rpm}
+    holds_if: "abs(k3_rise - tf_rise) <= 0.25 * max(k3_rise, tf_rise) and abs(k3_settle - tf_settle) <= 0.25 * max(k3_settle, tf_settle) and abs(k3_rmse - tf_rmse) <= 0.25 * max(k3_rmse, tf_rmse)"
+    margin: "min(0.25 - abs(k3_rise - tf_rise) / max(k3_rise, tf_rise), 0.25 - abs(k3_settle - tf_settle) / max(k3_settle, tf_settle), 0.25 - abs(k3_rmse - tf_rmse) / max(k3_rmse, tf_rmse))"
+  - id: k3_tf_similar_overshoot
+    text: 'The same on the overshoot alone, within 25 % of each other (a second row: a relative test that two overshoots near 0 % fail by any difference)'
     uses:
       k3: {table: tables/table2_closed_loop.csv, row: Koopman_3, column: overshoot_pct}
       tf: {table: tables/table2_closed_loop.csv, row: TF, column: overshoot_pct}
