@@ -76,15 +76,16 @@ def test_the_seed_sweep_reproduces_the_config_seeds_tables_and_judges_each_claim
     assert len({r["slack_nn_mean_abs_error_rad"] for r in rows.values()}) == len(rows)  # seeds vary it
 
 
-def test_identification_ablation_holds_the_method_and_shows_eq27s_duplicate(results):
-    """The method's row (eq. 27, held-out ridge) is the identified model; eq. 27's lift duplicates x
-    (rank one short of its columns), the min-max one does not."""
+def test_identification_ablation_holds_the_method_and_shows_eq27s_duplicate(results, repo):
+    """The method's row (eq. 27, the config's ridge rule) is the identified model; eq. 27's lift duplicates
+    x (rank one short of its columns), the min-max one does not."""
     rows = {r["row"]: r for r in read_table(results / "tables" / "ablation_identification.csv")}
     assert set(rows) == {
         f"{n}_{r}" for n in ("max_abs", "min_max") for r in ("held_out_repetition", "smallest_stable")
     }
     fig8 = {r["row"]: float(r["value"]) for r in read_table(results / "tables" / "fig8_fig9_kmpc.csv")}
-    method = rows["max_abs_held_out_repetition"]
+    rule = load_paper_config(repo / "papers" / "p1_kmpc")["identification"]["ridge_rule"]
+    method = rows[f"max_abs_{rule}"]
     assert float(method["one_step_error_min_rad"]) == pytest.approx(fig8["one_step_error_min_rad"])
     table2 = {r["row"]: r for r in read_table(results / "tables" / "table2_angle_error.csv")}
     assert float(method["kmpc_mean_abs_error_rad"]) == pytest.approx(

@@ -29,7 +29,7 @@ identification:                    # Sec. IV-C, eq. 29
   repetitions: 9                   # "carried out nine times, and the average values are used"
   legendre_order: 28
   lift_normalisation: max_abs      # eq. 27: x / e with e = max|x|, observables times e; min_max: ablation
-  ridge_rule: held_out_repetition  # least held-out free-run error, leave one of the 9 sweeps out (README)
+  ridge_rule: smallest_stable      # eq. (18)'s pseudo-inverse, ridged only as far as A's stability needs (README)
   ridge_grid: [0.0, 1.0e-8, 1.0e-7, 1.0e-6, 1.0e-5, 1.0e-4, 1.0e-3, 1.0e-2, 1.0e-1, 1.0, 10.0]
 
 validation_tight:                  # Sec. IV-B, Fig. 6

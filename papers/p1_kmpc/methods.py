@@ -50,7 +50,7 @@ class NNInverse:
         return self.net.predict(np.atleast_1d(np.asarray(r, float)).reshape(1, 1))[0]
 
 
-RIDGE_RULES = ("held_out_repetition", "smallest_stable")
+RIDGE_RULES = ("smallest_stable", "held_out_repetition")
 
 
 def kmpc_lift(order: int, normalisation: str) -> Dictionary:
@@ -88,10 +88,12 @@ def choose_ridge(records: np.ndarray, u: np.ndarray, ident: dict) -> float:
     """The regularisation of eq. (17) ("regularization may need to be carried out", Sec. III-B), by a rule
     fixed in config and applied alike at every seed, on the identification sweep alone:
 
-    - ``"held_out_repetition"`` (the method): the ``ridge_grid`` value with the smallest
-      ``held_out_error`` (the smallest such value on a tie);
-    - ``"smallest_stable"`` (the ablation, the previous reading): the smallest value whose A, fitted on the
-      mean sweep, has every eigenvalue inside the unit circle (Sec. III-B judges convergence by them).
+    - ``"smallest_stable"`` (the default, the reading nearest the text): the smallest value whose A,
+      fitted on the mean sweep, has every eigenvalue inside the unit circle: eq. (18)'s plain
+      pseudo-inverse (ridge 0) wherever that A is stable, regularised only as far as stability needs
+      (Sec. III-B judges the model by the eigenvalues of (18));
+    - ``"held_out_repetition"`` (a reading, the repository's own rule): the ``ridge_grid`` value with the
+      smallest ``held_out_error`` (the smallest such value on a tie).
     """
     rule, grid = ident["ridge_rule"], sorted(ident["ridge_grid"])
     order, normalisation = ident["legendre_order"], ident["lift_normalisation"]

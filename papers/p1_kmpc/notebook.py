@@ -54,8 +54,9 @@ show_table(RES, "fig8_fig9_kmpc")
 # %% [markdown]
 # The readings beside the method: eq. (27)'s normalisation by the maximum (the method; its first two
 # observables coincide, so the lift is one rank short and eq. (18)'s pseudo-inverse resolves it) or
-# min-max onto [-1, 1]; the ridge by the held-out repetition (the method) or the smallest giving a
-# stable A. Then the camera chain's noise, from none to the noisy end of both assumed ranges.
+# min-max onto [-1, 1]; the ridge as eq. (18) needs it, the smallest giving a stable A (the method:
+# none where the pseudo-inverse's A is stable), or by the held-out repetition. Then the camera chain's
+# noise, from none to the noisy end of both assumed ranges.
 
 # %%
 show_table(RES, "ablation_identification")

@@ -429,15 +429,15 @@ readings:
     section: 'Sec. III-B 1), eq. (27)'
     why: 'The default takes eq. (27) as printed (x / e with e = max |x|, the observables scaled back by e). Min-max onto [-1, 1] is the usual Legendre domain and the repository''s previous reading; the text does not say it.'
   - id: lift_min_max_ridge_fixed
-    changes: {identification.lift_normalisation: min_max, identification.ridge_grid: [0.1]}
+    changes: {identification.lift_normalisation: min_max, identification.ridge_grid: [0.1], identification.ridge_rule: held_out_repetition}
     quote: 'The obtained experimental data which is the continuum manipulator''s deformation angle is normalized by the maximum value (e).'
     section: 'Sec. III-B 1), eq. (27)'
-    why: 'The min-max lift (reading lift_min_max) together with the ridge held at the one the default picks (0.1): the two choices interact through the ridge rule, so their combination is declared beside each alone, to tell the lift''s effect from the ridge''s.'
-  - id: ridge_smallest_stable
-    changes: {identification.ridge_rule: smallest_stable}
+    why: 'The min-max lift (reading lift_min_max) together with the ridge held at the one the default picks (0.1; a grid of that one value, taken whatever A''s stability, which is unstable there): the two choices interact through the ridge rule, so their combination is declared beside each alone, to tell the lift''s effect from the ridge''s.'
+  - id: ridge_held_out_repetition
+    changes: {identification.ridge_rule: held_out_repetition}
     quote: 'Regularization may need to be carried out to obtain the unique solution [24].'
     section: 'Sec. III-B 1), before eq. (18)'
-    why: 'The text names no rule for the ridge; both rules are the repository''s. The default takes the least held-out free-run error over the nine sweeps (leave one out); this one the least ridge whose A is stable, after "The stability of the Koopman theory can be judged by the eigenvalues of (18)". At the config seed both pick the same ridge.'
+    why: 'The text names no rule for the ridge. This one, the repository''s own, takes the least held-out free-run error over the nine sweeps (leave one out). Not the default: eq. (18) is a plain pseudo-inverse, and the default departs from it only as far as "The stability of the Koopman theory can be judged by the eigenvalues of (18)" asks, the least ridge whose A is stable (none where the pseudo-inverse''s A is stable). At the config seed both pick 0.1.'
   - id: kmpc_command_first_input
     changes: {mpc.command: first_input}
     quote: 'The control input is obtained by solving an open-loop optimal control problem in the finite time domain at each sampling.'

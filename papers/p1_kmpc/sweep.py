@@ -9,7 +9,7 @@ import numpy as np
 
 from papers.p1_kmpc import experiments as ex
 from papers.p1_kmpc import result_tables as rt
-from papers.p1_kmpc.methods import NoStableRidge, choose_ridge
+from papers.p1_kmpc.methods import RIDGE_RULES, NoStableRidge, choose_ridge
 
 #: beside the paper's three cosine methods: the plain receding-horizon KMPC that uses the measurement
 SEED_COSINE_METHODS = (*ex.COSINE_METHODS, "kmpc_first_input")
@@ -32,16 +32,16 @@ def seed_row(cfg: dict, seed: int) -> dict:
     table2, fig11 = keyed(rt.table2_angle_error(cfg, runs, {})), keyed(rt.fig11_targets(cfg, runs, {}))
     first_input = ex.error_stats(ex.tracking_errors(runs["cosine_kmpc_first_input"]))
     maps = keyed(ex.inverse_map_summary(ex.inverse_maps(cfg, model, net)))
+    ident = cfg["identification"]
+    other = next(rule for rule in RIDGE_RULES if rule != ident["ridge_rule"])
     try:  # which ridge the other rule would pick: none where no ridge of the grid gives a stable A
-        stable = choose_ridge(
-            sweep["measured"], sweep["u"][1:], {**cfg["identification"], "ridge_rule": "smallest_stable"}
-        )
+        by_other = choose_ridge(sweep["measured"], sweep["u"][1:], {**ident, "ridge_rule": other})
     except NoStableRidge:
-        stable = float("nan")
+        by_other = float("nan")
     row = {
         "seed": int(seed),
         "ridge": model.ridge,
-        "ridge_by_smallest_stable": stable,
+        "ridge_by_other_rule": by_other,
         "spectral_radius_A": float(np.abs(model.eigenvalues).max()),
     }
     for name, r in table2.items():
