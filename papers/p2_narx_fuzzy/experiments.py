@@ -241,8 +241,9 @@ def gain_ranges(ku, tu):
     return (0.32 * ku, 0.6 * ku), (0.08 * ku * tu, 0.15 * ku * tu)
 
 
-def controller(cfg: dict, net, x_home: np.ndarray, gains: str) -> TaskSpacePID:
-    """The PID of Sec. 4 with ZTI's gain ranges, per axis, from the ultimate gains of the loop it closes.
+def controller(cfg: dict, net, x_home: np.ndarray, gains: str, ultimate=None) -> TaskSpacePID:
+    """The PID of Sec. 4 with ZTI's gain ranges, per axis, from the ultimate gains of the loop it closes
+    (``ultimate``: the (Ku, Tu) of ``ultimate_gains`` where the caller has them already).
 
     The fuzzy inputs are normalised per axis by the trained workspace: e by the extent of the training
     record's outputs on that axis (the largest error a target inside it can cause), de/dt by that extent
@@ -251,7 +252,7 @@ def controller(cfg: dict, net, x_home: np.ndarray, gains: str) -> TaskSpacePID:
     c = cfg["control"]
     dt = cfg["plant"]["sample_time_s"]
     q_home = np.full(6, cfg["excitation"]["centre_deg"])
-    ku, tu = ultimate_gains(cfg, net)
+    ku, tu = ultimate_gains(cfg, net) if ultimate is None else ultimate
     if not np.all(np.isfinite(ku) & np.isfinite(tu)):
         raise ValueError(f"no finite ultimate gain and period on every axis (Ku {ku}, Tu {tu}): "
                          "Zhao-Tomizuka-Isaka's ranges are undefined")  # fmt: skip
@@ -265,10 +266,14 @@ def controller(cfg: dict, net, x_home: np.ndarray, gains: str) -> TaskSpacePID:
                         anti_windup=c["anti_windup"])  # fmt: skip
 
 
-def run_control(cfg: dict, net, plant_kind: str, target: str, gains: str) -> Trajectory:
+def run_control(cfg: dict, net, plant_kind: str, target: str, gains: str, ultimate=None) -> Trajectory:
     """Figs. 13, 14: the target held for ``iterations`` steps, on the NARX model or on the simulated arm.
-    ``gains``: 'fuzzy', 'fixed', or one of ``GAIN_ABLATIONS`` (the fuzzy PID with its config overrides)."""
+    ``gains``: 'fuzzy', 'fixed', or one of ``GAIN_ABLATIONS`` (the fuzzy PID with its config overrides);
+    ``ultimate``: the config's (Ku, Tu), if already measured (not with a ``GAIN_ABLATIONS`` entry, whose
+    overrides may change them)."""
     if gains in GAIN_ABLATIONS:
+        if ultimate is not None:
+            raise ValueError(f"{gains} overrides the control config: its Ku, Tu cannot be given")
         cfg = {**cfg, "control": cfg["control"] | GAIN_ABLATIONS[gains]}
         gains = "fuzzy"
     arm = arm_at_home(cfg)
@@ -276,7 +281,7 @@ def run_control(cfg: dict, net, plant_kind: str, target: str, gains: str) -> Tra
     plant = model if plant_kind == "narx" else _Continue(arm)
     n = cfg["control"]["iterations"]
     ref = np.tile(target_of(cfg, target), (n + 1, 1))
-    ctl = controller(cfg, net, model.x0, gains)
+    ctl = controller(cfg, net, model.x0, gains, ultimate)
     return run_closed_loop(plant, ctl, ref, n, rng_for(cfg["seed"], f"{plant_kind}_{target}_{gains}"))
 
 
@@ -432,7 +437,8 @@ def seed_row(cfg: dict, seed: int) -> dict:
            **{f"Tu_{a}_s": float(tu[i]) for i, a in enumerate("xyz")}}  # fmt: skip
     runs = {}
     for target in ("near", "far"):
-        m = response_metrics(run_control(cfg, net, "narx", target, "fuzzy"), cfg["control"]["settle_band_mm"])
+        traj = run_control(cfg, net, "narx", target, "fuzzy", (ku, tu))
+        m = response_metrics(traj, cfg["control"]["settle_band_mm"])
         runs[f"narx_{target}_fuzzy"] = m
         row |= {f"{target}_{k}": v for k, v in m.items()}
     fit = {f"validation_free_run_{a}": {"rmse_mm": float(rmse_mm[i])} for i, a in enumerate("xyz")}
