@@ -71,8 +71,9 @@ def _allowed(error: jsonschema.ValidationError) -> str:
         return f"allowed keys: {sorted(s.get('properties', {}))}"
     if error.validator == "enum":
         return f"allowed values: {s['enum']}"
+    finite = "number" in (s["type"] if isinstance(s.get("type"), list) else [s.get("type")])
     parts = [
-        f"{k} {s[k]}" + (" (finite)" if k == "type" and "number" in str(s[k]) else "")
+        f"{k} {s[k]}" + (" (finite)" if k == "type" and finite else "")
         for k in ("type", "minimum", "exclusiveMinimum", "maximum", "exclusiveMaximum")
         if k in s
     ]
