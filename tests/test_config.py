@@ -66,14 +66,15 @@ def test_command_line_scalars_get_their_yaml_types():
     assert typed(raw) == {"seed": 4, "mpc": {"R": 0.5, "polish": False}, "tags": ["a", 2]}
 
 
-def number_keys(schema: dict, root: dict, path=()):
-    """Every dotted path in a schema whose value is a JSON ``number`` (following ``$ref`` into ``$defs``)."""
+def schema_keys(schema: dict, root: dict, path=()):
+    """(key path, its schema) of every key of a schema, nested objects included (``$ref`` followed into
+    ``$defs``)."""
     if "$ref" in schema:
         schema = root["$defs"][schema["$ref"].rsplit("/", 1)[1]]
-    if schema.get("type") == "number":
-        yield path
+    if path:
+        yield path, schema
     for key, sub in schema.get("properties", {}).items():
-        yield from number_keys(sub, root, (*path, key))
+        yield from schema_keys(sub, root, (*path, key))
 
 
 PAPERS = ("p1_kmpc", "p2_narx_fuzzy", "p3_dc_motor", "p4_bcm_hybrid")
@@ -87,7 +88,7 @@ def test_every_number_key_refuses_nan_and_infinities_naming_the_key(repo, paper,
     from common.config import load_yaml
 
     schema = load_yaml((repo / "papers" / paper / "config.schema.yaml").read_text())
-    keys = list(number_keys(schema, schema))
+    keys = [path for path, s in schema_keys(schema, schema) if s.get("type") == "number"]
     assert keys, f"{paper}'s schema has no number keys"
     for path in keys:
         override: dict = {}
@@ -114,16 +115,6 @@ def test_a_key_declared_any_number_takes_nan():
 UNBOUNDED = {("seed",): "a seed picks which draws are made, not how many"}
 
 
-def amount_keys(schema: dict, root: dict, path=()):
-    """(dotted path, schema) of every integer key and every run length (``duration_s``) in a schema."""
-    if "$ref" in schema:
-        schema = root["$defs"][schema["$ref"].rsplit("/", 1)[1]]
-    if schema.get("type") == "integer" or (path and path[-1].endswith("duration_s")):
-        yield path, schema
-    for key, sub in schema.get("properties", {}).items():
-        yield from amount_keys(sub, root, (*path, key))
-
-
 @pytest.mark.parametrize("paper", PAPERS)
 def test_every_amount_of_work_has_a_maximum(repo, paper):
     """A typo such as ``preposition_steps: 1e9`` must stop before it starts a run of days: every integer
@@ -134,8 +125,10 @@ def test_every_amount_of_work_has_a_maximum(repo, paper):
     schema = load_yaml((repo / "papers" / paper / "config.schema.yaml").read_text())
     unbounded = [
         ".".join(path)
-        for path, s in amount_keys(schema, schema)
-        if path not in UNBOUNDED and not ({"maximum", "exclusiveMaximum", "const", "enum"} & set(s))
+        for path, s in schema_keys(schema, schema)
+        if (s.get("type") == "integer" or path[-1].endswith("duration_s"))  # an amount of work
+        and path not in UNBOUNDED
+        and not ({"maximum", "exclusiveMaximum", "const", "enum"} & set(s))
     ]
     assert not unbounded, f"{paper}: no maximum for {unbounded}"
     with pytest.raises(ConfigError, match="preposition_steps"):
