@@ -213,3 +213,56 @@ def test_the_controller_leaves_eq11_to_the_valves_unless_it_clips_per_channel(mo
     applied, eps = saturate(out["per_channel"], 2.0)
     assert eps == 1.0
     np.testing.assert_allclose(applied, np.clip(p_hat, 0.0, 2.0))
+
+
+def test_eq9_output_change_term_enters_the_sl_gradient_as_written(rng):
+    """W2 of the H-O sub-network zeroes the gradient of eq. (9)'s risk 1/2 ||T - Ha W2||^2 + 1/2 lambda
+    (||W2||^2 + sum_l ||r_(l+1) - r_l||^2), computed here by central differences on the risk itself;
+    without the Delta Omega term that gradient is not zero at the plain damped least squares."""
+    from papers.p4_bcm_hybrid.networks import sl_output_weights
+
+    Ha = np.hstack([rng.uniform(0, 1, (40, 5)), np.ones((40, 1))])
+    T = rng.normal(size=(40, 2))
+    lam = 0.3
+
+    def risk(W):
+        r = Ha @ W
+        return 0.5 * np.sum((T - r) ** 2) + 0.5 * lam * (np.sum(W**2) + np.sum(np.diff(r, axis=0) ** 2))
+
+    def gradient(W, h=1e-6):
+        g = np.zeros_like(W)
+        for idx in np.ndindex(W.shape):
+            d = np.zeros_like(W)
+            d[idx] = h
+            g[idx] = (risk(W + d) - risk(W - d)) / (2 * h)
+        return g
+
+    np.testing.assert_allclose(gradient(sl_output_weights(Ha, T, lam, output_change=True)), 0.0, atol=1e-6)
+    assert np.abs(gradient(sl_output_weights(Ha, T, lam, output_change=False))).max() > 1e-2
+
+
+def test_p0_selection_returns_the_in_range_solution_of_least_pressure_variation():
+    """A known answer: linear pressures P = A x + b over parameters x whose solutions for the target are
+    C x = d. The selection must return the QP's solution min ||P - reference||^2, C x = d, 0 <= P <= 2,
+    solved independently by cvxpy; here the nearest solution to the reference is out of range, so the
+    answer lies on the range's edge, and the network's own set (x0) is out of range too."""
+    import cvxpy as cp
+
+    from papers.p4_bcm_hybrid.control import least_variation_pressures
+
+    A = np.array([[1.0, 0.0, 0.5], [0.0, 1.0, 0.5], [1.0, 1.0, 0.0], [0.5, 0.0, 1.0]])
+    b = np.array([0.2, -0.1, 0.0, 0.3])
+    C, d = np.array([[1.0, -1.0, 0.5]]), np.array([0.4])
+    reference = np.array([3.5, 0.0, 1.0, 3.5])
+    x0 = np.array([0.4, 0.0, 0.0])
+    assert np.min(A @ x0 + b) < 0.0  # the start's set is out of range
+    x = cp.Variable(3)
+    P = A @ x + b
+    cp.Problem(cp.Minimize(cp.sum_squares(P - reference)), [C @ x == d, P >= 0, P <= 2]).solve()
+    chosen = least_variation_pressures(lambda X: X @ A.T + b, lambda x: C @ x - d, x0, reference, 2.0,
+                                       bounds=[(-5.0, 5.0)] * 3)  # fmt: skip
+    assert chosen.feasible
+    np.testing.assert_allclose(chosen.pressures, P.value, atol=1e-5)
+    free = cp.Variable(3)
+    cp.Problem(cp.Minimize(cp.sum_squares(A @ free + b - reference)), [C @ free == d]).solve()
+    assert np.max(A @ free.value + b) > 2.0  # the range is what moved the answer

@@ -5,7 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import least_squares
+from scipy.optimize import least_squares, minimize
 
 from common.nn import FittedNet, input_jacobian
 from papers.p4_bcm_hybrid.kinematics import arc_to_point, bellow_lengths, compose_posture
@@ -24,7 +24,7 @@ def nn_to_arc(v: np.ndarray) -> np.ndarray:
     return np.stack([s, np.arctan2(by, bx), np.hypot(bx, by) / s], axis=-1)
 
 
-POSTURE_SELECTIONS = ("nearest_network", "nearest_previous", "none")
+POSTURE_SELECTIONS = ("network", "nearest_network", "nearest_previous")
 
 
 @dataclass
@@ -32,18 +32,17 @@ class HybridIK:
     """Fig. 8: NN_1 tip x2 -> (x1, x2'); NN_2 x1 -> xi_1; NN_3 x2' -> xi_2; lengths by eq. (2) inverted.
     The total length is then restored to L (the central wire) by shifting both segments' lengths.
 
-    Which posture (Sec. III-B): the tip -> posture map is many-valued, and eq. (9) adds "the penalty term"
-    on the change of the postures, lambda (||dx1||^2 + ||dx2'||^2), with the bounds
-    Omega_min <= Omega <= Omega_max, "to select a particular solution from multiple possible solutions":
-    "for a given initial tip pose and segment backbone shapes, the neighborhood pose on the robot tip
-    trajectory is optimally selected". ``select`` names the reading:
+    Which posture (Sec. III-B): the tip -> posture map is many-valued, and eq. (9) puts "the penalty term"
+    lambda (||dx1||^2 + ||dx2'||^2) into NN_1's SL training risk "to select a particular solution from
+    multiple possible solutions" (``train_separate_learning``). ``select`` names the reading:
 
-    - ``"nearest_network"`` (the method): the posture, within NN_1's output range (the bounds), that reaches
-      the tip (eqs. 4-7, ``compose_posture``) with the central wire's total length, nearest in that penalty
-      to NN_1's own output for the target (its neighbourhood);
-    - ``"nearest_previous"`` (an ablation): the same, nearest to the posture selected at the previous path
-      point (NN_1's output where there is none); it drifts along the family of postures that reach a tip;
-    - ``"none"`` (an ablation): NN_1's output as it is, an average over the postures of similar tips.
+    - ``"network"`` (the method): NN_1's output as it is, trained with eq. (9); no posture solved at run time;
+    - ``"nearest_network"`` (a reading): a numerical IK at run time, which the text does not use: the posture,
+      within NN_1's output range (the bounds Omega_min, Omega_max), that reaches the tip (eqs. 4-7,
+      ``compose_posture``) with the central wire's total length, nearest in eq. (9)'s penalty to NN_1's
+      own output for the target;
+    - ``"nearest_previous"`` (a reading): the same, nearest to the posture selected at the previous path
+      point (NN_1's output where there is none); it drifts along the family of postures that reach a tip.
     """
 
     nn1: SigmoidNet
@@ -52,7 +51,7 @@ class HybridIK:
     d: float
     total_length: float
     penalty: float = 1e-3
-    select: str = "nearest_network"
+    select: str = "network"
 
     def posture(self, tip, previous=None) -> np.ndarray:
         """(x1, x2') for one target tip, selected as the class docstring says."""
@@ -60,7 +59,7 @@ class HybridIK:
             raise ValueError(f"unknown posture selection {self.select!r}; allowed: {POSTURE_SELECTIONS}")
         tip = np.asarray(tip, float)
         guess = self.nn1.predict(tip[None, :])[0]
-        if self.select == "none":
+        if self.select == "network":
             return guess
         lo, hi = self.nn1.y_map.lo, self.nn1.y_map.hi  # Omega_min, Omega_max: the trained range
         use_previous = self.select == "nearest_previous" and previous is not None
@@ -68,11 +67,33 @@ class HybridIK:
         weight = np.sqrt(self.penalty)
 
         def residual(q):
-            x1, x2p = q[:3], q[3:]
-            length = arc_to_point(x1)[0] + arc_to_point(x2p)[0] - self.total_length
-            return np.r_[compose_posture(x1, x2p) - tip, length, weight * (q - anchor)]
+            return np.r_[self.reach_residual(q, tip), weight * (q - anchor)]
 
         return least_squares(residual, np.clip(anchor, lo, hi), bounds=(lo, hi), xtol=1e-10).x
+
+    def reach_residual(self, q, tip) -> np.ndarray:
+        """[mm] The PCC tip of posture q = (x1, x2') minus the target (eqs. 4-7), and s1 + s2 - L."""
+        x1, x2p = q[:3], q[3:]
+        length = arc_to_point(x1)[0] + arc_to_point(x2p)[0] - self.total_length
+        return np.r_[compose_posture(x1, x2p) - tip, length]
+
+    def nominal_pressures(
+        self, tip, posture, pressure_net, common_mode, reference, p_max: float
+    ) -> NominalPressures:
+        """Sec. IV-B's P0 of least pressure variation from ``reference`` among the solutions for ``tip``: the
+        postures reaching it (within NN_1's output range), each with the pressure network's set for its
+        lengths moved along ``common_mode`` (the pressure direction that moves no length, or zeros), from
+        the IK's ``posture`` (``least_variation_pressures``); parameters (x1, x2', c)."""
+        n = np.asarray(common_mode, float)
+
+        def pressure_of(X):
+            return pressure_net.predict(self.lengths_of(X[:, :6])) + X[:, 6:7] * n
+
+        lo, hi = self.nn1.y_map.lo, self.nn1.y_map.hi
+        x0 = np.r_[np.clip(posture, lo, hi), 0.0]
+        bounds = [*zip(lo, hi, strict=True), (-p_max, p_max)]  # the common mode: less than the range
+        reach = lambda x: self.reach_residual(x[:6], tip)  # noqa: E731
+        return least_variation_pressures(pressure_of, reach, x0, reference, p_max, bounds)
 
     def lengths_of(self, postures) -> np.ndarray:
         """The six bellow lengths of postures (n, 6) by NN_2, NN_3 and eq. (2) inverted, total length L."""
@@ -99,6 +120,60 @@ def length_jacobian(forward_net: FittedNet, pressures: np.ndarray, block_diagona
         J[:3, 3:] = 0.0
         J[3:, :3] = 0.0
     return J
+
+
+P0_SELECTIONS = ("least_variation", "least_norm", "network")
+
+
+@dataclass
+class NominalPressures:
+    """A step's nominal pressure set P0 (Sec. IV-B), the parameters it was found at, and whether a set in
+    [0, p_max] that reaches the target was found (else the start's, for eq. 11 to saturate)."""
+
+    pressures: np.ndarray
+    parameters: np.ndarray
+    feasible: bool
+
+
+def least_variation_pressures(
+    pressure_of, reach_residual, x0, reference, p_max: float, bounds
+) -> NominalPressures:
+    """Sec. IV-B's selection of P0: "Since multiple solutions may exist for the desired tip pose, a penalty
+    regularization is performed to select an optimal actuation pressure set ... [the] Euclidian norm ... the
+    minimum pressure variation required to reach a target position".
+
+    Over the parameters x of the solutions (``pressure_of(X)`` the pressure sets of a batch X (k, len(x)),
+    ``reach_residual(x)`` zero where x reaches the target, ``bounds`` a (low, high) per parameter), from
+    ``x0``: min ||P(x) - reference||^2 s.t. reach_residual(x) = 0 and 0 <= P(x) <= p_max (Sec. IV-A's
+    range), by SLSQP, dP/dx by forward differences in one batch. Where it finds none, x0 and its pressures,
+    ``feasible`` False."""
+    x0 = np.asarray(x0, float)
+    reference = np.asarray(reference, float)
+    cache: dict[bytes, tuple[np.ndarray, np.ndarray]] = {}
+
+    def pressures(x):  # P(x) and dP/dx (6, len(x)), once per point for the objective and the range
+        key = np.asarray(x, float).tobytes()
+        if key not in cache:
+            h = 1e-7 * np.maximum(1.0, np.abs(x))
+            P = pressure_of(np.vstack([x, x + np.diag(h)]))
+            cache[key] = (P[0], ((P[1:] - P[0]) / h[:, None]).T)
+        return cache[key]
+
+    def variation(x):
+        return float(np.sum((pressures(x)[0] - reference) ** 2))
+
+    def variation_gradient(x):
+        P, dP = pressures(x)
+        return 2.0 * dP.T @ (P - reference)
+
+    in_range = {"type": "ineq", "fun": lambda x: np.r_[pressures(x)[0], p_max - pressures(x)[0]],
+                "jac": lambda x: np.vstack([pressures(x)[1], -pressures(x)[1]])}  # fmt: skip
+    result = minimize(variation, x0, jac=variation_gradient, method="SLSQP", bounds=bounds,
+                      constraints=[{"type": "eq", "fun": reach_residual}, in_range],
+                      options={"maxiter": 200, "ftol": 1e-10})  # fmt: skip
+    if not result.success:
+        return NominalPressures(pressure_of(x0[None, :])[0], x0, False)
+    return NominalPressures(pressure_of(result.x[None, :])[0], result.x, True)
 
 
 GAIN_RULES = ("accumulating", "reset")
@@ -182,7 +257,8 @@ class CascadedPI:
         if self.integral == "per_update_step":
             self.e_int = np.zeros(6)
         self.l_d = np.asarray(l_d, float)
-        H = J.T @ J
+        H = J @ J.T  # what J = C A^(n-1) B makes of eq. (36)'s C A^(n-1) B J^T; the text names it J^T J,
+        # which for a square J has the same eigenvalues, so conditions (43)-(44) take the same values
         eta1, eta2 = self.eta * float(e_t @ e_t), self.eta * float(i_t @ i_t)  # eq. (30)
         eye, scale = np.eye(6), np.linalg.norm(self.K_P0)
         self.checks.append({

@@ -11,7 +11,13 @@ import numpy as np
 from common.nn import FittedNet
 from common.simulate import Trajectory, run_closed_loop
 from common.workflow import rng_for
-from papers.p4_bcm_hybrid.control import CascadedPI, HybridIK, arc_to_nn
+from papers.p4_bcm_hybrid.control import (
+    P0_SELECTIONS,
+    CascadedPI,
+    HybridIK,
+    arc_to_nn,
+    length_jacobian,
+)
 from papers.p4_bcm_hybrid.kinematics import arc_parameters, forward, posture_from_rigid_bodies
 from papers.p4_bcm_hybrid.networks import SigmoidNet, train_mlp_momentum, train_separate_learning
 from papers.p4_bcm_hybrid.plant import PneumaticTrunk, make_plant, saturate
@@ -141,7 +147,15 @@ def table1_trainings(cfg: dict, train: dict, val: dict, name: str, algo: str, pr
         t0 = time.perf_counter()
         if algo == "SL":
             _, info = train_separate_learning(
-                X, T, h, rng, lam=c["sl_lambda"], iterations=c["sl_iterations"], X_val=Xv, T_val=Tv
+                X,
+                T,
+                h,
+                rng,
+                lam=c["sl_lambda"],
+                iterations=c["sl_iterations"],
+                X_val=Xv,
+                T_val=Tv,
+                output_change=c["sl_output_change"],
             )
         else:
             _, info = train_mlp_momentum(X, T, h, rng, learning_rate=c["mlp_learning_rate"],
@@ -187,7 +201,8 @@ def fit_sl_network(cfg: dict, train: dict, val: dict, name: str, size: int):
     c = cfg["networks"]
     (X, T), (Xv, Tv) = network_data(cfg, train)[name], network_data(cfg, val)[name]
     net, _ = train_separate_learning(X, T, size, rng_for(cfg["seed"], f"{name}_final"), lam=c["sl_lambda"],
-                                     iterations=c["sl_iterations"], X_val=Xv, T_val=Tv)  # fmt: skip
+                                     iterations=c["sl_iterations"], X_val=Xv, T_val=Tv,
+                                     output_change=c["sl_output_change"])  # fmt: skip
     return net
 
 
@@ -284,12 +299,13 @@ def double_circle_path(cfg: dict, tips: np.ndarray) -> dict[str, np.ndarray]:
     """Sec. VI-B: a 46 mm circle inside the workspace (clockwise) and a 25.5 mm one beside it outside
     (anticlockwise), from their touching point, where "the tip of the trunk is initially positioned". Placed
     by the text's rule on the simulated workspace: the touching point at the factorial workspace's reach
-    along +x at height z (``workspace_reach``), so that the first circle lies inside it and the second
-    outside; the base moves out along x only as far as needed to keep every relative target within the
-    touching point's radius."""
+    along +x at height z (``workspace_reach``; ``touch_inset_mm`` inside it, 0 by the rule), so that the
+    first circle lies inside it and the second outside; the base moves out along x only as far as needed
+    to keep every relative target within the touching point's radius."""
     c = cfg["paths"]["double_circle"]
     r1, r2 = c["diameter1_mm"] / 2, c["diameter2_mm"] / 2
-    touch = workspace_reach(tips, c["z_mm"], 0.0, c["workspace_band_mm"], c["workspace_sector_deg"])
+    reach = workspace_reach(tips, c["z_mm"], 0.0, c["workspace_band_mm"], c["workspace_sector_deg"])
+    touch = reach - c["touch_inset_mm"]
     a = np.deg2rad(np.arange(0, 361, c["step_deg"]))
     big = np.column_stack([touch - r1 + r1 * np.cos(a), -r1 * np.sin(a)])  # clockwise from the touching point
     small = np.column_stack([touch + r2 - r2 * np.cos(a), -r2 * np.sin(a)])  # anticlockwise
@@ -355,25 +371,52 @@ class MobileTrunk:
 class PathTracker:
     """Sec. VI's controller: at the start of each update step (every ``n`` samples) the hybrid IK gives the
     desired lengths for the target relative to the base (``r`` = target [mm], base (x, y) [mm]), its
-    posture selected by eq. (9) (``HybridIK.posture``, given the previous step's), and the pressure network
-    the nominal P0; open
-    loop holds P0 for the step, closed loop runs the cascaded PI from it. The base is commanded to the
-    reference's position. ``desired`` and ``postures`` keep each step's lengths and posture."""
+    posture selected as ``HybridIK.posture`` says (given the previous step's), and the pressure network the
+    nominal P0, chosen among the solutions for the target by ``p0_selection``: ``"least_variation"`` (Sec.
+    IV-B, the method) of least variation from the pressures the valves hold as the step starts (zero at the
+    run's start, the trunk at rest), ``"least_norm"`` (a reading) from zero gauge pressure (both by
+    ``HybridIK.nominal_pressures``, which moves the posture and so the desired lengths), ``"network"`` (a
+    reading) the network's own for the IK's lengths. Open loop holds P0 for the step, closed loop
+    runs the cascaded PI from it. The base is commanded to the reference's position. ``desired``,
+    ``postures`` and ``p0_feasible`` keep each step's lengths, posture and whether its P0 is in range."""
 
     references = ("target_x_mm", "target_y_mm", "target_z_mm", "base_target_x_mm", "base_target_y_mm")
 
-    def __init__(self, ik: HybridIK, pressure_net, pi: CascadedPI | None, n: int, p_max: float):
-        self.ik, self.pressure_net, self.pi, self.n, self.p_max = ik, pressure_net, pi, int(n), p_max
+    def __init__(self, ik: HybridIK, pressure_net, forward_net, pi: CascadedPI | None, n: int, p_max: float,
+                 p0_selection: str = "least_variation"):  # fmt: skip
+        if p0_selection not in P0_SELECTIONS:
+            raise ValueError(f"unknown P0 selection {p0_selection!r}; allowed: {P0_SELECTIONS}")
+        self.ik, self.pressure_net, self.forward_net, self.pi = ik, pressure_net, forward_net, pi
+        self.n, self.p_max, self.p0_selection = int(n), p_max, p0_selection
 
     def reset(self) -> None:
-        self.k, self.epsilon, self.desired, self.postures = 0, 1.0, [], []
+        self.k, self.epsilon, self.desired, self.postures, self.p0_feasible = 0, 1.0, [], [], []
+        self.p_hat = np.zeros(6)
+
+    def nominal_pressures(self, target, l_d: np.ndarray, posture: np.ndarray) -> tuple[np.ndarray, ...]:
+        """P0, the lengths and the posture it is for: the network's for the IK's lengths (``"network"``), or
+        the selection of ``HybridIK.nominal_pressures``, the common mode taken from the forward network's
+        full J (eq. 21) at the network's P0: its right singular vector of the smallest singular value, where
+        that value is below 1 % of the largest."""
+        p_net = self.pressure_net.predict(l_d[None, :])[0]
+        if self.p0_selection == "network":
+            self.p0_feasible.append(bool(np.all((p_net >= 0.0) & (p_net <= self.p_max))))
+            return p_net, l_d, posture
+        held = saturate(self.p_hat, self.p_max)[0] if self.p0_selection == "least_variation" else np.zeros(6)
+        _, sv, Vt = np.linalg.svd(length_jacobian(self.forward_net, p_net, block_diagonal=False))
+        common_mode = Vt[-1] if sv[-1] < 1e-2 * sv[0] else np.zeros(6)
+        chosen = self.ik.nominal_pressures(target, posture, self.pressure_net, common_mode, held, self.p_max)
+        self.p0_feasible.append(chosen.feasible)
+        q = chosen.parameters[:6]
+        return chosen.pressures, self.ik.lengths_of(q)[0], q
 
     def step(self, y, r) -> np.ndarray:
         l_a, target, base = np.asarray(y[:6], float), np.asarray(r[:3], float), np.asarray(r[3:5], float)
         if self.k % self.n == 0:
             previous = self.postures[-1] if self.postures else None
-            l_d, posture = self.ik.lengths(target - np.append(base, 0.0), previous)
-            self.p_hat = self.pressure_net.predict(l_d[None, :])[0]
+            relative = target - np.append(base, 0.0)
+            l_d, posture = self.ik.lengths(relative, previous)
+            self.p_hat, l_d, posture = self.nominal_pressures(relative, l_d, posture)
             self.desired.append(l_d)
             self.postures.append(posture)
             if self.pi is not None:
@@ -408,7 +451,8 @@ def run_path(
     n = int(1.0 / update_hz / dt + 1e-9)  # control periods per update step: 40, 60 (3 s at "0.33 Hz"), 100
     p_max = cfg["plant"]["max_pressure_bar"]
     pi = cascaded_pi(cfg, nets) if closed_loop else None
-    tracker = PathTracker(hybrid_ik(cfg, nets), nets["pressure"], pi, n, p_max)
+    tracker = PathTracker(hybrid_ik(cfg, nets), nets["pressure"], nets["forward"], pi, n, p_max,
+                          cfg["controller"]["p0_selection"])  # fmt: skip
     pre = cfg["paths"]["preposition_steps"]
     points = np.hstack([path["targets"], path["base"]])
     points = np.vstack([np.repeat(points[:1], pre, axis=0), points])
@@ -425,6 +469,7 @@ def run_path(
         "lengths": traj.extras["lengths_mm"][1:].reshape(len(points), n, 6)[timed],
         "desired": np.array(tracker.desired)[timed],
         "postures": np.array(tracker.postures)[timed],
+        "p0_feasible": np.array(tracker.p0_feasible)[timed],
         "step_s": np.array(n * dt),
         "preposition_steps": np.array(pre),
         **{k: v for k, v in path.items() if k in ("circle", "centres", "radii", "touch_x_mm")},

@@ -1,5 +1,6 @@
 """p4's path-error table, one row per path part of each run (Figs. 13, 17, 20): the e_n range and mean,
-|e_n| of eq. (49), the radial error in mm, the 3-D tip error, the travel time, the convergence conditions
+|e_n| of eq. (49), the radial error in mm, the 3-D tip error, the travel time, the share of update steps whose
+P0 the selection of Sec. IV-B found in range, the convergence conditions
 (43)-(44) and how far the gains moved. Rule p4_tables and the seed row (``sweep``) both build it here."""
 
 from __future__ import annotations
@@ -46,6 +47,7 @@ def path_error_rows(cfg: dict, runs: dict[str, dict]) -> list[dict]:
                     "tip_error_mean_mm": float(tip_err.mean()),
                     "tip_error_max_mm": float(tip_err.max()),
                     "travel_time_s": (len(tip_err) - 1) * float(run["step_s"]),
+                    "p0_in_range": float(np.mean(run["p0_feasible"])),
                     **{f"{k}_{stat}": float(f(run[k])) if k in run else float("nan")
                        for k, stat, f in GAIN_SUMMARIES},
                 }
