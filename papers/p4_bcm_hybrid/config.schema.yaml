@@ -62,15 +62,17 @@ properties:
   networks:
     type: object
     additionalProperties: false
-    required: [training_poses, posture_selection, hidden_min, hidden_max, hidden_step, sl_lambda, sl_iterations, mlp_learning_rate, mlp_momentum,
+    required: [training_poses, posture_selection, hidden_min, hidden_max, hidden_step, sl_lambda, sl_output_change, sl_iterations,
+               mlp_learning_rate, mlp_momentum,
                mlp_epochs, lm_hidden, lm_epochs]
     properties:
       training_poses: {enum: [rigid_bodies, pcc_of_lengths]}
-      posture_selection: {enum: [nearest_network, nearest_previous, none]}
+      posture_selection: {enum: [network, nearest_network, nearest_previous]}
       hidden_min: {type: integer, minimum: 1, maximum: 128}  # within hidden_max's bound
       hidden_max: {type: integer, minimum: 1, maximum: 128}  # 4 x Table 1's grid up to 32
       hidden_step: {type: integer, minimum: 1, maximum: 128}  # the grid's count is bounded by hidden_max
       sl_lambda: {$ref: "#/$defs/nonneg"}
+      sl_output_change: {type: boolean}
       sl_iterations: {type: integer, minimum: 1, maximum: 400}  # 10 x the default's 40 rounds
       mlp_learning_rate: {$ref: "#/$defs/pos"}
       mlp_momentum: {type: number, minimum: 0, exclusiveMaximum: 1}
@@ -80,12 +82,13 @@ properties:
   controller:
     type: object
     additionalProperties: false
-    required: [eta, w_p, w_i, block_diagonal_jacobian, gain_rule, integral, anti_windup, saturation, k0]
+    required: [eta, w_p, w_i, block_diagonal_jacobian, gain_rule, integral, anti_windup, saturation, p0_selection, k0]
     properties:
       gain_rule: {enum: [accumulating, reset]}
       integral: {enum: [run_long, per_update_step]}
       anti_windup: {type: boolean}
       saturation: {enum: [eq11, per_channel]}
+      p0_selection: {enum: [least_variation, least_norm, network]}
       eta: {$ref: "#/$defs/pos"}
       w_p: {$ref: "#/$defs/nonneg"}
       w_i: {$ref: "#/$defs/nonneg"}
@@ -105,12 +108,13 @@ properties:
       double_circle:
         type: object
         additionalProperties: false
-        required: [diameter1_mm, diameter2_mm, z_mm, step_deg, workspace_band_mm, workspace_sector_deg]
+        required: [diameter1_mm, diameter2_mm, z_mm, step_deg, workspace_band_mm, workspace_sector_deg, touch_inset_mm]
         properties:
           diameter1_mm: {$ref: "#/$defs/pos"}
           diameter2_mm: {$ref: "#/$defs/pos"}
           workspace_band_mm: {$ref: "#/$defs/pos"}
           workspace_sector_deg: {$ref: "#/$defs/pos"}
+          touch_inset_mm: {type: number, minimum: 0, maximum: 100}  # inside the reach; the circles are 46 + 25.5 mm
           z_mm: {type: number}
           step_deg: {$ref: "#/$defs/pos"}
       lissajous:

@@ -37,8 +37,9 @@ networks:                            # Sec. III-B, V-A, Table 1
   hidden_min: 2
   hidden_max: 32
   hidden_step: 2
-  sl_lambda: 0.001                   # Sec. III-B: eq. (9)'s penalty lambda (training and posture selection)
-  posture_selection: nearest_network # eq. (9): the posture reaching the tip nearest NN_1's; README
+  sl_lambda: 0.001                   # Sec. III-B: eq. (9)'s penalty lambda
+  sl_output_change: true             # eq. (9)'s Delta Omega: the output's change between consecutive scenarios
+  posture_selection: network         # NN_1's output, trained with eq. (9); nearest_network: run-time IK (reading)
   sl_iterations: 40
   mlp_learning_rate: 0.01            # Sec. V-A grid search
   mlp_momentum: 0.5
@@ -56,13 +57,15 @@ controller:                          # Sec. IV-B, V-B
                                      # position control); run_long: from the run's start (a reading)
   anti_windup: true                  # e_I held while the pressures are saturated (not in the text; a reading)
   saturation: eq11                   # Sec. IV-A: P_hat scaled by eq. (11) in the valves; per_channel (a reading)
-  k0: 0.02                           # base gains K_P0 = k0 J^+, K_I0 = 0: critical damping with the pressure lag
+  p0_selection: least_variation      # Sec. IV-B: P0 of least pressure variation from the held pressures, in range
+  k0: 0.02                           # base gains K_P0 = k0 J^+ and K_I0 = 0 (not in the text): critical damping with the lag
 
 paths:                               # Sec. VI; the runs and their update rates are named in registry.py
   circle: {radius_mm: 115.0, z_mm: 165.0, step_deg: 10}
   preposition_steps: 2               # untimed update steps at a path's first point before the run (Sec. VI-B)
   double_circle: {diameter1_mm: 46.0, diameter2_mm: 25.5, z_mm: 165.0, step_deg: 15,
-                  workspace_band_mm: 10.0, workspace_sector_deg: 10.0}  # touching point on the workspace's reach
+                  workspace_band_mm: 10.0, workspace_sector_deg: 10.0,  # touching point on the workspace's reach,
+                  touch_inset_mm: 0.0}  # ... this far inside it (0: on it, the text's rule; more: a reading)
   lissajous: {points: 193, A1: 0.0, B1: 100.0, A2: 100.0, B2: -200.0, a: 2.0, b: 1.0, delta: 1.5707963, z_mm: 180.0}
 
 table2_cited:                        # Table 2 of p4, transcribed: printed beside this project's row

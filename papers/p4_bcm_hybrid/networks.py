@@ -9,6 +9,7 @@ from pathlib import Path
 
 import numpy as np
 
+from common.finite import require_finite
 from common.nn import MinMax
 
 
@@ -72,15 +73,39 @@ def _mse(net: SigmoidNet, Xn, Tn) -> float:
     return float(np.mean((net.forward_normalised(Xn) - Tn) ** 2))
 
 
+def sl_output_weights(Ha: np.ndarray, Tn: np.ndarray, lam: float, output_change: bool) -> np.ndarray:
+    """The H-O sub-network's W2, the minimiser of eq. (9): 1/2 sum_l ||T_l - r_l||^2 + 1/2 lambda
+    (||W2||^2 + Delta Omega) with r = [H 1] W2, Delta Omega = sum_l ||r_(l+1) - r_l||^2 the squared change
+    of the output (x1 and x2' for NN_1, xi for NN_2 and NN_3) from one training scenario to the next
+    (``output_change``; the training samples in the order the campaign took them; without it the plain
+    damped least squares). Its gradient,
+    -Ha^T (T - Ha W2) + lambda W2 + lambda (D Ha)^T (D Ha) W2, vanishes at the solution of
+    (Ha^T Ha + lambda I + lambda (D Ha)^T (D Ha)) W2 = Ha^T T."""
+    A = Ha.T @ Ha + lam * np.eye(Ha.shape[1])
+    if output_change:
+        DH = np.diff(Ha, axis=0)
+        A = A + lam * (DH.T @ DH)
+    return np.linalg.solve(A, Ha.T @ Tn)
+
+
 def train_separate_learning(
-    X, T, n_hidden: int, rng, lam: float = 1e-3, iterations: int = 60, X_val=None, T_val=None
+    X,
+    T,
+    n_hidden: int,
+    rng,
+    lam: float = 1e-3,
+    iterations: int = 60,
+    X_val=None,
+    T_val=None,
+    output_change: bool = True,
 ) -> tuple[SigmoidNet, dict]:
     """The layer-by-layer "separate learning" (SL) scheme p4 cites [48] and describes (Sec. III-B).
 
     Inferred from p4's description (it does not spell the algorithm out): the network is split into the
     hidden->output and input->hidden sub-networks, trained in turn. (1) H-O: with the hidden outputs H
-    fixed, W2 minimises ||[H 1] W2 - T||^2 + lambda ||W2||^2 (eq. 9's empirical risk with the penalty;
-    damped least squares). (2) The ideal hidden values H* minimise ||H* W2 - T||^2 + lambda ||H* - H||^2
+    fixed, W2 minimises eq. (9)'s risk, the penalty lambda on ||W2||^2 and on the output's change between
+    consecutive training scenarios (``sl_output_weights``; ``output_change=False`` drops that term, a
+    reading). (2) The ideal hidden values H* minimise ||H* W2 - T||^2 + lambda ||H* - H||^2
     per sample (a Newton step on the risk with respect to H), clipped into the sigmoid's range. (3) I-H:
     W1 fits the pre-activations logit(H*) by damped least squares. Repeated ``iterations`` times; the
     weights with the lowest validation (or training) MSE are kept. No random hidden targets, no
@@ -95,13 +120,12 @@ def train_separate_learning(
         (x_map.forward(np.atleast_2d(X_val)), y_map.forward(np.atleast_2d(T_val))) if has_val else (Xn, Tn)
     )
     W1 = rng.normal(0.0, 1.0 / np.sqrt(Xa.shape[1]), size=(Xa.shape[1], n_hidden))
-    eye_h = np.eye(n_hidden + 1)
     eye_x = np.eye(Xa.shape[1])
     best, best_mse, history = None, np.inf, []
     for _ in range(iterations):
         H = _sigmoid(Xa @ W1)
         Ha = np.hstack([H, np.ones((len(H), 1))])
-        W2 = np.linalg.solve(Ha.T @ Ha + lam * eye_h, Ha.T @ Tn)
+        W2 = sl_output_weights(Ha, Tn, lam, output_change)
         net = SigmoidNet(W1.copy(), W2, x_map, y_map)
         v = _mse(net, Xv, Tv)
         history.append((_mse(net, Xn, Tn), v))
@@ -111,6 +135,7 @@ def train_separate_learning(
         H_star = np.linalg.solve(Wh @ Wh.T + lam * np.eye(n_hidden), (Wh @ (Tn - b2).T + lam * H.T)).T
         H_star = np.clip(H_star, 1e-3, 1 - 1e-3)
         W1 = np.linalg.solve(Xa.T @ Xa + lam * eye_x, Xa.T @ np.log(H_star / (1 - H_star)))
+        require_finite(np.r_[W1.ravel(), W2.ravel()], "the weights", f"SL training, round {len(history)}")
     return best, {
         "train_mse": _mse(best, Xn, Tn),
         "val_mse": best_mse if has_val else np.nan,
@@ -140,7 +165,7 @@ def train_mlp_momentum(
     v1, v2 = np.zeros_like(W1), np.zeros_like(W2)
     n = len(Xn)
     Ha = np.ones((n, n_hidden + 1))  # [H 1], H written into it each epoch
-    for _ in range(epochs):  # the arithmetic of eqs. as written, in place: the same roundings, fewer copies
+    for epoch in range(1, epochs + 1):  # the arithmetic as written, in place: same roundings, fewer copies
         H = _sigmoid_inplace(Xa @ W1)
         Ha[:, :-1] = H
         err = Ha @ W2
@@ -158,6 +183,8 @@ def train_mlp_momentum(
         v1 -= learning_rate * g1
         W2 += v2
         W1 += v1
+        if not (np.isfinite(W1).all() and np.isfinite(W2).all()):
+            require_finite(np.r_[W1.ravel(), W2.ravel()], "the weights", f"MLP training, epoch {epoch}")
     net = SigmoidNet(W1, W2, x_map, y_map)
     has_val = X_val is not None
     val = (

@@ -575,6 +575,16 @@ readings:
     why: Sec. V trains on the poses of the OptiTrack rigid bodies ("three rigid bodies ... were used to track the
       motion of the PBHA backbone"), which carry the self-weight sag, so they are the default; Sec. III-A also lets
       the segment poses come from PCC of the measured lengths, which never sees the sag.
+  - id: posture_runtime_solver
+    changes:
+      networks.posture_selection: nearest_network
+    quote: The penalty term and the squared network output are added to the empirical risk function to select a particular
+      solution from multiple possible solutions.
+    section: Sec. III-B
+    why: 'A numerical IK at run time: the posture that reaches the tip through the PCC kinematics (eqs. 4-7) with the
+      central wire''s length, nearest NN_1''s output in eq. (9)''s penalty. Not the default: the text puts eq. (9)''s
+      penalty into the SL algorithm''s training risk of NN_1 and uses the network''s output, and finds numerical
+      inverse solutions "too slow for real-time implementation" (Sec. I); the default uses NN_1''s output as it is.'
   - id: posture_nearest_previous
     changes:
       networks.posture_selection: nearest_previous
@@ -583,18 +593,44 @@ readings:
       solutions.
     section: Sec. III-B
     why: '"the neighborhood pose on the robot tip trajectory" can mean the posture nearest the previous path point''s,
-      rather than nearest NN_1''s own output (the default, which does not drift along the family of postures reaching
-      the same tip).'
-  - id: posture_network_output
+      solved at run time as in posture_runtime_solver but anchored at the previous point''s posture (it drifts along
+      the family of postures reaching the same tip).'
+  - id: sl_without_output_change
     changes:
-      networks.posture_selection: none
-    quote: The penalty term and the squared network output are added to the empirical risk function to select a particular
-      solution from multiple possible solutions.
-    section: Sec. III-B
-    why: 'Read literally, eq. (9)''s penalty belongs to NN_1''s training risk, so the network''s output would be used
-      as it is and no posture solved at run time. Not the default: the repository''s SL training has no eq. (9) term,
-      so NN_1''s output alone averages over the postures that reach similar tips; the default selects at run time
-      the posture reaching the tip nearest NN_1''s.'
+      networks.sl_output_change: false
+    quote: \Delta\Omega = \|\Delta\mathbf{x}_1\|_2^2 + \|\Delta\mathbf{x}'_2\|_2^2, for NN_1
+    section: Sec. III-B, eq. (9)
+    why: 'The text does not say what the Delta in Delta Omega is taken between; the default reads it as the change of
+      the network''s output from one training scenario to the next, in the order the factorial campaign applied them
+      (the "neighborhood pose on the robot tip trajectory"). This reading drops the term, leaving lambda ||W2||^2 alone.'
+  - id: p0_network
+    changes:
+      controller.p0_selection: network
+    quote: Moreover, the NN model is also used to find an initial nominal actuation pressure set P_0 from the desired
+      length of the actuators.
+    section: Sec. IV-B
+    why: 'P0 as the pressure network gives it for the IK''s lengths, no selection. Not the default: the next sentences
+      select, among the solutions for the tip, the pressure set of "minimum pressure variation"; the network''s own
+      set can lie outside [0, 2] bar (then eq. 11 clips it).'
+  - id: p0_least_norm
+    changes:
+      controller.p0_selection: least_norm
+    quote: Since the volumetric change in each bellow is negligible due to bending of the bellow, the actuation work
+      under isothermal conditions is primarily due to pressure change, and the energy consumption is indirectly minimized.
+    section: Sec. IV-B
+    why: '"minimum pressure variation" read as the least pressure from zero gauge, the energy argument of the same
+      paragraph taken from the atmosphere, rather than the least change from the pressures the valves hold as the
+      update step starts (the default, "the minimum pressure variation required to reach a target position").'
+  - id: double_circle_inside
+    changes:
+      paths.double_circle.touch_inset_mm: 15.0
+    quote: The coordinates of the first circle are chosen from the workspace of the PBHA, and the coordinates of the
+      smaller circle are chosen outside the workspace of the PHBA.
+    section: Sec. VI-B
+    why: 'Where the two circles touch is placed by Sec. VI-B''s rule, one circle inside the workspace and one outside,
+      on the workspace''s reach as the factorial tips sample it (the default). The sampled reach is an estimate of
+      the boundary; this reading moves the touching point 15 mm inside it, which measures how much of the double
+      circle''s rows is the placement.'
   - id: gains_reset_each_step
     changes:
       controller.gain_rule: reset
