@@ -19,6 +19,7 @@ from __future__ import annotations
 import numpy as np
 import torch
 
+from common.finite import require_finite
 from common.nn import FittedNet, MinMax, TrainingRecord, divide_random
 
 torch.set_num_threads(1)
@@ -103,6 +104,8 @@ def train_lm(
     trains, the validation stop watches the separate record (MATLAB ``divideind`` over both)."""
     X = np.atleast_2d(np.asarray(X, float).T).T
     Y = np.atleast_2d(np.asarray(Y, float).T).T
+    require_finite(X, "the inputs X", "Levenberg-Marquardt training")
+    require_finite(Y, "the targets Y", "Levenberg-Marquardt training")
     x_map, y_map = MinMax.fit(X), MinMax.fit(Y)
     Xn, Yn = torch.from_numpy(x_map.forward(X)), torch.from_numpy(y_map.forward(Y))
     if validation is None:
@@ -166,5 +169,6 @@ def train_lm(
             break
     else:
         record.stop_reason = "maximum epochs"
+    require_finite(best_w.numpy(), "the weights", f"Levenberg-Marquardt training, epoch {record.best_epoch}")
     W1, b1, W2, b2, W0 = (None if t is None else t.numpy().copy() for t in unflatten(best_w, shape))
     return FittedNet(W1, b1, W2, b2, x_map, y_map, record, W0)

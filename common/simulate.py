@@ -9,6 +9,7 @@ from pathlib import Path
 
 import numpy as np
 
+from common.finite import require_finite
 from common.interfaces import Controller, Plant
 
 
@@ -77,7 +78,9 @@ def run_closed_loop(
     At step k the controller sees y[k] and r[k] and returns u[k]; the plant then advances one ``dt``.
     The last sample y[n_steps] is measured but no input follows it (``u`` is padded with NaN there).
     ``reference`` is an array of shape (n_steps + 1, p), a function of the step index, or None for an
-    open-loop run (the controller then receives an empty reference).
+    open-loop run (the controller then receives an empty reference). A NaN or infinity in a command or in
+    the plant's true state stops the run (``common.finite.NonFiniteError``, naming the step and signal); a
+    measurement may be NaN where the plant has none yet (p4's tip before its first update step).
     """
     if n_steps <= 0:
         raise ValueError(f"n_steps must be positive, got {n_steps}")
@@ -91,14 +94,19 @@ def run_closed_loop(
     controller.reset()
     y = _as_vector(plant.reset(rng))
     ys, us, rs, states = [], [], [], []
+    run = f"{type(controller).__name__} on {type(plant).__name__}"
     for k in range(n_steps + 1):
         r = _as_vector(ref(k))
         ys.append(y)
         rs.append(r)
-        states.append(dict(plant.true_state))
+        state = dict(plant.true_state)
+        for name, value in state.items():
+            require_finite(value, f"the plant's state {name!r}", f"{run}, step {k}")
+        states.append(state)
         if k == n_steps:
             break
         u = _as_vector(controller.step(y, r))
+        require_finite(u, f"the command u {getattr(plant, 'inputs', '')}".rstrip(), f"{run}, step {k}")
         us.append(u)
         y = _as_vector(plant.step(u))
     us.append(np.full_like(us[-1], np.nan))
