@@ -218,6 +218,7 @@ def compare(published_path: str | Path, results_dir: str | Path) -> tuple[list[d
                 "reproduced": ours,
                 "deviation": dev,
                 "verdict": v,
+                "note": p.get("note", ""),
             }
         )
     claims = []
