@@ -259,7 +259,7 @@ def test_p0_selection_returns_the_in_range_solution_of_least_pressure_variation(
     x = cp.Variable(3)
     P = A @ x + b
     cp.Problem(cp.Minimize(cp.sum_squares(P - reference)), [C @ x == d, P >= 0, P <= 2]).solve()
-    chosen = least_variation_pressures(lambda X: X @ A.T + b, lambda x: C @ x - d, x0, reference, 2.0,
+    chosen = least_variation_pressures(lambda X: X @ A.T + b, lambda X: X @ C.T - d, x0, reference, 2.0,
                                        bounds=[(-5.0, 5.0)] * 3)  # fmt: skip
     assert chosen.feasible
     np.testing.assert_allclose(chosen.pressures, P.value, atol=1e-5)

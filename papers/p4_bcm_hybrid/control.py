@@ -8,7 +8,7 @@ import numpy as np
 from scipy.optimize import least_squares, minimize
 
 from common.nn import FittedNet, input_jacobian
-from papers.p4_bcm_hybrid.kinematics import arc_to_point, bellow_lengths, compose_posture
+from papers.p4_bcm_hybrid.kinematics import arcs_to_points, bellow_lengths, compose_postures
 from papers.p4_bcm_hybrid.networks import SigmoidNet
 
 
@@ -73,9 +73,13 @@ class HybridIK:
 
     def reach_residual(self, q, tip) -> np.ndarray:
         """[mm] The PCC tip of posture q = (x1, x2') minus the target (eqs. 4-7), and s1 + s2 - L."""
-        x1, x2p = q[:3], q[3:]
-        length = arc_to_point(x1)[0] + arc_to_point(x2p)[0] - self.total_length
-        return np.r_[compose_posture(x1, x2p) - tip, length]
+        return self.reach_residuals(np.asarray(q, float)[None, :], tip)[0]
+
+    def reach_residuals(self, Q, tip) -> np.ndarray:
+        """``reach_residual`` for a batch of postures Q (n, 6) -> (n, 4)."""
+        x1, x2p = Q[:, :3], Q[:, 3:]
+        length = arcs_to_points(x1)[:, 0] + arcs_to_points(x2p)[:, 0] - self.total_length
+        return np.column_stack([compose_postures(x1, x2p) - tip, length])
 
     def nominal_pressures(
         self, tip, posture, pressure_net, common_mode, reference, p_max: float
@@ -92,7 +96,7 @@ class HybridIK:
         lo, hi = self.nn1.y_map.lo, self.nn1.y_map.hi
         x0 = np.r_[np.clip(posture, lo, hi), 0.0]
         bounds = [*zip(lo, hi, strict=True), (-p_max, p_max)]  # the common mode: less than the range
-        reach = lambda x: self.reach_residual(x[:6], tip)  # noqa: E731
+        reach = lambda X: self.reach_residuals(X[:, :6], tip)  # noqa: E731
         return least_variation_pressures(pressure_of, reach, x0, reference, p_max, bounds)
 
     def lengths_of(self, postures) -> np.ndarray:
@@ -135,42 +139,41 @@ class NominalPressures:
     feasible: bool
 
 
-def least_variation_pressures(
-    pressure_of, reach_residual, x0, reference, p_max: float, bounds
-) -> NominalPressures:
+def least_variation_pressures(pressure_of, reach_of, x0, reference, p_max: float, bounds) -> NominalPressures:
     """Sec. IV-B's selection of P0: "Since multiple solutions may exist for the desired tip pose, a penalty
     regularization is performed to select an optimal actuation pressure set ... [the] Euclidian norm ... the
     minimum pressure variation required to reach a target position".
 
-    Over the parameters x of the solutions (``pressure_of(X)`` the pressure sets of a batch X (k, len(x)),
-    ``reach_residual(x)`` zero where x reaches the target, ``bounds`` a (low, high) per parameter), from
-    ``x0``: min ||P(x) - reference||^2 s.t. reach_residual(x) = 0 and 0 <= P(x) <= p_max (Sec. IV-A's
-    range), by SLSQP, dP/dx by forward differences in one batch. Where it finds none, x0 and its pressures,
-    ``feasible`` False."""
+    Over the parameters x of the solutions (for a batch X (k, len(x)): ``pressure_of(X)`` their pressure
+    sets, ``reach_of(X)`` residuals zero where they reach the target; ``bounds`` a (low, high) per
+    parameter), from ``x0``: min ||P(x) - reference||^2 s.t. reach(x) = 0 and 0 <= P(x) <= p_max (Sec.
+    IV-A's range), by SLSQP, the derivatives by forward differences in one batch. Where it finds none, x0
+    and its pressures, ``feasible`` False."""
     x0 = np.asarray(x0, float)
     reference = np.asarray(reference, float)
-    cache: dict[bytes, tuple[np.ndarray, np.ndarray]] = {}
+    cache: dict[bytes, tuple[np.ndarray, ...]] = {}
 
-    def pressures(x):  # P(x) and dP/dx (6, len(x)), once per point for the objective and the range
+    def at(x):  # P(x), dP/dx, reach(x), dreach/dx: one batch per point for the objective and constraints
         key = np.asarray(x, float).tobytes()
         if key not in cache:
             h = 1e-7 * np.maximum(1.0, np.abs(x))
-            P = pressure_of(np.vstack([x, x + np.diag(h)]))
-            cache[key] = (P[0], ((P[1:] - P[0]) / h[:, None]).T)
+            X = np.vstack([x, x + np.diag(h)])
+            P, R = pressure_of(X), reach_of(X)
+            cache[key] = (P[0], ((P[1:] - P[0]) / h[:, None]).T, R[0], ((R[1:] - R[0]) / h[:, None]).T)
         return cache[key]
 
     def variation(x):
-        return float(np.sum((pressures(x)[0] - reference) ** 2))
+        return float(np.sum((at(x)[0] - reference) ** 2))
 
     def variation_gradient(x):
-        P, dP = pressures(x)
+        P, dP, _, _ = at(x)
         return 2.0 * dP.T @ (P - reference)
 
-    in_range = {"type": "ineq", "fun": lambda x: np.r_[pressures(x)[0], p_max - pressures(x)[0]],
-                "jac": lambda x: np.vstack([pressures(x)[1], -pressures(x)[1]])}  # fmt: skip
+    reach = {"type": "eq", "fun": lambda x: at(x)[2], "jac": lambda x: at(x)[3]}
+    in_range = {"type": "ineq", "fun": lambda x: np.r_[at(x)[0], p_max - at(x)[0]],
+                "jac": lambda x: np.vstack([at(x)[1], -at(x)[1]])}  # fmt: skip
     result = minimize(variation, x0, jac=variation_gradient, method="SLSQP", bounds=bounds,
-                      constraints=[{"type": "eq", "fun": reach_residual}, in_range],
-                      options={"maxiter": 200, "ftol": 1e-10})  # fmt: skip
+                      constraints=[reach, in_range], options={"maxiter": 200, "ftol": 1e-10})  # fmt: skip
     if not result.success:
         return NominalPressures(pressure_of(x0[None, :])[0], x0, False)
     return NominalPressures(pressure_of(result.x[None, :])[0], result.x, True)

@@ -83,6 +83,39 @@ def compose_posture(x1, x2p) -> np.ndarray:
     return forward([arc_to_point(x1), arc_to_point(x2p)])["x2"]
 
 
+def arcs_to_points(points) -> np.ndarray:
+    """``arc_to_point`` for a batch of heads (n, 3) -> arcs (n, 3)."""
+    x, y, z = np.asarray(points, float).T
+    rho = np.hypot(x, y)
+    bent = rho >= 1e-9
+    kappa = np.where(bent, 2.0 * rho / (rho**2 + z**2), 0.0)
+    s = np.where(bent, 2.0 * np.arctan2(rho, z) / np.where(bent, kappa, 1.0), np.linalg.norm(points, axis=1))
+    return np.column_stack([s, np.where(bent, np.arctan2(y, x), 0.0), kappa])
+
+
+def segment_frames(arcs) -> tuple[np.ndarray, np.ndarray]:
+    """Eq. (3) for a batch of arcs (n, 3): the rotations (n, 3, 3) and head positions (n, 3)."""
+    s, beta, kappa = np.asarray(arcs, float).T
+    a = kappa * s
+    cb, sb, ca, sa = np.cos(beta), np.sin(beta), np.cos(a), np.sin(a)
+    bent = kappa > 1e-9
+    k = np.where(bent, kappa, 1.0)
+    p = np.column_stack([np.where(bent, cb * (1 - ca) / k, cb * s * a / 2),
+                         np.where(bent, sb * (1 - ca) / k, sb * s * a / 2),
+                         np.where(bent, sa / k, s)])  # fmt: skip
+    zero = np.zeros_like(s)
+    R = np.stack([np.column_stack([ca * cb, -sb, sa * cb]), np.column_stack([ca * sb, cb, sa * sb]),
+                  np.column_stack([-sa, zero, ca])], axis=1)  # fmt: skip
+    return R, p
+
+
+def compose_postures(x1, x2p) -> np.ndarray:
+    """``compose_posture`` for a batch of postures: x1, x2' (n, 3) -> tips (n, 3)."""
+    R1, p1 = segment_frames(arcs_to_points(x1))
+    _, p2 = segment_frames(arcs_to_points(x2p))
+    return np.einsum("nij,nj->ni", R1, p2) + p1
+
+
 #: the three markers of a rigid body at 0, 120 and 240 deg around the backbone, anticlockwise seen
 #: along +z (Sec. V), in the section's plane
 MARKER_ANGLES = np.deg2rad([0.0, 120.0, 240.0])
