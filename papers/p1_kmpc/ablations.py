@@ -7,7 +7,7 @@ from __future__ import annotations
 import numpy as np
 
 from papers.p1_kmpc import experiments as ex
-from papers.p1_kmpc.methods import RIDGE_RULES, held_out_error
+from papers.p1_kmpc.methods import RIDGE_RULES, fit_predictor, held_out_error
 
 #: eq. (27)'s normalisation by the maximum (the method) and the min-max one (the previous reading)
 NORMALISATIONS = ("max_abs", "min_max")
@@ -79,4 +79,41 @@ def camera_ablation(cfg: dict) -> list[dict]:
             "one_step_error_max_rad": float(one["error"].max()),
             **{f"{m}_mean_abs_error_rad": s["mean_abs_error_rad"] for m, s in stats.items()},
         })  # fmt: skip
+    return rows
+
+
+#: fixed ridges for the Fig. 8 and Fig. 9 rows: eq. (18) plain, through the unstable A's, the default's
+#: 0.1 and one past it
+FIXED_RIDGES = (0.0, 1e-4, 1e-3, 1e-2, 1e-1, 1.0)
+
+#: the MPC's input weight next to none, beside the config's
+SMALL_R = 1e-6
+
+
+def ridge_ablation(cfg: dict, sweep: dict) -> list[dict]:
+    """What Fig. 8's and Fig. 9's rows test: at each fixed ridge (A stable or not), with the config's input
+    weight R and with R next to none, A's spectral radius, the held-out free-run error, Fig. 8's one-step
+    range and Fig. 9's final state, final input and its error rate against the reference input."""
+    ident = cfg["identification"]
+    records, u = np.asarray(sweep["measured"], float), sweep["u"][1:]
+    order, normalisation = ident["legendre_order"], ident["lift_normalisation"]
+    reference_input = cfg["plant"]["wire_states"]["slack"]["slack_from_pair"]["motor_angle_rad"]
+    rows = []
+    for R in (cfg["mpc"]["R"], SMALL_R):
+        c = {**cfg, "mpc": {**cfg["mpc"], "R": R}}
+        for ridge in FIXED_RIDGES:
+            model = fit_predictor(records.mean(axis=0), u, order, normalisation, ridge)
+            one = ex.one_step_prediction(model, sweep)
+            ver = ex.verify_mpc(model, c)
+            final_input = float(ver["input"][-1])
+            rows.append({
+                "row": f"ridge_{ridge:g}_R_{R:g}", "ridge": ridge, "R": R,
+                "spectral_radius_A": float(np.abs(model.eigenvalues).max()),
+                "held_out_rmse_rad": held_out_error(records, u, order, normalisation, ridge),
+                "one_step_error_min_rad": float(one["error"].min()),
+                "one_step_error_max_rad": float(one["error"].max()),
+                "verification_final_state_rad": float(ver["state"][-1]),
+                "verification_final_input_rad": final_input,
+                "verification_input_error_pct": 100.0 * abs(final_input - reference_input) / reference_input,
+            })  # fmt: skip
     return rows

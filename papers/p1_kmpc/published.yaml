@@ -180,6 +180,7 @@ numbers:
   unit: "rad"
   role: check
   reproduced: {table: tables/fig8_fig9_kmpc.csv, row: one_step_error_min_rad, column: value}
+  note: "tests the one-step fit, not the predictor eq. (28) runs: the same range at every ridge up to 0.1, unstable A included (tables/ablation_ridge.md)"
 - id: fig8.error_max
   what: One-step prediction error, upper end
   source: Sec. IV-C, Fig. 8(b)
@@ -187,6 +188,7 @@ numbers:
   unit: "rad"
   role: check
   reproduced: {table: tables/fig8_fig9_kmpc.csv, row: one_step_error_max_rad, column: value}
+  note: "tests the one-step fit, not the predictor eq. (28) runs: the same range at every ridge up to 0.1, unstable A included (tables/ablation_ridge.md)"
 - id: fig9.predictive_state
   what: Predictive state at the end of the verification
   source: Sec. IV-C, Fig. 9
@@ -194,6 +196,7 @@ numbers:
   unit: "rad"
   role: check
   reproduced: {table: tables/fig8_fig9_kmpc.csv, row: verification_final_state_rad, column: value}
+  note: "tests the MPC's weights more than the model: with R = 0.1 it ends short of the target at every ridge, with R next to none it reaches the target at ridges 0.01 and 0.1 (tables/ablation_ridge.md)"
 - id: fig9.predictive_input
   what: Predictive input at the end of the verification
   source: Sec. IV-C, Fig. 9
@@ -201,6 +204,7 @@ numbers:
   unit: "rad"
   role: check
   reproduced: {table: tables/fig8_fig9_kmpc.csv, row: verification_final_input_rad, column: value}
+  note: "the same final input as fig9.input_error_rate, judged at 25 % of 0.3153 rad"
 - id: fig9.input_error_rate
   what: Error rate of the predictive input
   source: Sec. IV-C
@@ -208,6 +212,7 @@ numbers:
   unit: "%"
   role: check
   reproduced: {table: tables/fig8_fig9_kmpc.csv, row: verification_input_error_pct, column: value}
+  note: "the same final input as fig9.predictive_input, as a share of the reference 0.3142 rad: 25 % of 0.35 % is a band of +-0.0003 rad"
 - id: table2.slack_method1.mean
   what: Mean absolute angle error, Method 1, slack
   source: Table II

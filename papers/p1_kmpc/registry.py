@@ -90,6 +90,9 @@ TABLES = {
         "ablation", "Identification ablation: eq. (27)'s normalisation and the ridge rule (slack sweep)"
     ),
     "ablation_camera": Table("ablation", "Camera ablation: the tip noise of Sec. IV-A's camera chain"),
+    "ablation_ridge": Table(
+        "ablation", "What Figs. 8 and 9 test: fixed ridges, the config's R and R next to none (slack sweep)"
+    ),
 }
 
 

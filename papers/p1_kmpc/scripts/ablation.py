@@ -1,8 +1,9 @@
 """Rule p1_ablation: the readings beside the method (``papers.p1_kmpc.ablations``: eq. 27's normalisation
-and the ridge rule; the camera's noise), and is it the data? K-MPC (both ways of turning a solve into a
-command) and the NN, identified from the eq. (29) sweep (the recorded default runs) and from random motor
-steps (identified and run here), on the slack cosine of Fig. 10; and, as a bound, the recorded run of the
-inverse that knows the loop's branches and uses the measurement (``BranchOracle``)."""
+and the ridge rule; the camera's noise; Figs. 8 and 9 at fixed ridges), and is it the data? K-MPC (both
+ways of turning a solve into a command) and the NN, identified from the eq. (29) sweep (the recorded
+default runs) and from random motor steps (identified and run here), on the slack cosine of Fig. 10; and,
+as a bound, the recorded run of the inverse that knows the loop's branches and uses the measurement
+(``BranchOracle``)."""
 
 from pathlib import Path
 
@@ -50,6 +51,9 @@ def main(smk):
     with stage(log, "the camera's noise"):
         rows = ablations.camera_ablation(cfg)
     write_table(rows, out["ablation_camera"], title=TABLES["ablation_camera"].title)
+    with stage(log, "Figs. 8 and 9 at fixed ridges and input weights"):
+        rows = ablations.ridge_ablation(cfg, dict(np.load(smk.input.data)))
+    write_table(rows, out["ablation_ridge"], title=TABLES["ablation_ridge"].title)
 
 
 if "snakemake" in globals():
