@@ -62,8 +62,8 @@ def paper_section(name: str, title: str, results_dir: Path, readme: str, figures
         "verdict; *no* marks a row that does not tell the readings apart (it may test a setting, "
         "not the method); blank: the seed row does not carry it.\n"
     )
-    cells = [[*(r[c] for c in cols), discriminates.get(r["id"], "")] for r in judged]
-    lines.append(markdown_table([*cols, "discriminates"], cells))
+    cells = [[*(r[c] for c in cols), discriminates.get(r["id"], ""), r.get("note", "")] for r in judged]
+    lines.append(markdown_table([*cols, "discriminates", "note"], cells))
     n_settings = len(rows) - len(judged)
     lines += [f"The {n_settings} settings the paper states and we use as given are listed in "
               f"[{name}/comparison.md]({name}/comparison.md).", ""]  # fmt: skip
