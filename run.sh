@@ -8,7 +8,7 @@
 #                           comparisons are what the code produces, run pytest (unit tests, tests on
 #                           the workflow's outputs, notebooks) and snakemake --lint; with CI=true also
 #                           slurm-test and viewer-test
-#   bash run.sh robustness  set up, run every paper's seed and robustness sweep (p4's: about 40 minutes on
+#   bash run.sh robustness  set up, run every paper's seed and robustness sweep (p4's: about 100 minutes on
 #                           2 cores; extra arguments go to snakemake, e.g. --profile profiles/slurm),
 #                           then rebuild REPORT.md from them
 #   bash run.sh setup       only the environment
