@@ -8,9 +8,9 @@ or raise ``ConfigError`` naming a key under the paper, never another exception. 
 strings)."""
 
 import copy
-import json
 
 import pytest
+import yaml
 from hypothesis import HealthCheck, Phase, given, settings
 from hypothesis import strategies as st
 from hypothesis_jsonschema import from_schema
@@ -72,6 +72,16 @@ BAD_VALUES = st.one_of(
 )
 
 
+def as_command_line(value):
+    """A config as snakemake's ``--config`` hands it over: every scalar as its YAML text (``.nan``, ``.inf``,
+    ``null``, ``true``, ...), lists and mappings kept."""
+    if isinstance(value, dict):
+        return {k: as_command_line(v) for k, v in value.items()}
+    if isinstance(value, list):
+        return [as_command_line(v) for v in value]
+    return yaml.safe_dump(value, default_flow_style=True).removesuffix("...\n").strip()
+
+
 def check_refused_or_loaded(paper, override):
     try:
         load_paper_config(paper_dir(paper), override)
@@ -103,7 +113,7 @@ def test_overrides_from_the_schemas_complement_raise_config_error_naming_a_key(p
     def replaced_leaf(path, value, through_command_line):
         override = set_at(base, path, value)
         if through_command_line:  # --config passes every scalar as a string; typed gives it its YAML type
-            override = typed(json.loads(json.dumps(override, default=str).replace("NaN", '".nan"')))
+            override = typed(as_command_line(override))
         check_refused_or_loaded(paper, override)
 
     @BOUNDED
