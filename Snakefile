@@ -6,6 +6,7 @@ from snakemake.utils import min_version
 
 from common.config import ConfigError, load_paper_config, typed
 from common.workflow import code_inputs, pin_numerics, sections
+from papers.robustness_registry import main_tables
 
 min_version("9.0")
 pin_numerics()  # inherited by every job: one BLAS thread, one SIMD level (docs/ARCHITECTURE.md, "Determinism")
@@ -31,9 +32,10 @@ include: "papers/p4_bcm_hybrid/workflow.smk"
 
 
 # ---- robustness (docs/ARCHITECTURE.md, "Robustness"): each assumption at both ends of its range, one at a
-# time, through the paper's own seed row, beside its seed sweep. Variant rows are not committed. `all`
-# builds the sweeps marked in_all; the others (p4's: about 40 minutes on 2 cores) are built by `robustness`,
-# committed, and carry the hash of their inputs, which `bash run.sh test` checks (scripts/sweep_hash.py).
+# time, through the paper's own seed row, beside its seed sweep and its declared readings. Variant and
+# reading rows are not committed. `all` builds no sweep: each paper's is built by `pN_sweep` (`robustness`:
+# all four), committed, and carries the hash of its inputs, which `bash run.sh test` checks
+# (scripts/sweep_hash.py); the test also rebuilds the cheap ones (`rebuilt_by_test`) and diffs them.
 import yaml as _yaml
 
 from common.readings import reading_variants as _reading_variants
@@ -48,6 +50,7 @@ VARIANTS = {p: _variants(_PUBLISHED[p]["assumptions"]) for p in ROBUSTNESS}
 READINGS = {p: _reading_variants(_PUBLISHED[p]["readings"]) for p in ROBUSTNESS}
 ROBUSTNESS_OUT = {p: _robustness_outputs(p) for p in ROBUSTNESS}
 READINGS_OUT = {p: _readings_outputs(p) for p in ROBUSTNESS}
+SWEEP_HASH = {p: _sweep_hash(p, CFG[p]) for p in ROBUSTNESS}  # of today's inputs (code, config, seeds)
 
 
 rule all:
@@ -57,7 +60,6 @@ rule all:
         rules.p2_all.input,
         rules.p3_all.input,
         rules.p4_all.input,
-        [f for p in ROBUSTNESS if ROBUSTNESS[p]["in_all"] for f in READINGS_OUT[p]],
         "results/REPORT.md",
 
 
@@ -66,10 +68,8 @@ rule report:
         expand("results/{paper}/comparison.csv", paper=PAPERS),
         expand("results/{paper}/claims.csv", paper=PAPERS),
         [png for pngs in FIGURES.values() for png in pngs],
-        # robustness_claims.csv and readings.csv of the sweeps `all` builds; report.py reads the committed
-        # ones of the others
-        [files[2] for p, files in ROBUSTNESS_OUT.items() if ROBUSTNESS[p]["in_all"]],
-        [READINGS_OUT[p][0] for p in ROBUSTNESS if ROBUSTNESS[p]["in_all"]],
+        # the committed sweeps (robustness_claims.csv, readings.csv) are read, not inputs: else `all` would
+        # run every sweep; the report says of each whether it was computed from today's inputs
         code=code_inputs("scripts/report.py"),
     output:
         report="results/REPORT.md",
@@ -81,6 +81,8 @@ rule report:
                 "results_dir": f"results/{p}",
                 "readme": f"../papers/{p}/README.md",
                 "figures": FIGURES[p],
+                "sweep_hash": SWEEP_HASH[p],
+                "sweep_refresh": f"bash run.sh sweep {p}",
             }
             for p, t in PAPERS.items()
         ],
@@ -99,7 +101,18 @@ rule robustness:
         [f for p in ROBUSTNESS for f in _sweep_outputs(p)],
 
 
+rule rebuilt_sweeps:
+    input:  # the sweeps the test command regenerates and diffs against the committed ones
+        [f for p in ROBUSTNESS if ROBUSTNESS[p]["rebuilt_by_test"] for f in _sweep_outputs(p)],
+
+
 for _paper, _spec in ROBUSTNESS.items():
+
+    rule:
+        name:
+            f"{_paper}_sweep"
+        input:
+            _sweep_outputs(_paper),
 
     # one seed row per overlay: each assumption's ends (variant rows) and each declared reading (reading rows)
     for _kind, _overlays, _dir in (("variant", VARIANTS, "variants"), ("reading", READINGS, "readings")):
@@ -141,7 +154,7 @@ for _paper, _spec in ROBUSTNESS.items():
             table_md=READINGS_OUT[_paper][1],
         params:
             seed=CFG[_paper]["seed"],
-            inputs_hash=_sweep_hash(_paper, CFG[_paper]),
+            inputs_hash=SWEEP_HASH[_paper],
             refresh=REFRESH_COMMAND,
             title=f"{_paper}: every claim and checked number under each declared reading (config seed)",
         log:
@@ -169,7 +182,7 @@ for _paper, _spec in ROBUSTNESS.items():
         params:
             seed=CFG[_paper]["seed"],
             headline=_spec["headline"],
-            inputs_hash=_sweep_hash(_paper, CFG[_paper]),
+            inputs_hash=SWEEP_HASH[_paper],
             refresh=REFRESH_COMMAND,
             titles={
                 "numbers": f"{_paper}: every checked number at the ends of each assumption's range and over seeds",

@@ -1,16 +1,18 @@
 #!/usr/bin/env bash
 # One entry point, on a fresh machine with Python 3.11 and nothing else:
 #   bash run.sh reproduce   set up .venv from requirements.lock, then regenerate every figure, table,
-#                           comparison, recording and results/REPORT.md (`snakemake all`)
-#   bash run.sh test        set up, check the committed robustness sweeps that `all` does not rebuild
-#                           are computed from today's code and config (their inputs' hash), regenerate
-#                           everything else from a clean results/, check that the committed tables and
+#                           comparison, recording and results/REPORT.md (`snakemake all`; the seed,
+#                           robustness and readings sweeps are read from their committed tables)
+#   bash run.sh test        set up, check that every committed sweep is computed from today's code and
+#                           config (its inputs' hash), regenerate everything else from a clean results/,
+#                           rebuild p1's and p3's sweeps, check that the committed tables and
 #                           comparisons are what the code produces, run pytest (unit tests, tests on
 #                           the workflow's outputs, notebooks) and snakemake --lint; with CI=true also
 #                           slurm-test and viewer-test
-#   bash run.sh robustness  set up, run every paper's seed and robustness sweep (p4's: about 100 minutes on
-#                           2 cores; extra arguments go to snakemake, e.g. --profile profiles/slurm),
-#                           then rebuild REPORT.md from them
+#   bash run.sh robustness  set up, run every paper's seed, robustness and readings sweep (p4's: about
+#                           100 minutes on 2 cores; extra arguments go to snakemake, e.g. --profile
+#                           profiles/slurm), then rebuild REPORT.md from them
+#   bash run.sh sweep P     the same for one paper P (e.g. p2_narx_fuzzy: about 6 minutes on 2 cores)
 #   bash run.sh setup       only the environment
 #   bash run.sh viewer-test open one recording per paper in the Rerun viewer on a virtual display, check
 #                           its views are drawn, write docs/screenshots/ (needs xvfb, lavapipe, imagemagick)
@@ -68,6 +70,12 @@ case "${1:-}" in
         start=$(date +%s)
         "$VENV/bin/snakemake" all
         echo "workflow from a clean results/: $(( $(date +%s) - start )) s"
+        # the cheap sweeps are rebuilt from their rows and diffed with the others below; the report,
+        # built from the committed ones, stays as it is
+        start=$(date +%s)
+        rm -f $("$VENV/bin/python" scripts/sweep_hash.py rebuilt)
+        "$VENV/bin/snakemake" rebuilt_sweeps
+        echo "p1's and p3's sweeps rebuilt: $(( $(date +%s) - start )) s"
         # the committed tables, comparisons and report must be exactly what the code produced
         git diff --exit-code --stat -- 'results/*.csv' 'results/*.md' \
             || { echo "committed results differ from the regenerated ones (see git diff results/)"; exit 1; }
@@ -92,6 +100,14 @@ case "${1:-}" in
         "$VENV/bin/snakemake" robustness "$@"
         "$VENV/bin/snakemake" results/REPORT.md --forcerun report
         ;;
+    sweep)
+        [ -n "${2:-}" ] || { echo "usage: bash run.sh sweep <paper> [snakemake arguments]"; exit 2; }
+        paper=$2
+        shift 2
+        setup
+        "$VENV/bin/snakemake" "${paper}_sweep" "$@"
+        "$VENV/bin/snakemake" results/REPORT.md --forcerun report
+        ;;
     viewer-test)
         # one recording per paper in the real viewer on a virtual display (needs Debian's xvfb,
         # mesa-vulkan-drivers, imagemagick); writes docs/screenshots/, fails on blank views
@@ -102,7 +118,7 @@ case "${1:-}" in
         "$VENV/bin/python" scripts/slurm_test.py
         ;;
     *)
-        sed -n '2,21p' "$0"
+        sed -n '2,23p' "$0"
         exit 2
         ;;
 esac

@@ -1,8 +1,12 @@
 """The papers the robustness sweep covers (docs/ARCHITECTURE.md, "Robustness"), named once: the Snakefile
 builds their seed, variant and robustness rules from this, the tests and the staleness check read it. Per
 paper: the module holding its ``seed_row(cfg, seed)``, the config sections that row reads, the headline
-numbers of its tornado chart, and whether ``snakemake all`` (and so every test run) regenerates its sweep
-(``in_all``) or the sweep is committed and checked by the hash of its inputs (``sweep_hash``)."""
+numbers of its tornado chart, and whether the test command regenerates its sweep (``rebuilt_by_test``).
+
+Every sweep is built by its own target (``pN_sweep``; ``robustness`` builds all four), not by ``snakemake
+all``, and committed with the hash of its inputs (``sweep_hash``), which ``scripts/sweep_hash.py check``
+compares with today's. The test command regenerates the sweeps whose rows take seconds (``rebuilt_by_test``)
+and diffs them against the committed ones; the others are checked by their hash alone."""
 
 from __future__ import annotations
 
@@ -14,25 +18,25 @@ SWEPT = {
         "sections": ("plant", "method1", "identification", "nn", "mpc", "verification", "cosine", "targets",
                      "validation_tight"),
         "headline": ["table2.slack_kmpc.mean", "table2.slack_nn.mean", "fig11.kmpc.max_angle_error"],
-        "in_all": True,
+        "rebuilt_by_test": True,  # 37 rows of a few seconds
     },
     "p2_narx_fuzzy": {
         "module": "papers.p2_narx_fuzzy.experiments",
         "sections": ("plant", "excitation", "narx", "control"),
         "headline": ["narx.error_scale_x", "narx.error_scale_y", "narx.error_scale_z"],
-        "in_all": True,
+        "rebuilt_by_test": False,  # 65 rows of about 10 s: about 6 minutes of 2 cores
     },
     "p3_dc_motor": {
         "module": "papers.p3_dc_motor.experiments",
         "sections": ("plant", "collect", "predictors", "validation", "mpc", "stepinfo"),
         "headline": ["open_loop.koopman_1.rmse", "table2.koopman_1.rmse", "table2.koopman_1.overshoot"],
-        "in_all": True,
+        "rebuilt_by_test": True,  # 39 rows of a few seconds
     },
     "p4_bcm_hybrid": {  # a seed row trains 101 networks and runs ten paths: about 3 min of one core
         "module": "papers.p4_bcm_hybrid.sweep",
         "sections": ("plant", "data", "networks", "controller", "paths", "table2_cited"),
         "headline": ["table2.ik", "circle.0.33.e_mean", "lissajous.0.33.mean"],
-        "in_all": False,
+        "rebuilt_by_test": False,  # 55 rows of about 3 minutes: about 100 minutes of 2 cores
     },
 }  # fmt: skip
 
@@ -41,6 +45,15 @@ SWEEP_SCRIPTS = ("scripts/seeds.py", "scripts/variant_row.py", "scripts/robustne
 
 #: the one command that regenerates the committed sweeps and the report that shows them
 REFRESH_COMMAND = "bash run.sh robustness"
+
+
+#: the seed sweep's tables in a paper's results/<paper>/tables/ (built with its sweep, not by pN_all)
+SEED_TABLES = ("seed_sweep", "seed_summary")
+
+
+def main_tables(tables) -> list[str]:
+    """The names of a paper's result tables its main rules write (``pN_all``), its seed tables left out."""
+    return [t for t in tables if t not in SEED_TABLES]
 
 
 def module_path(paper: str) -> str:
@@ -68,9 +81,7 @@ def readings_outputs(paper: str) -> list[str]:
 
 def sweep_outputs(paper: str) -> list[str]:
     """Every file a paper's seed, robustness and readings sweep writes under results/ (committed)."""
-    seed_tables = [
-        f"results/{paper}/tables/seed_{t}.{e}" for t in ("sweep", "summary") for e in ("csv", "md")
-    ]
+    seed_tables = [f"results/{paper}/tables/{t}.{e}" for t in SEED_TABLES for e in ("csv", "md")]
     return seed_tables + robustness_outputs(paper) + readings_outputs(paper)
 
 

@@ -148,7 +148,11 @@ def test_the_staleness_check_fails_naming_the_refresh_command(repo, monkeypatch,
     monkeypatch.setattr(script, "sweep_hash", lambda paper, cfg: "0" * 64)
     assert script.main(["check"]) == 1
     out = capsys.readouterr().out
-    assert f"run `{REFRESH_COMMAND}`" in out and all(p in out for p in script.kept_papers())
+    assert f"`{REFRESH_COMMAND}`" in out and all(f"`bash run.sh sweep {p}`" in out for p in SWEPT)
     assert script.main(["kept"]) == 0
     kept = capsys.readouterr().out.split()
-    assert kept and all(any(f"results/{p}/" in k for p in SWEPT if not SWEPT[p]["in_all"]) for k in kept)
+    assert all(any(f"results/{p}/robustness_claims.md" == k for k in kept) for p in SWEPT)
+    assert script.main(["rebuilt"]) == 0
+    rebuilt = capsys.readouterr().out.split()
+    assert set(rebuilt) < set(kept)
+    assert {k.split("/")[1] for k in rebuilt} == {p for p in SWEPT if SWEPT[p]["rebuilt_by_test"]}

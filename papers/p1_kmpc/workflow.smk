@@ -16,7 +16,7 @@ P1_TABLE_FILES = {  # rule -> the CSV and Markdown files of its tables
 rule p1_all:
     input:
         expand(f"{P1R}/figures/{{fig}}.{{ext}}", fig=p1.FIGURES, ext=["png", "pdf"]),
-        expand(f"{P1R}/tables/{{t}}.{{ext}}", t=p1.TABLES, ext=["csv", "md"]),
+        expand(f"{P1R}/tables/{{t}}.{{ext}}", t=main_tables(p1.TABLES), ext=["csv", "md"]),
         expand(f"{P1R}/recordings/{{r}}.rrd", r=p1.RECORDINGS),
         f"{P1R}/comparison.csv",
         f"{P1R}/claims.csv",
@@ -209,7 +209,7 @@ rule p1_figures:
 rule p1_compare:
     input:
         published="papers/p1_kmpc/published.yaml",
-        tables=[f"{P1R}/tables/{t}.csv" for t in p1.TABLES],
+        tables=[f"{P1R}/tables/{t}.csv" for t in main_tables(p1.TABLES)],
         code=code_inputs("scripts/compare.py"),
     output:
         comparison=f"{P1R}/comparison.csv",

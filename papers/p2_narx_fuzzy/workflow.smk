@@ -11,7 +11,7 @@ FIGURES["p2_narx_fuzzy"] = [f"{P2R}/figures/{fig}.png" for fig in p2.FIGURES]
 rule p2_all:
     input:
         expand(f"{P2R}/figures/{{fig}}.{{ext}}", fig=p2.FIGURES, ext=["png", "pdf"]),
-        expand(f"{P2R}/tables/{{t}}.{{ext}}", t=p2.TABLES, ext=["csv", "md"]),
+        expand(f"{P2R}/tables/{{t}}.{{ext}}", t=main_tables(p2.TABLES), ext=["csv", "md"]),
         expand(f"{P2R}/recordings/{{r}}.rrd", r=p2.RECORDINGS),
         f"{P2R}/comparison.csv",
         f"{P2R}/claims.csv",
@@ -199,7 +199,7 @@ rule p2_figures:
 rule p2_compare:
     input:
         published="papers/p2_narx_fuzzy/published.yaml",
-        tables=[f"{P2R}/tables/{t}.csv" for t in p2.TABLES if not t.startswith("seed_")],
+        tables=[f"{P2R}/tables/{t}.csv" for t in main_tables(p2.TABLES)],
         code=code_inputs("scripts/compare.py"),
     output:
         comparison=f"{P2R}/comparison.csv",

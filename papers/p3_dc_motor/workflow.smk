@@ -11,7 +11,7 @@ FIGURES["p3_dc_motor"] = [f"{P3R}/figures/{fig}.png" for fig in p3.FIGURES]
 rule p3_all:
     input:
         expand(f"{P3R}/figures/{{fig}}.{{ext}}", fig=p3.FIGURES, ext=["png", "pdf"]),
-        expand(f"{P3R}/tables/{{t}}.{{ext}}", t=p3.TABLES, ext=["csv", "md"]),
+        expand(f"{P3R}/tables/{{t}}.{{ext}}", t=main_tables(p3.TABLES), ext=["csv", "md"]),
         expand(f"{P3R}/recordings/{{r}}.rrd", r=p3.RECORDINGS),
         f"{P3R}/comparison.csv",
         f"{P3R}/claims.csv",
