@@ -29,11 +29,9 @@ are rarely active is better solved with ``polish=False`` and a tight ``eps``.
 from __future__ import annotations
 
 import numpy as np
-import osqp
-import scipy.sparse as sp
-from scipy.linalg import solve_discrete_are
 
-_SOLVED = (osqp.SolverStatus.OSQP_SOLVED, osqp.SolverStatus.OSQP_SOLVED_INACCURATE)
+# osqp, scipy.sparse and scipy.linalg are imported where a controller is built, not here: the rules that
+# import this module for its predictors (figures, tables, identification) do not pay their start-up
 
 
 def prediction_matrices(A, B, C, horizon: int):
@@ -132,6 +130,9 @@ class LinearMPC:
             rows += [np.hstack([GS, -ones]), np.hstack([GS, ones]), np.eye(1, nv, nu)]
         self._q_tail = np.array([soft_linear]) if self.soft else np.empty(0)
         Acon = np.vstack(rows)
+        import osqp
+        import scipy.sparse as sp
+
         self._nu = nu
         self._solver = osqp.OSQP()
         self._solver.setup(
@@ -167,6 +168,7 @@ class LinearMPC:
         # The extension object under osqp.OSQP: its public solve() rebuilds a namespace of every info
         # field on each call, which costs more than the QP itself here (osqp pinned in requirements.lock).
         self._ext = self._solver._solver
+        self._solved = (osqp.SolverStatus.OSQP_SOLVED, osqp.SolverStatus.OSQP_SOLVED_INACCURATE)
         self.last_status = ""
 
     def qp_vectors(self, z0, r, d=0.0, u_prev=None):
@@ -207,7 +209,7 @@ class LinearMPC:
         self._ext.solve()
         info = self._ext.info
         self.last_status = info.status
-        if info.status_val not in _SOLVED:
+        if info.status_val not in self._solved:
             raise RuntimeError(f"OSQP failed: {info.status}")
         v = self._ext.solution.x[: self._nu]
         if self.S_is_identity:
@@ -271,6 +273,8 @@ def output_disturbance_kalman(A, B, C, disturbance_variance: float = 1.0, noise_
     excited by any noise, so the filter runs them open loop from the inputs) and the disturbance gain
     solves p^2 = q (p + r) for the prior variance p: M_d = p / (p + r), 0.618 for unit variances.
     """
+    from scipy.linalg import solve_discrete_are
+
     A, B, C = (np.atleast_2d(np.asarray(M, float)) for M in (A, B, C))
     n, ny = A.shape[0], C.shape[0]
     Aa = np.block([[A, np.zeros((n, ny))], [np.zeros((ny, n)), np.eye(ny)]])

@@ -3,8 +3,6 @@
 from __future__ import annotations
 
 import numpy as np
-from scipy.optimize import minimize
-from scipy.spatial import cKDTree
 
 from common.metrics import rmse
 from common.nn import input_jacobian
@@ -347,6 +345,8 @@ def reachable_nearest(cfg: dict, point) -> np.ndarray:
     def cost(q):
         return float(np.sum((arm.static_tip(q) - point) ** 2))
 
+    from scipy.optimize import minimize
+
     corners = lo + (hi - lo) * np.array(np.meshgrid(*[[0.0, 1.0]] * 6)).reshape(6, -1).T
     start = min(corners, key=cost)
     best = minimize(cost, start, method="L-BFGS-B", bounds=[(lo, hi)] * 6)
@@ -368,6 +368,8 @@ def target_of(cfg: dict, target: str) -> np.ndarray:
 def target_rows(cfg: dict, training: dict) -> list[dict]:
     """Each target, its distance to the nearest measured tip of the training record and to the nearest
     tip the arm reaches with goals in the excited servo range (0: reachable there)."""
+    from scipy.spatial import cKDTree
+
     tree = cKDTree(training["x"])
     rows = []
     for target in ("near", "far"):

@@ -4,7 +4,8 @@ MATLAB's ``tfest(iddata(y, u, Ts), np, nz)`` fits a *continuous* transfer functi
 zeros to sampled data by nonlinear least squares on the simulation (output) error, the input held
 between samples (zero-order hold). ``tfest_2p0z`` does that for np = 2, nz = 0, which is the case p3 uses;
 no Python library offers an output-error continuous TF fit, so it is written here on
-``scipy.optimize.least_squares`` and ``scipy.signal``.
+``scipy.optimize.least_squares`` and ``scipy.signal`` (imported where they are used: most of p3's rules
+import this module without fitting or simulating a TF).
 """
 
 from __future__ import annotations
@@ -12,7 +13,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import optimize, signal
 
 
 @dataclass
@@ -24,12 +24,16 @@ class ContinuousTF:
 
     def discretize(self, dt: float) -> tuple[np.ndarray, np.ndarray]:
         """Zero-order-hold equivalent (num_d, den_d) in z, highest power first, den_d[0] = 1."""
+        from scipy import signal
+
         num_d, den_d, _ = signal.cont2discrete((self.num, self.den), dt, method="zoh")
         num_d = np.atleast_2d(num_d)[0]
         return num_d / den_d[0], den_d / den_d[0]
 
     def simulate(self, u: np.ndarray, dt: float) -> np.ndarray:
         """Response at the sample times to the sampled input u held by a ZOH, starting at rest."""
+        from scipy import signal
+
         num_d, den_d = self.discretize(dt)
         return signal.lfilter(num_d, den_d, np.asarray(u, float))
 
@@ -50,6 +54,8 @@ def tfest_2p0z(u: np.ndarray, y: np.ndarray, dt: float) -> ContinuousTF:
     10/tau, tau the time the response takes to 63 % of its final value, with the data's DC gain.
     The parameters are log a1, log a0 (so the fit stays stable) and b0.
     """
+    from scipy import optimize
+
     u = np.asarray(u, float).reshape(-1)
     y = np.asarray(y, float).reshape(-1)
     if u.shape != y.shape:
