@@ -1,6 +1,7 @@
 """p4's ablation tables (README): each reading of the text beside the method's, measured on the circle of
-Sec. VI-A (0.33 Hz, closed and open loop) or on the held-out factorial samples; the method's own row
-equals the main runs."""
+Sec. VI-A (0.33 Hz, closed and open loop), on the Lissajous or on the held-out factorial samples. The
+method's own row is read from the main path runs (``main``: the registry's run name -> the run rule p4_path
+saved), not run again; the other rows run their configuration here."""
 
 from __future__ import annotations
 
@@ -14,9 +15,18 @@ from papers.p4_bcm_hybrid.registry import NETWORKS
 CIRCLE_HZ = 0.33
 
 
-def circle_row(cfg: dict, nets: dict, closed: bool, name: str, **run_options) -> dict:
-    """e_n range and mean |e_n|, and the 3-D tip error, of the circle at 0.33 Hz."""
-    run, _ = ex.run_path(cfg, nets, ex.circle_path(cfg), CIRCLE_HZ, closed, name, **run_options)
+def main_run_name(path: str, closed: bool, hz: float) -> str:
+    """The registry's name of the main run of ``path`` at ``hz``, open or closed loop."""
+    return f"{path}_{'closed' if closed else 'open'}_{hz}"
+
+
+def circle_row(cfg: dict, nets: dict, closed: bool, name: str, main: dict | None = None) -> dict:
+    """e_n range and mean |e_n|, and the 3-D tip error, of the circle at 0.33 Hz: run here, or read from
+    the ``main`` runs (the method's own configuration)."""
+    if main is None:
+        run, _ = ex.run_path(cfg, nets, ex.circle_path(cfg), CIRCLE_HZ, closed, name)
+    else:
+        run = main[main_run_name("circle", closed, CIRCLE_HZ)]
     e = ex.path_errors(cfg, "circle", run)["circle"]
     tip = np.linalg.norm(run["tips"] - run["targets"], axis=1)
     row = {"e_min": float(e.min()), "e_max": float(e.max()), "abs_e_mean": float(np.abs(e).mean()),
@@ -46,50 +56,52 @@ def held_out_ik_mm(cfg: dict, nets: dict, val: dict) -> float:
     return float(np.mean([np.linalg.norm(trunk.tip_of_lengths(ik.lengths(t)[0]) - t) for t in tips]))
 
 
-def training_poses(cfg: dict, nets: dict, factorial: dict, sizes: dict) -> list[dict]:
-    """Item 1: NN_1-NN_3 trained on the rigid bodies' postures (the method; the workflow's networks) or on
-    the PCC postures of the measured lengths (retrained here at the same sizes)."""
+def training_poses(cfg: dict, nets: dict, factorial: dict, sizes: dict, main: dict) -> list[dict]:
+    """Item 1: NN_1-NN_3 trained on the rigid bodies' postures (the method; the workflow's networks and
+    main runs) or on the PCC postures of the measured lengths (retrained here at the same sizes)."""
     train, val = ex.factorial_split(factorial)
     rows = []
     for poses in ex.TRAINING_POSES:
         c = {**cfg, "networks": {**cfg["networks"], "training_poses": poses}}
-        n = nets  # the configured poses: the workflow's networks; the other reading is retrained here
-        if poses != cfg["networks"]["training_poses"]:
-            n = nets | {name: ex.fit_sl_network(c, train, val, name, sizes[name]) for name in NETWORKS}
+        if poses == cfg["networks"]["training_poses"]:
+            rows.append({"row": poses, **ik_row(c, nets, val, f"poses_{poses}", main)})
+            continue
+        n = nets | {name: ex.fit_sl_network(c, train, val, name, sizes[name]) for name in NETWORKS}
         rows.append({"row": poses, **ik_row(c, n, val, f"poses_{poses}")})
     return rows
 
 
-def ik_row(cfg: dict, nets: dict, val: dict, tag: str) -> dict:
-    """The held-out IK error and the circle at 0.33 Hz open and closed loop."""
+def ik_row(cfg: dict, nets: dict, val: dict, tag: str, main: dict | None = None) -> dict:
+    """The held-out IK error and the circle at 0.33 Hz open and closed loop (read from ``main`` if given)."""
     row = {"held_out_ik_mm": held_out_ik_mm(cfg, nets, val)}
     for closed, loop in ((False, "open"), (True, "closed")):
-        row |= {f"{loop}_{k}": v for k, v in circle_row(cfg, nets, closed, f"{tag}_{loop}").items()}
+        row |= {f"{loop}_{k}": v for k, v in circle_row(cfg, nets, closed, f"{tag}_{loop}", main).items()}
     return row
 
 
-def posture(cfg: dict, nets: dict, factorial: dict) -> list[dict]:
-    """Item 2: eq. (9)'s posture selection, each reading."""
+def posture(cfg: dict, nets: dict, factorial: dict, main: dict) -> list[dict]:
+    """Item 2: eq. (9)'s posture selection, each reading (the configured one: the main runs)."""
     _, val = ex.factorial_split(factorial)
     rows = []
     for select in POSTURE_SELECTIONS:
         c = {**cfg, "networks": {**cfg["networks"], "posture_selection": select}}
-        rows.append({"row": select, **ik_row(c, nets, val, f"posture_{select}")})
+        own = main if select == cfg["networks"]["posture_selection"] else None
+        rows.append({"row": select, **ik_row(c, nets, val, f"posture_{select}", own)})
     return rows
 
 
-def gains(cfg: dict, nets: dict) -> list[dict]:
-    """Item 3: the gain rule (eq. 19 accumulating, or reset each step) with the block-diagonal or full J."""
+def gains(cfg: dict, nets: dict, main: dict) -> list[dict]:
+    """Item 3: the gain rule (eq. 19 accumulating, or reset each step) with the block-diagonal or full J
+    (the configured pair: the main closed-loop circle)."""
     rows = []
     for rule in GAIN_RULES:
         for block in (True, False):
-            c = {
-                **cfg,
-                "controller": {**cfg["controller"], "gain_rule": rule, "block_diagonal_jacobian": block},
-            }
+            ctrl = cfg["controller"]
+            c = {**cfg, "controller": {**ctrl, "gain_rule": rule, "block_diagonal_jacobian": block}}
+            own = main if (rule, block) == (ctrl["gain_rule"], ctrl["block_diagonal_jacobian"]) else None
             jac = "block_diagonal" if block else "full"
             rows.append({"row": f"{rule}_{jac}", "gain_rule": rule, "jacobian": jac,
-                         **circle_row(c, nets, True, f"gains_{rule}_{jac}")})  # fmt: skip
+                         **circle_row(c, nets, True, f"gains_{rule}_{jac}", own)})  # fmt: skip
     return rows
 
 
@@ -122,17 +134,23 @@ def error_measures(cfg: dict, nets: dict, validation: dict, table2_run: dict, pa
 SWAY_SETTINGS = {"configured": {}, "no_sway": {"sway_frequency_hz": 50.0}}
 
 
-def base_motion(cfg: dict, nets: dict) -> list[dict]:
+def base_motion(cfg: dict, nets: dict, main: dict) -> list[dict]:
     """Item 6: the Lissajous, whose base moves most (Sec. VI-C blames its errors on the base's
-    acceleration), closed loop at both update rates, with the tip's sway mode and without it."""
+    acceleration), closed loop at both update rates, with the tip's sway mode (the main runs, whose
+    ``sway_mm`` rule p4_path keeps) and without it."""
     rows = []
     for name, change in SWAY_SETTINGS.items():
         c = {**cfg, "plant": {**cfg["plant"], **change}}
         path = ex.lissajous_path(c)
         for hz in (0.5, CIRCLE_HZ):
-            run, traj = ex.run_path(c, nets, path, hz, True, f"sway_{name}_{hz}")
+            if change:
+                run, traj = ex.run_path(c, nets, path, hz, True, f"sway_{name}_{hz}")
+                sway_mm = traj.extras["sway_mm"]
+            else:
+                run = main[main_run_name("lissajous", True, hz)]
+                sway_mm = run["sway_mm"]
             e = ex.path_errors(c, "lissajous", run)["lissajous"]
-            sway = np.linalg.norm(traj.extras["sway_mm"], axis=1)
+            sway = np.linalg.norm(sway_mm, axis=1)
             n = int(round(float(run["step_s"]) / c["plant"]["sample_time_s"]))
             rows.append({"row": f"{name}_{hz}", "update_hz": hz, "abs_e_mean": float(e.mean()),
                          "abs_e_max": float(e.max()), "sway_max_mm": float(sway.max()),

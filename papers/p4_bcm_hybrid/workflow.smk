@@ -196,6 +196,7 @@ rule p4_ablation:
         validation=rules.p4_data.output.validation,
         sizes=rules.p4_table1.output.sizes,
         run=f"{P4R}/runs/{p4.TABLE2_RUN}.npz",
+        main_runs=expand(f"{P4R}/runs/{{r}}.npz", r=p4.RUNS),  # the method's own rows
         path_errors=rules.p4_tables.output.errors,
         code=code_inputs("papers/p4_bcm_hybrid/scripts/ablation.py"),
     output:

@@ -13,15 +13,16 @@ from papers.p4_bcm_hybrid.registry import ABLATIONS, TABLES
 
 
 def rows_for(smk, name: str, cfg: dict, nets: dict) -> list[dict]:
+    main = {Path(f).stem: dict(np.load(f)) for f in smk.input.main_runs}  # the method's own rows
     if name == "training_poses":
         sizes = json.loads(Path(smk.input.sizes).read_text())
-        return ablations.training_poses(cfg, nets, dict(np.load(smk.input.factorial)), sizes)
+        return ablations.training_poses(cfg, nets, dict(np.load(smk.input.factorial)), sizes, main)
     if name == "posture":
-        return ablations.posture(cfg, nets, dict(np.load(smk.input.factorial)))
+        return ablations.posture(cfg, nets, dict(np.load(smk.input.factorial)), main)
     if name == "gains":
-        return ablations.gains(cfg, nets)
+        return ablations.gains(cfg, nets, main)
     if name == "base_motion":
-        return ablations.base_motion(cfg, nets)
+        return ablations.base_motion(cfg, nets, main)
     paths = {
         r["row"]: {k: float(v) for k, v in r.items() if k not in ("row", "path", "part", "loop")}
         for r in read_table(smk.input.path_errors)

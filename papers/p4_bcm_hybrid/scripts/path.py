@@ -18,7 +18,7 @@ def main(smk):
     path = ex.PATHS[path_name](cfg, np.load(smk.input.factorial)["tip"])
     with stage(log, f"{path_name}, {loop} loop, {hz} Hz"):
         run, traj = ex.run_path(cfg, nets, path, hz, loop == "closed", f"{path_name}_{loop}_{hz}")
-    np.savez(smk.output.run, **run)
+    np.savez(smk.output.run, **run, sway_mm=traj.extras["sway_mm"])  # the sway: for ablation base_motion
     errors = ex.path_errors(cfg, path_name, run)
     for k, v in errors.items():
         log.info("%s: e_n from %.4f to %.4f, mean %.4f", k, v.min(), v.max(), v.mean())
