@@ -33,6 +33,7 @@ rule p4_data:
         f"{P4R}/logs/data.log",
     benchmark:
         f"{P4R}/benchmarks/data.tsv"
+    priority: 10  # p4's chain (data, Table 1, networks, paths, ablations) is the run's critical path
     conda:
         "../../environment.yml"
     script:
@@ -54,6 +55,7 @@ rule p4_table1_training:
         f"{P4R}/logs/table1_{{network}}_{{algorithm}}.log",
     benchmark:
         f"{P4R}/benchmarks/table1_{{network}}_{{algorithm}}.tsv"
+    priority: 10  # p4's chain (data, Table 1, networks, paths, ablations) is the run's critical path
     conda:
         "../../environment.yml"
     script:
@@ -76,6 +78,7 @@ rule p4_table1:
         f"{P4R}/logs/table1.log",
     benchmark:
         f"{P4R}/benchmarks/table1.tsv"
+    priority: 10  # p4's chain (data, Table 1, networks, paths, ablations) is the run's critical path
     conda:
         "../../environment.yml"
     script:
@@ -97,6 +100,7 @@ rule p4_sl_network:
         f"{P4R}/logs/sl_network_{{network}}.log",
     benchmark:
         f"{P4R}/benchmarks/sl_network_{{network}}.tsv"
+    priority: 10  # p4's chain (data, Table 1, networks, paths, ablations) is the run's critical path
     conda:
         "../../environment.yml"
     script:
@@ -117,6 +121,7 @@ rule p4_lm_network:
         f"{P4R}/logs/lm_network_{{lm}}.log",
     benchmark:
         f"{P4R}/benchmarks/lm_network_{{lm}}.tsv"
+    priority: 10  # p4's chain (data, Table 1, networks, paths, ablations) is the run's critical path
     conda:
         "../../environment.yml"
     script:
@@ -162,6 +167,7 @@ rule p4_path:
         f"{P4R}/logs/path_{{path}}_{{loop}}_{{hz}}.log",
     benchmark:
         f"{P4R}/benchmarks/path_{{path}}_{{loop}}_{{hz}}.tsv"
+    priority: 10  # p4's chain (data, Table 1, networks, paths, ablations) is the run's critical path
     conda:
         "../../environment.yml"
     script:
@@ -210,6 +216,7 @@ rule p4_ablation:
         f"{P4R}/logs/ablation_{{ablation}}.log",
     benchmark:
         f"{P4R}/benchmarks/ablation_{{ablation}}.tsv"
+    priority: 10  # p4's chain (data, Table 1, networks, paths, ablations) is the run's critical path
     conda:
         "../../environment.yml"
     script:
