@@ -105,7 +105,10 @@ def test_the_workflow_is_up_to_date(repo):
 
 
 def test_changing_p1s_horizon_reruns_exactly_what_reads_the_mpc(repo):
-    jobs = dry_run(repo, "--config", "p1_kmpc={mpc: {horizon: 21}}")
+    only_all = dry_run(repo, "--config", "p1_kmpc={mpc: {horizon: 21}}")  # `all` builds no sweep
+    main_rules = {"p1_run", "p1_analysis", "p1_ablation", "p1_tables", "p1_figures", "p1_compare", "report"}
+    assert {j["rule"] for j in only_all} == main_rules | {"all"}
+    jobs = dry_run(repo, "p1_kmpc_sweep", "--config", "p1_kmpc={mpc: {horizon: 21}}")
     direct = {(j["rule"], j["wildcards"]) for j in jobs if "params" in j["reason"].lower()}
     mpc_runs = {f"experiment={name}" for name, run in p1.RUNS.items() if "mpc" in run.sections}
     seeds = {f"seed={s}" for s in p1.SWEEP_SEEDS}
@@ -118,7 +121,7 @@ def test_changing_p1s_horizon_reruns_exactly_what_reads_the_mpc(repo):
     assert {j["rule"] for j in jobs} == {"p1_run", "p1_seed_row", "p1_analysis", "p1_ablation", "p1_tables",
                                          "p1_seeds", "p1_figures", "p1_compare", "p1_kmpc_variant_row",
                                          "p1_kmpc_robustness", "p1_kmpc_reading_row", "p1_kmpc_readings",
-                                         "report", "all"}  # fmt: skip
+                                         "p1_kmpc_sweep", "report", "all"}  # fmt: skip
     assert "experiment=cosine_method1" not in {j["wildcards"] for j in jobs}
 
 
@@ -135,12 +138,12 @@ def test_editing_a_library_module_reruns_exactly_the_rules_that_import_it(repo):
     assert not any(r.startswith(("p2_", "p4_")) for r in importers)
     assert {"p1_kmpc_variant_row", "p3_dc_motor_variant_row", "p1_kmpc_reading_row"} <= importers
     with edited(repo / "common" / "koopman.py"):
-        jobs = dry_run(repo)
+        jobs = dry_run(repo, "p1_kmpc_sweep", "p3_dc_motor_sweep")
     rules = {j["rule"] for j in jobs}
     assert importers <= rules
     assert {j["wildcards"] for j in jobs if j["rule"] == "p1_run"} == {f"experiment={e}" for e in p1.RUNS}
     for j in jobs:  # Snakemake names one reason: the edit where nothing upstream reruns, else upstream
-        if j["rule"] not in importers and not j["rule"].endswith("all"):
+        if j["rule"] not in importers and not j["rule"].endswith(("all", "_sweep")):
             assert j["reason"].startswith("Input files updated by another job"), j
         if j["reason"].startswith("Updated input files"):
             assert "common/koopman.py" in j["reason"] and j["rule"] in importers, j
