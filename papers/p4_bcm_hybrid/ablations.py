@@ -71,9 +71,12 @@ def training_poses(cfg: dict, nets: dict, factorial: dict, sizes: dict, main: di
     return rows
 
 
-def ik_row(cfg: dict, nets: dict, val: dict, tag: str, main: dict | None = None) -> dict:
-    """The held-out IK error and the circle at 0.33 Hz open and closed loop (read from ``main`` if given)."""
-    row = {"held_out_ik_mm": held_out_ik_mm(cfg, nets, val)}
+def ik_row(
+    cfg: dict, nets: dict, val: dict, tag: str, main: dict | None = None, held_out: float | None = None
+) -> dict:
+    """The held-out IK error (``held_out`` where it is known already) and the circle at 0.33 Hz open and
+    closed loop (read from ``main`` if given)."""
+    row = {"held_out_ik_mm": held_out_ik_mm(cfg, nets, val) if held_out is None else held_out}
     for closed, loop in ((False, "open"), (True, "closed")):
         row |= {f"{loop}_{k}": v for k, v in circle_row(cfg, nets, closed, f"{tag}_{loop}", main).items()}
     return row
@@ -86,7 +89,10 @@ def posture(cfg: dict, nets: dict, factorial: dict, main: dict) -> list[dict]:
     for select in POSTURE_SELECTIONS:
         c = {**cfg, "networks": {**cfg["networks"], "posture_selection": select}}
         own = main if select == cfg["networks"]["posture_selection"] else None
-        rows.append({"row": select, **ik_row(c, nets, val, f"posture_{select}", own)})
+        held_out = None
+        if select == "nearest_previous":  # a held-out target has no previous posture: nearest_network's IK
+            held_out = next(r["held_out_ik_mm"] for r in rows if r["row"] == "nearest_network")
+        rows.append({"row": select, **ik_row(c, nets, val, f"posture_{select}", own, held_out)})
     return rows
 
 
