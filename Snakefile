@@ -5,7 +5,8 @@
 from snakemake.utils import min_version
 
 from common.config import ConfigError, load_paper_config, typed
-from common.workflow import code_inputs, pin_numerics, sections
+from common.rule_inputs import rule_code
+from common.workflow import pin_numerics, sections
 from papers.robustness_registry import main_tables
 
 min_version("9.0")
@@ -42,7 +43,8 @@ from common.readings import reading_variants as _reading_variants
 from common.robustness import variants as _variants
 
 from papers.robustness_registry import REFRESH_COMMAND, SWEPT as ROBUSTNESS, module_path as _module_path
-from papers.robustness_registry import robustness_outputs as _robustness_outputs, sweep_hash as _sweep_hash
+from papers.robustness_registry import robustness_outputs as _robustness_outputs
+from papers.robustness_registry import sweep_hash_function as _sweep_hash_function
 from papers.robustness_registry import readings_outputs as _readings_outputs, sweep_outputs as _sweep_outputs
 
 _PUBLISHED = {p: _yaml.safe_load(open(f"papers/{p}/published.yaml")) for p in ROBUSTNESS}
@@ -50,7 +52,8 @@ VARIANTS = {p: _variants(_PUBLISHED[p]["assumptions"]) for p in ROBUSTNESS}
 READINGS = {p: _reading_variants(_PUBLISHED[p]["readings"]) for p in ROBUSTNESS}
 ROBUSTNESS_OUT = {p: _robustness_outputs(p) for p in ROBUSTNESS}
 READINGS_OUT = {p: _readings_outputs(p) for p in ROBUSTNESS}
-SWEEP_HASH = {p: _sweep_hash(p, CFG[p]) for p in ROBUSTNESS}  # of today's inputs (code, config, seeds)
+
+sweep_hash_of = _sweep_hash_function(CFG)  # paper -> the hash of today's inputs of its sweep, when needed
 
 
 rule all:
@@ -70,18 +73,18 @@ rule report:
         [png for pngs in FIGURES.values() for png in pngs],
         # the committed sweeps (robustness_claims.csv, readings.csv) are read, not inputs: else `all` would
         # run every sweep; the report says of each whether it was computed from today's inputs
-        code=code_inputs("scripts/report.py"),
+        code=rule_code("scripts/report.py"),
     output:
         report="results/REPORT.md",
     params:
-        papers=[
+        papers=lambda wildcards: [
             {
                 "name": p,
                 "title": t,
                 "results_dir": f"results/{p}",
                 "readme": f"../papers/{p}/README.md",
                 "figures": FIGURES[p],
-                "sweep_hash": SWEEP_HASH[p],
+                "sweep_hash": sweep_hash_of(p),
                 "sweep_refresh": f"bash run.sh sweep {p}",
             }
             for p, t in PAPERS.items()
@@ -121,7 +124,7 @@ for _paper, _spec in ROBUSTNESS.items():
             name:
                 f"{_paper}_{_kind}_row"
             input:
-                code=code_inputs("scripts/variant_row.py") + code_inputs(_module_path(_paper)),
+                code=rule_code("scripts/variant_row.py", _module_path(_paper)),
             output:
                 row=f"results/{_dir}/{_paper}/{{variant}}.json",
             wildcard_constraints:
@@ -148,13 +151,13 @@ for _paper, _spec in ROBUSTNESS.items():
             variants=[f"results/variants/{_paper}/{v}.json" for v in VARIANTS[_paper]],
             seeds=lambda wc, p=_paper: getattr(rules, f"{p.split('_')[0]}_seeds").input.rows,
             published=f"papers/{_paper}/published.yaml",
-            code=code_inputs("scripts/readings.py"),
+            code=rule_code("scripts/readings.py"),
         output:
             table=READINGS_OUT[_paper][0],
             table_md=READINGS_OUT[_paper][1],
         params:
             seed=CFG[_paper]["seed"],
-            inputs_hash=SWEEP_HASH[_paper],
+            inputs_hash=lambda wildcards, p=_paper: sweep_hash_of(p),
             refresh=REFRESH_COMMAND,
             title=f"{_paper}: every claim and checked number under each declared reading (config seed)",
         log:
@@ -171,7 +174,7 @@ for _paper, _spec in ROBUSTNESS.items():
             variants=[f"results/variants/{_paper}/{v}.json" for v in VARIANTS[_paper]],
             seeds=lambda wc, p=_paper: getattr(rules, f"{p.split('_')[0]}_seeds").input.rows,
             published=f"papers/{_paper}/published.yaml",
-            code=code_inputs("scripts/robustness.py"),
+            code=rule_code("scripts/robustness.py"),
         output:
             numbers=ROBUSTNESS_OUT[_paper][0],
             numbers_md=ROBUSTNESS_OUT[_paper][1],
@@ -182,7 +185,7 @@ for _paper, _spec in ROBUSTNESS.items():
         params:
             seed=CFG[_paper]["seed"],
             headline=_spec["headline"],
-            inputs_hash=SWEEP_HASH[_paper],
+            inputs_hash=lambda wildcards, p=_paper: sweep_hash_of(p),
             refresh=REFRESH_COMMAND,
             titles={
                 "numbers": f"{_paper}: every checked number at the ends of each assumption's range and over seeds",

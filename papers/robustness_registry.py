@@ -10,6 +10,8 @@ and diffs them against the committed ones; the others are checked by their hash 
 
 from __future__ import annotations
 
+import functools
+from collections.abc import Callable
 from importlib import import_module
 
 SWEPT = {
@@ -97,3 +99,9 @@ def sweep_hash(paper: str, cfg: dict) -> str:
     settings = {"sections": sections(cfg, *SWEPT[paper]["sections"]), "seed": cfg["seed"],
                 "sweep_seeds": list(sweep_seeds(paper))}  # fmt: skip
     return inputs_hash(files, settings)
+
+
+def sweep_hash_function(cfgs: dict[str, dict]) -> Callable[[str], str]:
+    """``sweep_hash`` of each paper under its config in ``cfgs``, computed the first time it is asked for
+    (the workflow asks only where a job that needs it is scheduled)."""
+    return functools.cache(lambda paper: sweep_hash(paper, cfgs[paper]))

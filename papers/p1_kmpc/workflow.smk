@@ -24,7 +24,7 @@ rule p1_all:
 
 rule p1_collect:
     input:
-        code=code_inputs("papers/p1_kmpc/scripts/collect.py"),
+        code=rule_code("papers/p1_kmpc/scripts/collect.py"),
     output:
         data=f"{P1R}/data/sweep_{{state}}.npz",
     wildcard_constraints:
@@ -44,7 +44,7 @@ rule p1_collect:
 rule p1_identify:
     input:
         data=f"{P1R}/data/sweep_slack.npz",
-        code=code_inputs("papers/p1_kmpc/scripts/identify.py"),
+        code=rule_code("papers/p1_kmpc/scripts/identify.py"),
     output:
         kmpc=f"{P1R}/models/kmpc.json",
         nn=f"{P1R}/models/nn.json",
@@ -64,7 +64,7 @@ rule p1_identify:
 rule p1_run:
     input:
         unpack(lambda wc: {m: f"{P1R}/models/{m}.json" for m in p1.RUNS[wc.experiment].models}),
-        code=code_inputs("papers/p1_kmpc/scripts/run.py"),
+        code=rule_code("papers/p1_kmpc/scripts/run.py"),
     output:
         run=f"{P1R}/runs/{{experiment}}.npz",
         rrd=f"{P1R}/recordings/{{experiment}}.rrd",
@@ -87,7 +87,7 @@ rule p1_analysis:
         kmpc=rules.p1_identify.output.kmpc,
         nn=rules.p1_identify.output.nn,
         data=f"{P1R}/data/sweep_slack.npz",
-        code=code_inputs("papers/p1_kmpc/scripts/analysis.py"),
+        code=rule_code("papers/p1_kmpc/scripts/analysis.py"),
     output:
         analysis=f"{P1R}/runs/analysis.npz",
     params:
@@ -106,7 +106,7 @@ rule p1_tables:
     input:
         runs=expand(f"{P1R}/runs/{{e}}.npz", e=p1.RUNS),
         analysis=rules.p1_analysis.output.analysis,
-        code=code_inputs("papers/p1_kmpc/scripts/tables.py"),
+        code=rule_code("papers/p1_kmpc/scripts/tables.py"),
     output:
         P1_TABLE_FILES["tables"],
     params:
@@ -123,7 +123,7 @@ rule p1_tables:
 
 rule p1_seed_row:
     input:
-        code=code_inputs("papers/p1_kmpc/scripts/seed_row.py"),
+        code=rule_code("papers/p1_kmpc/scripts/seed_row.py"),
     output:
         row=f"{P1R}/runs/seeds/seed_{{seed}}.json",
     wildcard_constraints:
@@ -145,7 +145,7 @@ rule p1_seeds:
     input:
         rows=[f"{P1R}/runs/seeds/seed_{s}.json" for s in p1.SWEEP_SEEDS],
         published="papers/p1_kmpc/published.yaml",
-        code=code_inputs("scripts/seeds.py"),
+        code=rule_code("scripts/seeds.py"),
     output:
         table=f"{P1R}/tables/seed_sweep.csv",
         table_md=f"{P1R}/tables/seed_sweep.md",
@@ -168,7 +168,7 @@ rule p1_ablation:
         runs=expand(f"{P1R}/runs/cosine_{{m}}.npz", m=["nn", "kmpc", "kmpc_first_input", "branch_oracle"]),
         kmpc=rules.p1_identify.output.kmpc,
         data=f"{P1R}/data/sweep_slack.npz",
-        code=code_inputs("papers/p1_kmpc/scripts/ablation.py"),
+        code=rule_code("papers/p1_kmpc/scripts/ablation.py"),
     output:
         P1_TABLE_FILES["ablation"],
     params:
@@ -189,7 +189,7 @@ rule p1_figures:
         runs=expand(f"{P1R}/runs/{{e}}.npz", e=p1.RUNS),
         sweeps=expand(f"{P1R}/data/sweep_{{s}}.npz", s=["slack", "tight"]),
         analysis=rules.p1_analysis.output.analysis,
-        code=code_inputs("papers/p1_kmpc/scripts/figures.py"),
+        code=rule_code("papers/p1_kmpc/scripts/figures.py"),
     output:
         png=[report(f"{P1R}/figures/{fig}.png", caption="../../report/figure.rst", category="p1_kmpc",
                     labels={"figure": fig, "caption": caption}) for fig, caption in p1.FIGURES.items()],
@@ -210,7 +210,7 @@ rule p1_compare:
     input:
         published="papers/p1_kmpc/published.yaml",
         tables=[f"{P1R}/tables/{t}.csv" for t in main_tables(p1.TABLES)],
-        code=code_inputs("scripts/compare.py"),
+        code=rule_code("scripts/compare.py"),
     output:
         comparison=f"{P1R}/comparison.csv",
         comparison_md=f"{P1R}/comparison.md",

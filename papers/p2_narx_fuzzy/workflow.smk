@@ -19,7 +19,7 @@ rule p2_all:
 
 rule p2_collect:
     input:
-        code=code_inputs("papers/p2_narx_fuzzy/scripts/collect.py"),
+        code=rule_code("papers/p2_narx_fuzzy/scripts/collect.py"),
     output:
         data=f"{P2R}/data/{{record}}.npz",
     wildcard_constraints:
@@ -40,7 +40,7 @@ rule p2_identify:
     input:
         training=f"{P2R}/data/training.npz",
         validation=f"{P2R}/data/validation.npz",
-        code=code_inputs("papers/p2_narx_fuzzy/scripts/identify.py"),
+        code=rule_code("papers/p2_narx_fuzzy/scripts/identify.py"),
     output:
         model=f"{P2R}/models/narx.json",
         estimates=f"{P2R}/runs/narx_estimates.npz",
@@ -64,7 +64,7 @@ rule p2_narx_ablation:
     input:
         training=f"{P2R}/data/training.npz",
         validation=f"{P2R}/data/validation.npz",
-        code=code_inputs("papers/p2_narx_fuzzy/scripts/narx_ablation.py"),
+        code=rule_code("papers/p2_narx_fuzzy/scripts/narx_ablation.py"),
     output:
         row=f"{P2R}/runs/narx_ablation_{{variant}}.json",
     wildcard_constraints:
@@ -83,7 +83,7 @@ rule p2_narx_ablation:
 
 rule p2_seed_row:
     input:
-        code=code_inputs("papers/p2_narx_fuzzy/scripts/seed_row.py"),
+        code=rule_code("papers/p2_narx_fuzzy/scripts/seed_row.py"),
     output:
         row=f"{P2R}/runs/seeds/seed_{{seed}}.json",
     wildcard_constraints:
@@ -104,7 +104,7 @@ rule p2_seeds:
     input:
         rows=[f"{P2R}/runs/seeds/seed_{s}.json" for s in p2.SWEEP_SEEDS],
         published="papers/p2_narx_fuzzy/published.yaml",
-        code=code_inputs("scripts/seeds.py"),
+        code=rule_code("scripts/seeds.py"),
     output:
         table=f"{P2R}/tables/seed_sweep.csv",
         table_md=f"{P2R}/tables/seed_sweep.md",
@@ -125,7 +125,7 @@ rule p2_seeds:
 rule p2_control:
     input:
         model=rules.p2_identify.output.model,
-        code=code_inputs("papers/p2_narx_fuzzy/scripts/control.py"),
+        code=rule_code("papers/p2_narx_fuzzy/scripts/control.py"),
     output:
         run=f"{P2R}/runs/control_{{plant}}_{{target}}_{{gains}}.npz",
         rrd=f"{P2R}/recordings/control_{{plant}}_{{target}}_{{gains}}.rrd",
@@ -152,7 +152,7 @@ rule p2_tables:
         model=rules.p2_identify.output.model,
         fit=rules.p2_identify.output.fit,
         ablations=[f"{P2R}/runs/narx_ablation_{v}.json" for v in p2.NARX_ABLATIONS],
-        code=code_inputs("papers/p2_narx_fuzzy/scripts/tables.py"),
+        code=rule_code("papers/p2_narx_fuzzy/scripts/tables.py"),
     output:
         table=f"{P2R}/tables/control_response.csv",
         table_md=f"{P2R}/tables/control_response.md",
@@ -179,7 +179,7 @@ rule p2_figures:
         training=f"{P2R}/data/training.npz",
         estimates=rules.p2_identify.output.estimates,
         runs=expand(f"{P2R}/runs/{{r}}.npz", r=p2.RUNS),
-        code=code_inputs("papers/p2_narx_fuzzy/scripts/figures.py"),
+        code=rule_code("papers/p2_narx_fuzzy/scripts/figures.py"),
     output:
         png=[report(f"{P2R}/figures/{fig}.png", caption="../../report/figure.rst", category="p2_narx_fuzzy",
                     labels={"figure": fig, "caption": caption}) for fig, caption in p2.FIGURES.items()],
@@ -200,7 +200,7 @@ rule p2_compare:
     input:
         published="papers/p2_narx_fuzzy/published.yaml",
         tables=[f"{P2R}/tables/{t}.csv" for t in main_tables(p2.TABLES)],
-        code=code_inputs("scripts/compare.py"),
+        code=rule_code("scripts/compare.py"),
     output:
         comparison=f"{P2R}/comparison.csv",
         comparison_md=f"{P2R}/comparison.md",

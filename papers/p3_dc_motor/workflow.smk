@@ -19,7 +19,7 @@ rule p3_all:
 
 rule p3_collect:
     input:
-        code=code_inputs("papers/p3_dc_motor/scripts/collect.py"),
+        code=rule_code("papers/p3_dc_motor/scripts/collect.py"),
     output:
         data=[f"{P3R}/data/{run}.npz" for run in p3.STEP_RUNS],
         rrd=[f"{P3R}/recordings/{run}.rrd" for run in p3.STEP_RUNS],
@@ -38,7 +38,7 @@ rule p3_collect:
 rule p3_identify:
     input:
         data=f"{P3R}/data/step_response.npz",
-        code=code_inputs("papers/p3_dc_motor/scripts/identify.py"),
+        code=rule_code("papers/p3_dc_motor/scripts/identify.py"),
     output:
         models=expand(f"{P3R}/models/{{p}}.json", p=p3.PREDICTORS),
         table1=f"{P3R}/tables/table1_observables.csv",
@@ -62,7 +62,7 @@ rule p3_open_loop:
         data=f"{P3R}/data/step_response.npz",
         validation=f"{P3R}/data/validation_step.npz",
         models=rules.p3_identify.output.models,
-        code=code_inputs("papers/p3_dc_motor/scripts/open_loop.py"),
+        code=rule_code("papers/p3_dc_motor/scripts/open_loop.py"),
     output:
         run=f"{P3R}/runs/open_loop.npz",
         table=f"{P3R}/tables/open_loop_rmse.csv",
@@ -84,7 +84,7 @@ rule p3_open_loop:
 
 rule p3_spread:
     input:
-        code=code_inputs("papers/p3_dc_motor/scripts/spread.py"),
+        code=rule_code("papers/p3_dc_motor/scripts/spread.py"),
     output:
         table=f"{P3R}/tables/ablation_open_loop_spread.csv",
         table_md=f"{P3R}/tables/ablation_open_loop_spread.md",
@@ -102,7 +102,7 @@ rule p3_spread:
 
 rule p3_seed_row:
     input:
-        code=code_inputs("papers/p3_dc_motor/scripts/seed_row.py"),
+        code=rule_code("papers/p3_dc_motor/scripts/seed_row.py"),
     output:
         row=f"{P3R}/runs/seeds/seed_{{seed}}.json",
     wildcard_constraints:
@@ -123,7 +123,7 @@ rule p3_seeds:
     input:
         rows=[f"{P3R}/runs/seeds/seed_{s}.json" for s in p3.SWEEP_SEEDS],
         published="papers/p3_dc_motor/published.yaml",
-        code=code_inputs("scripts/seeds.py"),
+        code=rule_code("scripts/seeds.py"),
     output:
         table=f"{P3R}/tables/seed_sweep.csv",
         table_md=f"{P3R}/tables/seed_sweep.md",
@@ -144,7 +144,7 @@ rule p3_seeds:
 rule p3_mpc:
     input:
         model=f"{P3R}/models/{{predictor}}.json",
-        code=code_inputs("papers/p3_dc_motor/scripts/mpc.py"),
+        code=rule_code("papers/p3_dc_motor/scripts/mpc.py"),
     output:
         run=f"{P3R}/runs/mpc_{{controller}}_{{predictor}}.npz",
         rrd=f"{P3R}/recordings/mpc_{{controller}}_{{predictor}}.rrd",
@@ -167,7 +167,7 @@ rule p3_table2:
     input:
         runs=[f"{P3R}/runs/{run}.npz" for run in p3.MPC_RUNS],
         steps=rules.p3_collect.output.data,
-        code=code_inputs("papers/p3_dc_motor/scripts/table2.py"),
+        code=rule_code("papers/p3_dc_motor/scripts/table2.py"),
     output:
         table=f"{P3R}/tables/table2_closed_loop.csv",
         table_md=f"{P3R}/tables/table2_closed_loop.md",
@@ -192,7 +192,7 @@ rule p3_figures:
         data=f"{P3R}/data/step_response.npz",
         open_loop=rules.p3_open_loop.output.run,
         runs=expand(f"{P3R}/runs/mpc_{P3['mpc']['paper_controller']}_{{p}}.npz", p=p3.PREDICTORS),
-        code=code_inputs("papers/p3_dc_motor/scripts/figures.py"),
+        code=rule_code("papers/p3_dc_motor/scripts/figures.py"),
     output:
         png=[report(f"{P3R}/figures/{fig}.png", caption="../../report/figure.rst", category="p3_dc_motor",
                     labels={"figure": fig, "caption": caption}) for fig, caption in p3.FIGURES.items()],
@@ -211,7 +211,7 @@ rule p3_compare:
     input:
         published="papers/p3_dc_motor/published.yaml",
         tables=[rules.p3_open_loop.output.table, rules.p3_table2.output.table],
-        code=code_inputs("scripts/compare.py"),
+        code=rule_code("scripts/compare.py"),
     output:
         comparison=f"{P3R}/comparison.csv",
         comparison_md=f"{P3R}/comparison.md",

@@ -22,7 +22,7 @@ rule p4_all:
 
 rule p4_data:
     input:
-        code=code_inputs("papers/p4_bcm_hybrid/scripts/data.py"),
+        code=rule_code("papers/p4_bcm_hybrid/scripts/data.py"),
     output:
         factorial=f"{P4R}/data/factorial.npz",
         validation=f"{P4R}/data/validation.npz",
@@ -43,7 +43,7 @@ rule p4_data:
 rule p4_table1_training:
     input:
         factorial=rules.p4_data.output.factorial,
-        code=code_inputs("papers/p4_bcm_hybrid/scripts/table1_training.py"),
+        code=rule_code("papers/p4_bcm_hybrid/scripts/table1_training.py"),
     output:
         rows=f"{P4R}/runs/table1/{{network}}_{{algorithm}}.json",
     wildcard_constraints:
@@ -65,7 +65,7 @@ rule p4_table1_training:
 rule p4_table1:
     input:
         rows=expand(f"{P4R}/runs/table1/{{n}}_{{a}}.json", n=p4.NETWORKS, a=p4.ALGORITHMS),
-        code=code_inputs("papers/p4_bcm_hybrid/scripts/table1.py"),
+        code=rule_code("papers/p4_bcm_hybrid/scripts/table1.py"),
     output:
         all_runs=f"{P4R}/tables/table1_all_trainings.csv",
         all_runs_md=f"{P4R}/tables/table1_all_trainings.md",
@@ -89,7 +89,7 @@ rule p4_sl_network:
     input:
         factorial=rules.p4_data.output.factorial,
         sizes=rules.p4_table1.output.sizes,
-        code=code_inputs("papers/p4_bcm_hybrid/scripts/sl_network.py"),
+        code=rule_code("papers/p4_bcm_hybrid/scripts/sl_network.py"),
     output:
         model=f"{P4R}/models/{{network}}.json",
     wildcard_constraints:
@@ -110,7 +110,7 @@ rule p4_sl_network:
 rule p4_lm_network:
     input:
         factorial=rules.p4_data.output.factorial,
-        code=code_inputs("papers/p4_bcm_hybrid/scripts/lm_network.py"),
+        code=rule_code("papers/p4_bcm_hybrid/scripts/lm_network.py"),
     output:
         model=f"{P4R}/models/{{lm}}.json",
     wildcard_constraints:
@@ -131,7 +131,7 @@ rule p4_lm_network:
 rule p4_accuracy:
     input:
         run=f"{P4R}/runs/{p4.TABLE2_RUN}.npz",
-        code=code_inputs("papers/p4_bcm_hybrid/scripts/accuracy.py"),
+        code=rule_code("papers/p4_bcm_hybrid/scripts/accuracy.py"),
     output:
         table2=f"{P4R}/tables/table2_accuracy.csv",
         table2_md=f"{P4R}/tables/table2_accuracy.md",
@@ -151,7 +151,7 @@ rule p4_path:
     input:
         models=P4_MODELS,
         factorial=rules.p4_data.output.factorial,  # the double circle is placed on its workspace
-        code=code_inputs("papers/p4_bcm_hybrid/scripts/path.py"),
+        code=rule_code("papers/p4_bcm_hybrid/scripts/path.py"),
     output:
         run=f"{P4R}/runs/{{path}}_{{loop}}_{{hz}}.npz",
         rrd=f"{P4R}/recordings/{{path}}_{{loop}}_{{hz}}.rrd",
@@ -177,7 +177,7 @@ rule p4_path:
 rule p4_tables:
     input:
         runs=expand(f"{P4R}/runs/{{r}}.npz", r=p4.RUNS),
-        code=code_inputs("papers/p4_bcm_hybrid/scripts/tables.py"),
+        code=rule_code("papers/p4_bcm_hybrid/scripts/tables.py"),
     output:
         errors=f"{P4R}/tables/path_errors.csv",
         errors_md=f"{P4R}/tables/path_errors.md",
@@ -204,7 +204,7 @@ rule p4_ablation:
         run=f"{P4R}/runs/{p4.TABLE2_RUN}.npz",
         main_runs=expand(f"{P4R}/runs/{{r}}.npz", r=p4.RUNS),  # the method's own rows
         path_errors=rules.p4_tables.output.errors,
-        code=code_inputs("papers/p4_bcm_hybrid/scripts/ablation.py"),
+        code=rule_code("papers/p4_bcm_hybrid/scripts/ablation.py"),
     output:
         table=f"{P4R}/tables/ablation_{{ablation}}.csv",
         table_md=f"{P4R}/tables/ablation_{{ablation}}.md",
@@ -228,7 +228,7 @@ rule p4_figures:
         runs=expand(f"{P4R}/runs/{{r}}.npz", r=p4.RUNS),
         clusters=rules.p4_data.output.clusters,
         factorial=rules.p4_data.output.factorial,
-        code=code_inputs("papers/p4_bcm_hybrid/scripts/figures.py"),
+        code=rule_code("papers/p4_bcm_hybrid/scripts/figures.py"),
     output:
         png=[report(f"{P4R}/figures/{fig}.png", caption="../../report/figure.rst", category="p4_bcm_hybrid",
                     labels={"figure": fig, "caption": caption}) for fig, caption in p4.FIGURES.items()],
@@ -249,7 +249,7 @@ rule p4_compare:
     input:
         published="papers/p4_bcm_hybrid/published.yaml",
         tables=[f"{P4R}/tables/{t}.csv" for t in p4.TABLES],
-        code=code_inputs("scripts/compare.py"),
+        code=rule_code("scripts/compare.py"),
     output:
         comparison=f"{P4R}/comparison.csv",
         comparison_md=f"{P4R}/comparison.md",
@@ -269,7 +269,7 @@ rule p4_compare:
 # `snakemake p4_robustness` (not by p4_all), committed, and checked by its inputs' hash (Snakefile).
 rule p4_seed_row:
     input:
-        code=code_inputs("papers/p4_bcm_hybrid/scripts/seed_row.py"),
+        code=rule_code("papers/p4_bcm_hybrid/scripts/seed_row.py"),
     output:
         row=f"{P4R}/runs/seeds/seed_{{seed}}.json",
     wildcard_constraints:
@@ -290,7 +290,7 @@ rule p4_seeds:
     input:
         rows=[f"{P4R}/runs/seeds/seed_{s}.json" for s in p4.SWEEP_SEEDS],
         published="papers/p4_bcm_hybrid/published.yaml",
-        code=code_inputs("scripts/seeds.py"),
+        code=rule_code("scripts/seeds.py"),
     output:
         table=f"{P4R}/tables/seed_sweep.csv",
         table_md=f"{P4R}/tables/seed_sweep.md",
