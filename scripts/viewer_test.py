@@ -8,13 +8,16 @@ grey grid, or a plot only its axes, fails); the screenshots go to docs/screensho
 Needs Debian's ``xvfb``, ``mesa-vulkan-drivers`` (lavapipe, a software Vulkan) and ``imagemagick``
 (``import``, ``convert``). What makes the viewer draw on a virtual display: Xvfb with the Composite
 extension *off* (with it on every screenshot is black), ``WGPU_BACKEND=vulkan`` with lavapipe's ICD
-(OpenGL fails: "does not support drawing to texture format R32Float"), and about 40 s before the
-screenshot. Every process this script starts is stopped by its id.
+(OpenGL fails: "does not support drawing to texture format R32Float"), and time: the screen is captured
+every few seconds from 10 s on, and the screenshot kept is the first whose views all pass and whose
+viewport has not changed since the capture before it (drawn and settled), or the one at ``--wait``
+(40 s). Every process this script starts is stopped by its id.
 """
 
 from __future__ import annotations
 
 import argparse
+import functools
 import os
 import shutil
 import subprocess
@@ -35,6 +38,8 @@ SHOWN = {
 }
 SCREEN = (1600, 1000)
 LAVAPIPE = Path("/usr/share/vulkan/icd.d/lvp_icd.x86_64.json")
+#: a viewport whose pixels moved by less than this mean (of 255 levels) between two captures has settled
+SETTLED_LEVELS = 0.5
 #: the viewport between the viewer's side panels and above its time panel, in screen pixels
 VIEWPORT = (slice(45, 740), slice(200, 1295))
 #: Rerun's container kinds as the blueprint stores them
@@ -119,12 +124,39 @@ def coloured_share(pixels: np.ndarray) -> float:
     return float(np.mean(p.max(axis=1) - p.min(axis=1) > CHROMA))
 
 
-def screenshot(rrd: Path, out: Path, env: dict, wait_s: float) -> None:
+def view_checks(img: np.ndarray, views: list, max_blank: float, min_colour: float) -> list[tuple]:
+    """Per blueprint view: its kind, name, share of blank tiles, share of coloured pixels, and whether it
+    passes (drawn: few blank tiles, some colour)."""
+    out = []
+    for kind, view, box in views:
+        pixels = view_pixels(img, box)
+        blank, colour = blank_tiles(pixels), coloured_share(pixels)
+        out.append((kind, view, blank, colour, blank <= max_blank and colour >= min_colour))
+    return out
+
+
+def settled(before: np.ndarray, now: np.ndarray, views: list, max_blank: float, min_colour: float) -> bool:
+    """Every view drawn in ``now``, and the viewport unchanged since ``before``, the capture before it."""
+    unchanged = np.abs(now.astype(int) - before.astype(int)).mean() < SETTLED_LEVELS
+    return unchanged and all(check[-1] for check in view_checks(now, views, max_blank, min_colour))
+
+
+def screenshot(rrd: Path, out: Path, env: dict, wait_s: float, settled) -> float:
+    """Open ``rrd`` in the viewer and capture the screen to ``out`` every few seconds from 10 s on, until
+    ``settled(previous_image, image)`` or ``wait_s``; returns the seconds it took."""
     viewer = subprocess.Popen([str(Path(sys.executable).parent / "rerun"), str(rrd)], env=env,
                               stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)  # fmt: skip
+    start, previous = time.monotonic(), None
     try:
-        time.sleep(wait_s)
-        subprocess.run(["import", "-window", "root", str(out)], env=env, check=True)
+        time.sleep(min(10.0, wait_s))
+        while True:
+            subprocess.run(["import", "-window", "root", str(out)], env=env, check=True)
+            image = viewport_image(out)
+            elapsed = time.monotonic() - start
+            if (previous is not None and settled(previous, image)) or elapsed >= wait_s:
+                return elapsed
+            previous = image
+            time.sleep(4.0)
     finally:
         viewer.terminate()
         try:
@@ -157,15 +189,16 @@ def main() -> None:
         for paper, name in SHOWN.items():
             rrd = ROOT / "results" / paper / "recordings" / f"{name}.rrd"
             full = out_dir / f"{paper}_full.png"
-            screenshot(rrd, full, env, args.wait)
+            views = blueprint_views(rrd)
+            limits = {"max_blank": args.max_blank, "min_colour": args.min_colour}
+            done = functools.partial(settled, views=views, **limits)
+            seconds = screenshot(rrd, full, env, args.wait, done)
             img = viewport_image(full)
             small = ["-resize", "50%", "-strip", "-colors", "96"]  # a small PNG for the README
             subprocess.run(["convert", str(full), *small, f"PNG8:{out_dir / f'{paper}.png'}"], check=True)
             full.unlink()
-            for kind, view, box in blueprint_views(rrd):
-                pixels = view_pixels(img, box)
-                blank, colour = blank_tiles(pixels), coloured_share(pixels)
-                ok = blank <= args.max_blank and colour >= args.min_colour
+            print(f"{paper}: {name}.rrd captured after {seconds:.0f} s")
+            for kind, view, blank, colour, ok in view_checks(img, views, args.max_blank, args.min_colour):
                 print(f"{paper}: {name}.rrd, {kind} view '{view}': {100 * blank:.0f} % of its tiles blank, "
                       f"{100 * colour:.2f} % of its pixels in colour{'' if ok else ': FAILS'}")  # fmt: skip
                 if not ok:
