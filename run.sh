@@ -75,7 +75,7 @@ case "${1:-}" in
         start=$(date +%s)
         rm -f $("$VENV/bin/python" scripts/sweep_hash.py rebuilt)
         "$VENV/bin/snakemake" rebuilt_sweeps
-        echo "p1's and p3's sweeps rebuilt: $(( $(date +%s) - start )) s"
+        echo "the sweeps the test rebuilds (rebuilt_by_test), rebuilt: $(( $(date +%s) - start )) s"
         # the committed tables, comparisons and report must be exactly what the code produced
         git diff --exit-code --stat -- 'results/*.csv' 'results/*.md' \
             || { echo "committed results differ from the regenerated ones (see git diff results/)"; exit 1; }

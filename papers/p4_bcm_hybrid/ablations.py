@@ -10,14 +10,14 @@ import numpy as np
 from papers.p4_bcm_hybrid import experiments as ex
 from papers.p4_bcm_hybrid.control import GAIN_RULES, POSTURE_SELECTIONS
 from papers.p4_bcm_hybrid.plant import make_plant
-from papers.p4_bcm_hybrid.registry import NETWORKS
+from papers.p4_bcm_hybrid.registry import NETWORKS, RUNS
 
 CIRCLE_HZ = 0.33
 
 
 def main_run_name(path: str, closed: bool, hz: float) -> str:
-    """The registry's name of the main run of ``path`` at ``hz``, open or closed loop."""
-    return f"{path}_{'closed' if closed else 'open'}_{hz}"
+    """The registry's name of the main run of ``path`` at ``hz``, open or closed loop (``RUNS``)."""
+    return next(name for name, run in RUNS.items() if run == (path, "closed" if closed else "open", hz))
 
 
 def circle_row(cfg: dict, nets: dict, closed: bool, name: str, main: dict | None = None) -> dict:

@@ -8,6 +8,7 @@ P4 = CFG["p4_bcm_hybrid"]
 P4R = "results/p4_bcm_hybrid"
 P4_MODELS = [f"{P4R}/models/{n}.json" for n in (*p4.NETWORKS, *p4.LM_NETWORKS)]
 P4_PATH_KEYS = {"circle": "circle", "double": "double_circle", "lissajous": "lissajous"}
+P4_CHAIN = 10  # the priority of p4's chain (data, Table 1, networks, paths, ablations): the critical path
 FIGURES["p4_bcm_hybrid"] = [f"{P4R}/figures/{fig}.png" for fig in p4.FIGURES]
 
 
@@ -33,7 +34,7 @@ rule p4_data:
         f"{P4R}/logs/data.log",
     benchmark:
         f"{P4R}/benchmarks/data.tsv"
-    priority: 10  # p4's chain (data, Table 1, networks, paths, ablations) is the run's critical path
+    priority: P4_CHAIN
     conda:
         "../../environment.yml"
     script:
@@ -55,7 +56,7 @@ rule p4_table1_training:
         f"{P4R}/logs/table1_{{network}}_{{algorithm}}.log",
     benchmark:
         f"{P4R}/benchmarks/table1_{{network}}_{{algorithm}}.tsv"
-    priority: 10  # p4's chain (data, Table 1, networks, paths, ablations) is the run's critical path
+    priority: P4_CHAIN
     conda:
         "../../environment.yml"
     script:
@@ -78,7 +79,7 @@ rule p4_table1:
         f"{P4R}/logs/table1.log",
     benchmark:
         f"{P4R}/benchmarks/table1.tsv"
-    priority: 10  # p4's chain (data, Table 1, networks, paths, ablations) is the run's critical path
+    priority: P4_CHAIN
     conda:
         "../../environment.yml"
     script:
@@ -100,7 +101,7 @@ rule p4_sl_network:
         f"{P4R}/logs/sl_network_{{network}}.log",
     benchmark:
         f"{P4R}/benchmarks/sl_network_{{network}}.tsv"
-    priority: 10  # p4's chain (data, Table 1, networks, paths, ablations) is the run's critical path
+    priority: P4_CHAIN
     conda:
         "../../environment.yml"
     script:
@@ -121,7 +122,7 @@ rule p4_lm_network:
         f"{P4R}/logs/lm_network_{{lm}}.log",
     benchmark:
         f"{P4R}/benchmarks/lm_network_{{lm}}.tsv"
-    priority: 10  # p4's chain (data, Table 1, networks, paths, ablations) is the run's critical path
+    priority: P4_CHAIN
     conda:
         "../../environment.yml"
     script:
@@ -167,7 +168,7 @@ rule p4_path:
         f"{P4R}/logs/path_{{path}}_{{loop}}_{{hz}}.log",
     benchmark:
         f"{P4R}/benchmarks/path_{{path}}_{{loop}}_{{hz}}.tsv"
-    priority: 10  # p4's chain (data, Table 1, networks, paths, ablations) is the run's critical path
+    priority: P4_CHAIN
     conda:
         "../../environment.yml"
     script:
@@ -216,7 +217,7 @@ rule p4_ablation:
         f"{P4R}/logs/ablation_{{ablation}}.log",
     benchmark:
         f"{P4R}/benchmarks/ablation_{{ablation}}.tsv"
-    priority: 10  # p4's chain (data, Table 1, networks, paths, ablations) is the run's critical path
+    priority: P4_CHAIN
     conda:
         "../../environment.yml"
     script:
