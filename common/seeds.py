@@ -16,7 +16,6 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy import stats
 
 from common.compare import evaluate
 
@@ -42,6 +41,8 @@ def mean_interval(values) -> tuple[float, float, float]:
     v = np.asarray([x for x in values if math.isfinite(x)], float)
     if len(v) < 2:
         return (float(v.mean()) if len(v) else math.nan), math.nan, math.nan
+    from scipy import stats  # here: 0.9 s to import, and only the sweep's summaries need it
+
     half = stats.t.ppf(0.975, len(v) - 1) * v.std(ddof=1) / math.sqrt(len(v))
     return float(v.mean()), float(v.mean() - half), float(v.mean() + half)
 

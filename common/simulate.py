@@ -100,13 +100,15 @@ def run_closed_loop(
         ys.append(y)
         rs.append(r)
         state = dict(plant.true_state)
-        for name, value in state.items():
-            require_finite(value, f"the plant's state {name!r}", f"{run}, step {k}")
+        if not all(np.isfinite(np.asarray(v, dtype=float)).all() for v in state.values()):
+            for name, value in state.items():  # the message, built only when it is needed
+                require_finite(value, f"the plant's state {name!r}", f"{run}, step {k}")
         states.append(state)
         if k == n_steps:
             break
         u = _as_vector(controller.step(y, r))
-        require_finite(u, f"the command u {getattr(plant, 'inputs', '')}".rstrip(), f"{run}, step {k}")
+        if not np.isfinite(u).all():
+            require_finite(u, f"the command u {getattr(plant, 'inputs', '')}".rstrip(), f"{run}, step {k}")
         us.append(u)
         y = _as_vector(plant.step(u))
     us.append(np.full_like(us[-1], np.nan))

@@ -92,7 +92,8 @@ def sweep_hash(paper: str, cfg: dict) -> str:
     project modules they import), its published.yaml (numbers, claims, assumptions), the locked library
     versions, the config sections its seed row reads, its config seed and its sweep seeds."""
     from common.robustness import inputs_hash
-    from common.workflow import code_inputs, sections
+    from common.rule_inputs import code_inputs
+    from common.workflow import sections
 
     files = code_inputs(*SWEEP_SCRIPTS, f"papers/{paper}/scripts/seed_row.py", module_path(paper))
     files += [f"papers/{paper}/published.yaml", "requirements.lock"]

@@ -11,7 +11,7 @@ from contextlib import contextmanager
 
 import pytest
 
-from common.workflow import code_inputs
+from common.rule_inputs import code_inputs
 from papers.p1_kmpc import registry as p1
 from papers.robustness_registry import SWEPT, module_path
 

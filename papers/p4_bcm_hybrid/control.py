@@ -5,7 +5,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import least_squares, minimize
 
 from common.nn import FittedNet, input_jacobian
 from papers.p4_bcm_hybrid.kinematics import arcs_to_points, bellow_lengths, compose_postures
@@ -65,6 +64,7 @@ class HybridIK:
         use_previous = self.select == "nearest_previous" and previous is not None
         anchor = np.asarray(previous, float) if use_previous else guess
         weight = np.sqrt(self.penalty)
+        from scipy.optimize import least_squares  # here: most rules import this module without solving
 
         def residual(q):
             return np.r_[self.reach_residual(q, tip), weight * (q - anchor)]
@@ -172,6 +172,8 @@ def least_variation_pressures(pressure_of, reach_of, x0, reference, p_max: float
     reach = {"type": "eq", "fun": lambda x: at(x)[2], "jac": lambda x: at(x)[3]}
     in_range = {"type": "ineq", "fun": lambda x: np.r_[at(x)[0], p_max - at(x)[0]],
                 "jac": lambda x: np.vstack([at(x)[1], -at(x)[1]])}  # fmt: skip
+    from scipy.optimize import minimize  # here: most rules import this module without solving
+
     result = minimize(variation, x0, jac=variation_gradient, method="SLSQP", bounds=bounds,
                       constraints=[reach, in_range], options={"maxiter": 200, "ftol": 1e-10})  # fmt: skip
     if not result.success:
