@@ -22,20 +22,21 @@ class MinMax:
 
     lo: np.ndarray
     hi: np.ndarray
+    span: np.ndarray = field(init=False, repr=False)  # hi - lo, 1 where constant: computed once
+
+    def __post_init__(self):
+        span = self.hi - self.lo
+        self.span = np.where(span > 0, span, 1.0)
 
     @classmethod
     def fit(cls, X: np.ndarray) -> MinMax:
         return cls(X.min(axis=0), X.max(axis=0))
 
-    def _span(self):
-        span = self.hi - self.lo
-        return np.where(span > 0, span, 1.0)
-
     def forward(self, X):
-        return 2.0 * (X - self.lo) / self._span() - 1.0
+        return 2.0 * (X - self.lo) / self.span - 1.0
 
     def inverse(self, Z):
-        return (Z + 1.0) * self._span() / 2.0 + self.lo
+        return (Z + 1.0) * self.span / 2.0 + self.lo
 
 
 @dataclass
@@ -100,8 +101,8 @@ def input_jacobian(fit: FittedNet, x: np.ndarray) -> np.ndarray:
     """d outputs / d inputs (K x I) of a fitted one-hidden-layer net at x, in physical units."""
     z = fit.x_map.forward(np.asarray(x, float))
     h = np.tanh(fit.W1 @ z + fit.b1)
-    dz_dx = 2.0 / fit.x_map._span()
-    dy_dn = fit.y_map._span() / 2.0
+    dz_dx = 2.0 / fit.x_map.span
+    dy_dn = fit.y_map.span / 2.0
     through_hidden = fit.W2 * (1.0 - h**2)
     if fit.W0 is None:
         return dy_dn[:, None] * through_hidden @ (fit.W1 * dz_dx[None, :])

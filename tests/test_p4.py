@@ -144,14 +144,14 @@ def test_rigid_body_centroids_lie_on_the_backbone_within_the_marker_noise(rng):
 def test_the_posture_from_the_rigid_bodies_recomposes_the_tip(rng):
     """x2 = f(x1, x2') (eqs. 4-7): the postures the rigid bodies give recompose the tip exactly when
     noise-free (the hub's orientation is that of the arc to x1, eq. 3)."""
-    from papers.p4_bcm_hybrid.kinematics import compose_posture, posture_from_rigid_bodies
+    from papers.p4_bcm_hybrid.kinematics import compose_postures, posture_from_rigid_bodies
 
     trunk = make_plant(load_paper_config(Path(__file__).parents[1] / "papers" / "p4_bcm_hybrid")["plant"])
     trunk.reset(rng)
     for p in rng.uniform(0, 1.8, (20, 6)):
         trunk.hold(p, 60)
         q = posture_from_rigid_bodies(trunk.rigid_bodies(noisy=False))
-        np.testing.assert_allclose(compose_posture(q["x1"], q["x2p"]), q["x2"], atol=1e-9)
+        np.testing.assert_allclose(compose_postures(q["x1"][None], q["x2p"][None])[0], q["x2"], atol=1e-9)
 
 
 def test_base_acceleration_sways_the_tip_and_the_sway_dies_out(rng):

@@ -7,19 +7,19 @@ from dataclasses import dataclass
 import numpy as np
 
 from common.nn import FittedNet, input_jacobian
-from papers.p4_bcm_hybrid.kinematics import arcs_to_points, bellow_lengths, compose_postures
+from papers.p4_bcm_hybrid.kinematics import arcs_to_points, bellow_lengths, compose_arcs, triple
 from papers.p4_bcm_hybrid.networks import SigmoidNet
 
 
 def arc_to_nn(arc: np.ndarray) -> np.ndarray:
     """(s, beta, kappa) -> (s, kappa s cos beta, kappa s sin beta): continuous where beta wraps or is
     undefined (straight segment), so that a network can learn it; ``nn_to_arc`` inverts it."""
-    s, beta, kappa = np.moveaxis(np.asarray(arc, float), -1, 0)
+    s, beta, kappa = triple(arc)
     return np.stack([s, kappa * s * np.cos(beta), kappa * s * np.sin(beta)], axis=-1)
 
 
 def nn_to_arc(v: np.ndarray) -> np.ndarray:
-    s, bx, by = np.moveaxis(np.asarray(v, float), -1, 0)
+    s, bx, by = triple(v)
     return np.stack([s, np.arctan2(by, bx), np.hypot(bx, by) / s], axis=-1)
 
 
@@ -38,7 +38,7 @@ class HybridIK:
     - ``"network"`` (the method): NN_1's output as it is, trained with eq. (9); no posture solved at run time;
     - ``"nearest_network"`` (a reading): a numerical IK at run time, which the text does not use: the posture,
       within NN_1's output range (the bounds Omega_min, Omega_max), that reaches the tip (eqs. 4-7,
-      ``compose_posture``) with the central wire's total length, nearest in eq. (9)'s penalty to NN_1's
+      ``compose_postures``) with the central wire's total length, nearest in eq. (9)'s penalty to NN_1's
       own output for the target;
     - ``"nearest_previous"`` (a reading): the same, nearest to the posture selected at the previous path
       point (NN_1's output where there is none); it drifts along the family of postures that reach a tip.
@@ -77,9 +77,9 @@ class HybridIK:
 
     def reach_residuals(self, Q, tip) -> np.ndarray:
         """``reach_residual`` for a batch of postures Q (n, 6) -> (n, 4)."""
-        x1, x2p = Q[:, :3], Q[:, 3:]
-        length = arcs_to_points(x1)[:, 0] + arcs_to_points(x2p)[:, 0] - self.total_length
-        return np.column_stack([compose_postures(x1, x2p) - tip, length])
+        arc1, arc2 = arcs_to_points(Q[:, :3]), arcs_to_points(Q[:, 3:])
+        length = arc1[:, 0] + arc2[:, 0] - self.total_length
+        return np.column_stack([compose_arcs(arc1, arc2) - tip, length])
 
     def nominal_pressures(
         self, tip, posture, pressure_net, common_mode, reference, p_max: float

@@ -106,8 +106,7 @@ def measured_postures(cfg: dict, data: dict, poses: str | None = None) -> dict[s
     method) or from the PCC model of the measured lengths (``"pcc_of_lengths"``, the ablation; no sag)."""
     poses = poses or cfg["networks"]["training_poses"]
     if poses == "rigid_bodies":
-        postures = [posture_from_rigid_bodies(b) for b in data["bodies"]]
-        return {k: np.array([q[k] for q in postures]) for k in ("x1", "x2p", "x2")}
+        return posture_from_rigid_bodies(data["bodies"])
     if poses == "pcc_of_lengths":
         return {k: v for k, v in pcc_poses(data["lengths"], cfg["plant"]["bellow_offset_mm"]).items()
                 if k in ("x1", "x2p", "x2")}  # fmt: skip

@@ -10,9 +10,16 @@ from common.kinematics import chained_backbone
 PSI = np.deg2rad([0.0, 120.0, 240.0])  # bellow n at angle psi_n around the backbone (Fig. 2(b))
 
 
+def triple(values) -> tuple:
+    """The three components along the last axis of ``values``: numpy scalars of a 3-vector (whose
+    functions then take numpy's scalar paths), views of a batch (..., 3)."""
+    a = np.asarray(values, float)
+    return tuple(a.T) if a.ndim <= 2 else tuple(np.moveaxis(a, -1, 0))
+
+
 def arc_parameters(lengths, d: float) -> np.ndarray:
     """Eq. (2): (s, beta, kappa) of a segment from its three bellow lengths; d = bellow offset (r_s)."""
-    l1, l2, l3 = np.moveaxis(np.asarray(lengths, float), -1, 0)
+    l1, l2, l3 = triple(lengths)
     s = (l1 + l2 + l3) / 3.0
     beta = np.arctan2(np.sqrt(3.0) * (l3 - l2), l2 + l3 - 2.0 * l1)
     root = np.sqrt(np.maximum(l1**2 + l2**2 + l3**2 - l1 * l2 - l2 * l3 - l3 * l1, 0.0))
@@ -25,7 +32,7 @@ def bellow_lengths(arc, d: float) -> np.ndarray:
 
     The segment bends towards its shortest bellow (away from the pressurised, longer ones).
     """
-    s, beta, kappa = np.moveaxis(np.asarray(arc, float), -1, 0)
+    s, beta, kappa = triple(arc)
     phase = beta[..., None] - PSI
     return s[..., None] * (1.0 - d * kappa[..., None] * np.cos(phase))
 
@@ -64,33 +71,20 @@ def backbone(arcs, base=None, n: int = 10) -> np.ndarray:
     return chained_backbone(partial, arcs, base, n)
 
 
-def arc_to_point(p) -> np.ndarray:
-    """The constant-curvature arc (s, beta, kappa) from a base at the origin, tangent to z, whose head lies
-    at ``p`` (eq. 3's position column inverted): beta = atan2(y, x), kappa = 2 rho / |p|^2 and
-    alpha = 2 atan2(rho, z) with rho = hypot(x, y), s = alpha / kappa (s = |p| when straight)."""
-    x, y, z = (float(v) for v in p)
-    rho = np.hypot(x, y)
-    if rho < 1e-9:
-        return np.array([float(np.linalg.norm(p)), 0.0, 0.0])
-    kappa = 2.0 * rho / (rho**2 + z**2)
-    alpha = 2.0 * np.arctan2(rho, z)
-    return np.array([alpha / kappa, float(np.arctan2(y, x)), kappa])
-
-
-def compose_posture(x1, x2p) -> np.ndarray:
-    """x2 = f(x1, x2') (eqs. 4-7): the tip from segment 1's head x1 and segment 2's head in its base frame,
-    the hub's orientation being that of the constant-curvature arc to x1 (eq. 3)."""
-    return forward([arc_to_point(x1), arc_to_point(x2p)])["x2"]
-
-
 def arcs_to_points(points) -> np.ndarray:
-    """``arc_to_point`` for a batch of heads (n, 3) -> arcs (n, 3)."""
+    """The constant-curvature arcs (s, beta, kappa) (n, 3) from a base at the origin, tangent to z, whose
+    heads lie at ``points`` (n, 3) (eq. 3's position column inverted): beta = atan2(y, x),
+    kappa = 2 rho / |p|^2 and alpha = 2 atan2(rho, z) with rho = hypot(x, y), s = alpha / kappa (s = |p|
+    when straight)."""
     x, y, z = np.asarray(points, float).T
     rho = np.hypot(x, y)
     bent = rho >= 1e-9
-    kappa = np.where(bent, 2.0 * rho / (rho**2 + z**2), 0.0)
-    s = np.where(bent, 2.0 * np.arctan2(rho, z) / np.where(bent, kappa, 1.0), np.linalg.norm(points, axis=1))
-    return np.column_stack([s, np.where(bent, np.arctan2(y, x), 0.0), kappa])
+    arcs = np.empty((len(x), 3))
+    arcs[:, 2] = np.where(bent, 2.0 * rho / (rho**2 + z**2), 0.0)
+    arcs[:, 0] = np.where(bent, 2.0 * np.arctan2(rho, z) / np.where(bent, arcs[:, 2], 1.0),
+                          np.linalg.norm(points, axis=1))  # fmt: skip
+    arcs[:, 1] = np.where(bent, np.arctan2(y, x), 0.0)
+    return arcs
 
 
 def segment_frames(arcs) -> tuple[np.ndarray, np.ndarray]:
@@ -100,20 +94,29 @@ def segment_frames(arcs) -> tuple[np.ndarray, np.ndarray]:
     cb, sb, ca, sa = np.cos(beta), np.sin(beta), np.cos(a), np.sin(a)
     bent = kappa > 1e-9
     k = np.where(bent, kappa, 1.0)
-    p = np.column_stack([np.where(bent, cb * (1 - ca) / k, cb * s * a / 2),
-                         np.where(bent, sb * (1 - ca) / k, sb * s * a / 2),
-                         np.where(bent, sa / k, s)])  # fmt: skip
-    zero = np.zeros_like(s)
-    R = np.stack([np.column_stack([ca * cb, -sb, sa * cb]), np.column_stack([ca * sb, cb, sa * sb]),
-                  np.column_stack([-sa, zero, ca])], axis=1)  # fmt: skip
+    p = np.empty((len(s), 3))
+    p[:, 0] = np.where(bent, cb * (1 - ca) / k, cb * s * a / 2)
+    p[:, 1] = np.where(bent, sb * (1 - ca) / k, sb * s * a / 2)
+    p[:, 2] = np.where(bent, sa / k, s)
+    R = np.empty((len(s), 3, 3))
+    R[:, 0, 0], R[:, 0, 1], R[:, 0, 2] = ca * cb, -sb, sa * cb
+    R[:, 1, 0], R[:, 1, 1], R[:, 1, 2] = ca * sb, cb, sa * sb
+    R[:, 2, 0], R[:, 2, 1], R[:, 2, 2] = -sa, 0.0, ca
     return R, p
 
 
-def compose_postures(x1, x2p) -> np.ndarray:
-    """``compose_posture`` for a batch of postures: x1, x2' (n, 3) -> tips (n, 3)."""
-    R1, p1 = segment_frames(arcs_to_points(x1))
-    _, p2 = segment_frames(arcs_to_points(x2p))
+def compose_arcs(arc1, arc2) -> np.ndarray:
+    """Eqs. (4)-(7) for a batch: the tips (n, 3) of segments with arcs ``arc1`` and ``arc2`` (n, 3)."""
+    R1, p1 = segment_frames(arc1)
+    _, p2 = segment_frames(arc2)
     return np.einsum("nij,nj->ni", R1, p2) + p1
+
+
+def compose_postures(x1, x2p) -> np.ndarray:
+    """x2 = f(x1, x2') (eqs. 4-7) for a batch of postures x1, x2' (n, 3) -> tips (n, 3): the tip from
+    segment 1's head x1 and segment 2's head in its base frame, the hub's orientation being that of the
+    constant-curvature arc to x1 (eq. 3)."""
+    return compose_arcs(arcs_to_points(x1), arcs_to_points(x2p))
 
 
 #: the three markers of a rigid body at 0, 120 and 240 deg around the backbone, anticlockwise seen
@@ -127,22 +130,34 @@ def marker_positions(T, radius: float) -> np.ndarray:
     return local @ np.asarray(T)[:3, :3].T + np.asarray(T)[:3, 3]
 
 
+def _dot(a, b) -> np.ndarray:
+    """Dot products along the last axis, summed in order (x, y, z)."""
+    return (a * b).sum(axis=-1)
+
+
 def rigid_body_pose(markers) -> tuple[np.ndarray, np.ndarray]:
     """Sec. V: a rigid body's centroid (x(c), y(c), z(c)) = the markers' mean, and its frame: z the unit
     normal V12 x V13 (normalised: the paper's cross product of unit vectors has length sin 60 deg), x the
-    direction to marker 1 in the plane, y = z x x."""
+    direction to marker 1 in the plane, y = z x x. ``markers`` (3, 3) or a batch (..., 3, 3) -> centroids
+    (..., 3) and frames (..., 3, 3)."""
     m = np.asarray(markers, float)
-    c = m.mean(axis=0)
-    z = np.cross(m[1] - m[0], m[2] - m[0])
-    z /= np.linalg.norm(z)
-    x = m[0] - c
-    x -= (x @ z) * z
-    x /= np.linalg.norm(x)
-    return c, np.column_stack([x, np.cross(z, x), z])
+    c = m.mean(axis=-2)
+    z = np.cross(m[..., 1, :] - m[..., 0, :], m[..., 2, :] - m[..., 0, :])
+    z /= np.sqrt(_dot(z, z))[..., None]
+    x = m[..., 0, :] - c
+    x -= _dot(x, z)[..., None] * z
+    x /= np.sqrt(_dot(x, x))[..., None]
+    return c, np.stack([x, np.cross(z, x), z], axis=-1)
 
 
 def posture_from_rigid_bodies(bodies) -> dict[str, np.ndarray]:
-    """x1, x2' and x2 (eqs. 4-7) from the three rigid bodies (3, 3, 3): rigid body 1 at the base of
-    segment 1, 2 at the base of segment 2, 3 at the tip (Sec. V), expressed in rigid body 1's frame."""
-    (c1, R1), (c2, R2), (c3, _) = (rigid_body_pose(b) for b in bodies)
-    return {"x1": R1.T @ (c2 - c1), "x2p": R2.T @ (c3 - c2), "x2": R1.T @ (c3 - c1)}
+    """x1, x2' and x2 (eqs. 4-7) from the three rigid bodies (3, 3, 3) or a batch (n, 3, 3, 3): rigid body
+    1 at the base of segment 1, 2 at the base of segment 2, 3 at the tip (Sec. V), expressed in rigid
+    body 1's frame."""
+    b = np.asarray(bodies, float)
+    (c1, R1), (c2, R2), (c3, _) = (rigid_body_pose(b[..., i, :, :]) for i in range(3))
+
+    def local(R, v):  # R^T v, summed in order
+        return (R * v[..., :, None]).sum(axis=-2)
+
+    return {"x1": local(R1, c2 - c1), "x2p": local(R2, c3 - c2), "x2": local(R1, c3 - c1)}

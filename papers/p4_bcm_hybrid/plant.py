@@ -117,6 +117,7 @@ class PneumaticTrunk:
         self.a = float(np.exp(-dt / params.pressure_tau_s))
         self.hyst = PlayHysteresis(np.array(params.play_thresholds_bar), np.array(params.play_weights))
         self.Ad, self.Bd = base_and_sway_model(params, dt)
+        self._held_base: dict[int, tuple[np.ndarray, np.ndarray]] = {}  # samples -> (Ad^samples, sum Ad^k Bd)
         self.base_state = np.zeros((4, 2))  # (b, b', d, d') per axis x, y
         self.base_command = np.zeros(2)
 
@@ -191,9 +192,12 @@ class PneumaticTrunk:
         self.base_command = np.asarray(xy, float).copy()
 
     def _advance_base(self, samples: int = 1) -> None:
-        Ad, Bd = np.linalg.matrix_power(self.Ad, samples), self.Bd
-        if samples > 1:  # the command is held: the sum of Ad^k Bd for k < samples
-            Bd = sum(np.linalg.matrix_power(self.Ad, k) @ self.Bd for k in range(samples))
+        if samples not in self._held_base:  # the command is held: Ad^samples and the sum of Ad^k Bd, k < samples
+            Bd = self.Bd
+            if samples > 1:
+                Bd = sum(np.linalg.matrix_power(self.Ad, k) @ self.Bd for k in range(samples))
+            self._held_base[samples] = (np.linalg.matrix_power(self.Ad, samples), Bd)
+        Ad, Bd = self._held_base[samples]
         self.base_state = Ad @ self.base_state + np.outer(Bd, self.base_command)
 
     def hold(self, p_hat, samples: int) -> np.ndarray:
