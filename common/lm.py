@@ -10,8 +10,9 @@ MATLAB's ``cascadeforwardnet`` instead: the same net plus weights W0 from the in
 linear outputs (appended to the weight vector, drawn uniform in [-1, 1] after the others, so a plain
 net's initial weights do not change). With no hidden neuron the cascade net is the linear least-squares
 fit (tested). No library ships this
-trainer for torch, so it is written here, with the Jacobian in closed form (``jacobian``; the tests
-check it against ``torch.func.jacrev``). Small problems run faster on one thread on 2 cores.
+trainer for torch, so it is written here, with J^T J and J^T e in closed form and in blocks, J never
+formed (``gauss_newton``; the tests check it against ``torch.func.jacrev``'s J). Small problems run
+faster on one thread on 2 cores.
 """
 
 from __future__ import annotations
@@ -61,21 +62,47 @@ def forward(w: torch.Tensor, X: torch.Tensor, shape):
     return (out if W0 is None else out + X @ W0.T), h
 
 
-def jacobian(w: torch.Tensor, X: torch.Tensor, shape) -> torch.Tensor:
-    """d vec(outputs) / d w, shape (n K, P), for y = W2 tanh(W1 x + b1) + b2 [+ W0 x] (closed form)."""
-    _, _, W2, _, W0 = unflatten(w, shape)
-    n, K = X.shape[0], shape[2]
-    _, h = forward(w, X, shape)
-    a = 1.0 - h**2  # tanh'
-    db1 = W2[None, :, :] * a[:, None, :]  # (n, K, H)
-    dW1 = db1[..., None] * X[:, None, None, :]  # (n, K, H, I)
-    eye = torch.eye(K, dtype=w.dtype)
-    dW2 = eye[None, :, :, None] * h[:, None, None, :]  # (n, K, K, H)
-    db2 = eye.expand(n, K, K)
-    blocks = [dW1, db1, dW2, db2]
-    if W0 is not None:
-        blocks.append(eye[None, :, :, None] * X[:, None, None, :])  # (n, K, K, I)
-    return torch.cat([t.reshape(n * K, -1) for t in blocks], dim=1)
+def parameter_order(shape: tuple[int, int, int], cascade: bool) -> torch.Tensor:
+    """Where each weight of the blocked order sits in the weight vector [W1, b1, W2, b2 (, W0)]: first the
+    hidden layer by neuron h, its inputs then its bias, (W1[h, :], b1[h]); then the output layer by output
+    k, (W2[k, :], b2[k] (, W0[k, :]))."""
+    n_in, n_h, n_out = shape
+    hidden = [[h * n_in + i for i in range(n_in)] + [n_h * n_in + h] for h in range(n_h)]
+    start = n_h * (n_in + 1)
+    output = [[start + k * n_h + j for j in range(n_h)] + [start + n_out * n_h + k]
+              + ([start + n_out * (n_h + 1) + k * n_in + i for i in range(n_in)] if cascade else [])
+              for k in range(n_out)]  # fmt: skip
+    return torch.tensor([i for block in hidden + output for i in block])
+
+
+def gauss_newton(w: torch.Tensor, X: torch.Tensor, e: torch.Tensor, shape) -> tuple[torch.Tensor, ...]:
+    """J^T J and J^T e of the residuals e (n, K) = net(X) - Y, J = d vec(outputs) / d w, for
+    y = W2 tanh(W1 x + b1) + b2 [+ W0 x], in blocks and without forming J (n K x P).
+
+    With a = tanh', Z[n, (h, i)] = a[n, h] [x_n, 1]_i and F[n] = [tanh(.)_n, 1 (, x_n)] the features of
+    every output: the hidden block is (W2^T W2)[h, h'] (Z^T Z)[(h, i), (h', i')], the output block
+    delta(k, k') F^T F, the cross block W2[k', h] (Z^T F)[(h, i), f]; J^T e is
+    sum_n Z[n, (h, i)] (e W2)[n, h] and F^T e over (f, k). The same sums as J^T J, in K times fewer
+    products for the hidden block."""
+    W1, b1, W2, b2, W0 = unflatten(w, shape)
+    (n, n_in), (_, n_h, n_out) = X.shape, shape
+    h = torch.tanh(X @ W1.T + b1)
+    ones = torch.ones((n, 1), dtype=w.dtype)
+    Z = ((1.0 - h**2)[:, :, None] * torch.cat([X, ones], 1)[:, None, :]).reshape(n, -1)  # (n, H (I + 1))
+    F = torch.cat([h, ones] + ([] if W0 is None else [X]), 1)  # (n, f)
+    m, f = n_in + 1, F.shape[1]
+    G = torch.repeat_interleave(torch.repeat_interleave(W2.T @ W2, m, 0), m, 1)
+    hidden = G * (Z.T @ Z)
+    W2_rows = torch.repeat_interleave(W2.T, m, 0)  # (H (I + 1), K): W2[k, h] on the rows of neuron h
+    cross = ((Z.T @ F)[:, None, :] * W2_rows[:, :, None]).reshape(len(Z.T), n_out * f)
+    output = torch.block_diag(*[F.T @ F] * n_out)
+    A = torch.cat([torch.cat([hidden, cross], 1), torch.cat([cross.T, output], 1)], 0)
+    g = torch.cat([(Z.view(n, n_h, m) * (e @ W2)[:, :, None]).sum(0).reshape(-1), (F.T @ e).T.reshape(-1)])
+    order = parameter_order(shape, W0 is not None)
+    JtJ, Jte = torch.empty_like(A), torch.empty_like(g)
+    JtJ[order[:, None], order[None, :]] = A
+    Jte[order] = g
+    return JtJ, Jte
 
 
 def train_lm(
@@ -132,9 +159,7 @@ def train_lm(
     err = mse(w, "train")
     eye = torch.eye(len(w), dtype=DTYPE)
     for epoch in range(1, max_epochs + 1):
-        e = residual(w, "train")
-        J = jacobian(w, Xn[tr], shape)
-        JtJ, g = J.T @ J, J.T @ e
+        JtJ, g = gauss_newton(w, Xn[tr], residual(w, "train").view(len(tr), -1), shape)
         if float(torch.linalg.norm(g)) < min_grad:
             record.stop_reason = "minimum gradient"
             break

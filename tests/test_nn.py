@@ -3,17 +3,22 @@ import pytest
 import torch
 from torch.func import jacrev
 
-from common.lm import forward, jacobian, nguyen_widrow, train_lm
+from common.lm import forward, gauss_newton, nguyen_widrow, train_lm
 from common.nn import FittedNet, input_jacobian
 
 
 @pytest.mark.parametrize("cascade", [False, True])
-def test_closed_form_jacobian_equals_autograd(rng, cascade):
-    shape = (3, 5, 2)
-    X = torch.from_numpy(rng.normal(size=(7, 3)))
-    w = nguyen_widrow(shape, rng, cascade)
-    auto = jacrev(lambda v: forward(v, X, shape)[0].reshape(-1))(w)
-    np.testing.assert_allclose(jacobian(w, X, shape).numpy(), auto.numpy(), atol=1e-12)
+def test_blocked_gauss_newton_system_equals_the_autograd_jacobians(rng, cascade):
+    """J^T J and J^T e in blocks (J never formed) equal those of torch.func.jacrev's J, for a net with
+    more than one input and output (the blocks' K and I are exercised) and one with one of each."""
+    for shape in ((3, 5, 2), (1, 4, 1)):
+        X = torch.from_numpy(rng.normal(size=(7, shape[0])))
+        w = nguyen_widrow(shape, rng, cascade)
+        e = forward(w, X, shape)[0] - torch.from_numpy(rng.normal(size=(7, shape[2])))
+        J = jacrev(lambda v, s=shape, x=X: forward(v, x, s)[0].reshape(-1))(w)
+        JtJ, Jte = gauss_newton(w, X, e, shape)
+        np.testing.assert_allclose(JtJ.numpy(), (J.T @ J).numpy(), rtol=1e-12, atol=1e-12)
+        np.testing.assert_allclose(Jte.numpy(), (J.T @ e.reshape(-1)).numpy(), rtol=1e-12, atol=1e-12)
 
 
 def test_numpy_net_equals_the_torch_forward_pass_it_was_trained_with(rng):

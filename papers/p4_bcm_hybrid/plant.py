@@ -192,7 +192,7 @@ class PneumaticTrunk:
         self.base_command = np.asarray(xy, float).copy()
 
     def _advance_base(self, samples: int = 1) -> None:
-        if samples not in self._held_base:  # the command is held: Ad^samples and the sum of Ad^k Bd, k < samples
+        if samples not in self._held_base:  # the command held: Ad^samples and the sum of Ad^k Bd, k < samples
             Bd = self.Bd
             if samples > 1:
                 Bd = sum(np.linalg.matrix_power(self.Ad, k) @ self.Bd for k in range(samples))
