@@ -8,8 +8,9 @@ neurons -> 6 lengths, P = 266 weights) on ``--samples`` training rows (p4's forw
 builds it in blocks, beside what forming it costs, a product J^T J of a (n K x P) matrix (the
 arithmetic a trainer that forms J does each epoch, J's construction not counted), and the solve of
 (J^T J + mu I) dw = -J^T e. Momentum MLP (p4's ``train_mlp_momentum``) at NN_1's Table 1 shape (3
-inputs -> 24 sigmoid neurons -> 6 outputs): one epoch's forward and backward pass. Each is set beside its floating-point operations (multiply-adds
-counted as two) and the rate they imply; the GEMM's rate is the machine's practical peak on one core.
+inputs -> 24 sigmoid neurons -> 6 outputs): one epoch's forward and backward pass. Each is set beside
+its floating-point operations (multiply-adds counted as two) and the rate they imply; the GEMM's rate is
+the machine's practical peak on one core.
 """
 
 from __future__ import annotations
