@@ -13,8 +13,29 @@ import math
 import re
 from pathlib import Path
 
-import jsonschema
 import yaml
+
+
+def _import_jsonschema():
+    """jsonschema without its IRI format checker: when ``rfc3987_syntax`` is installed (jupyter's extras
+    pull it in), jsonschema imports it for the ``iri`` formats, and it compiles 38 lark grammars on import,
+    2.4 s of every workflow start and every cluster job. No schema here names a ``format``, so the module
+    is hidden from that one import (jsonschema skips a format whose checker fails to import) and restored
+    for whoever imports it later."""
+    import sys
+
+    hidden = "rfc3987_syntax" not in sys.modules
+    if hidden:
+        sys.modules["rfc3987_syntax"] = None  # an import of a None entry raises ImportError
+    try:
+        import jsonschema
+    finally:
+        if hidden:
+            del sys.modules["rfc3987_syntax"]
+    return jsonschema
+
+
+jsonschema = _import_jsonschema()
 
 
 class ConfigError(ValueError):
