@@ -52,6 +52,11 @@ def prediction_matrices(A, B, C, horizon: int):
     return Phi, Gamma
 
 
+class SolverFailure(RuntimeError):
+    """OSQP ended without a solution (iteration limit, infeasible or non-convex data): the controller has
+    no input to send."""
+
+
 class LinearMPC:
     """Condensed, warm-started OSQP MPC. ``solve(z0, r, d)`` returns the first input u_0."""
 
@@ -210,7 +215,7 @@ class LinearMPC:
         info = self._ext.info
         self.last_status = info.status
         if info.status_val not in self._solved:
-            raise RuntimeError(f"OSQP failed: {info.status}")
+            raise SolverFailure(f"OSQP failed: {info.status}")
         v = self._ext.solution.x[: self._nu]
         if self.S_is_identity:
             return v.reshape(self.N, self.m)

@@ -159,14 +159,16 @@ class RecedingInverse:
 
 
 def kmpc_mpc(model: KoopmanPredictor, mcfg: dict) -> LinearMPC:
-    """Eq. (28): Q, R, horizon N and box bounds on the motor angle (E z + F u <= b with E = 0).
+    """Eq. (28): Q, R, horizon N and box bounds on the motor angle (E z + F u <= b with E = 0): +-u_max_rad,
+    or [u_min, u_max] where ``mcfg`` names an ``input_range`` (the method run on another plant's input).
 
     The motor bound is rarely active here, so OSQP runs without polishing, to ``solver_eps`` (1e-8).
     """
+    u_min, u_max = mcfg.get("input_range", (-mcfg["u_max_rad"], mcfg["u_max_rad"]))
     return LinearMPC(
         model.A, model.B, model.C,
         horizon=mcfg["horizon"], Q=mcfg["Q"], R=mcfg["R"],
-        u_min=-mcfg["u_max_rad"], u_max=mcfg["u_max_rad"], eps=mcfg["solver_eps"], polish=False,
+        u_min=u_min, u_max=u_max, eps=mcfg["solver_eps"], polish=False,
     )  # fmt: skip
 
 
