@@ -19,9 +19,9 @@ PAPERS = {
     "p4_bcm_hybrid": "Hybrid NN + PCC inverse kinematics and Jacobian-tuned cascaded PI of a pneumatic trunk",
 }
 
-_unknown = sorted(set(config) - set(PAPERS))
+_unknown = sorted(set(config) - set(PAPERS) - {"cross"})
 if _unknown:
-    raise ConfigError(f"unknown top-level config key(s) {_unknown}; allowed: {sorted(PAPERS)}")
+    raise ConfigError(f"unknown top-level config key(s) {_unknown}; allowed: {sorted([*PAPERS, 'cross'])}")
 CFG = {name: load_paper_config(f"papers/{name}", typed(config.get(name))) for name in PAPERS}
 FIGURES = {}  # paper -> its figure PNGs; each workflow.smk fills in its own, the report links them
 
@@ -30,6 +30,7 @@ include: "papers/p1_kmpc/workflow.smk"
 include: "papers/p2_narx_fuzzy/workflow.smk"
 include: "papers/p3_dc_motor/workflow.smk"
 include: "papers/p4_bcm_hybrid/workflow.smk"
+include: "papers/cross/workflow.smk"
 
 
 # ---- robustness (docs/ARCHITECTURE.md, "Robustness"): each assumption at both ends of its range, one at a
@@ -63,6 +64,7 @@ rule all:
         rules.p2_all.input,
         rules.p3_all.input,
         rules.p4_all.input,
+        rules.cross_all.input,
         "results/REPORT.md",
 
 
@@ -71,6 +73,8 @@ rule report:
         expand("results/{paper}/comparison.csv", paper=PAPERS),
         expand("results/{paper}/claims.csv", paper=PAPERS),
         [png for pngs in FIGURES.values() for png in pngs],
+        rules.cross_tables.output,
+        expand("results/cross/figures/{fig}.png", fig=cross.FIGURES),
         # the committed sweeps (robustness_claims.csv, readings.csv) are read, not inputs: else `all` would
         # run every sweep; the report says of each whether it was computed from today's inputs
         code=rule_code("scripts/report.py"),
@@ -89,6 +93,11 @@ rule report:
             }
             for p, t in PAPERS.items()
         ],
+        cross={
+            "results_dir": "results/cross",
+            "readme": "../papers/cross/README.md",
+            "figures": [f"results/cross/figures/{f}.png" for f in cross.FIGURES],
+        },
     log:
         "results/logs/report.log",
     benchmark:

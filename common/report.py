@@ -89,9 +89,52 @@ def paper_section(name: str, title: str, results_dir: Path, readme: str, figures
     return "\n".join(lines)
 
 
-def write_report(papers: list[dict], out: str | Path) -> None:
+#: the metric a cross-study table shows first for each plant: its own paper's headline number
+CROSS_HEADLINES = {"p1_slack_wire": "mean_abs_error_rad", "p3_dc_motor": "rmse_rpm"}
+
+
+def cross_section(results_dir: Path, readme: str, figures: list[str]) -> str:
+    """The method-by-plant study: each claim over the seeds, stated with its margin, then each cell's
+    headline number on its plant's own task and on the staircase."""
+    claims = read_table(results_dir / "claims.csv")
+    rows = read_table(results_dir / "method_by_plant.csv")
+    lines = ["## Method by plant: each SISO method on each SISO plant", "",
+             "Each method identified on the other plant of its family by its own paper's recipe (scaled to "
+             "that plant's input range) and run on that plant's own task and on a staircase over its output "
+             f"range, over the study's seeds. How a method is wired to a plant, the assumptions and the "
+             f"findings: [{readme}]({readme}). What generalises, with each claim's margin over the seeds "
+             "(mean, 95 % interval; positive where it holds):", ""]  # fmt: skip
+    for c in claims:
+        lines.append(f"- **{c['over_seeds']}** ({c['held_at_seeds']} seeds; margin {c['margin_mean']} "
+                     f"[{c['margin_ci95_low']}, {c['margin_ci95_high']}]): {c['text']}")  # fmt: skip
+    lines += [
+        "",
+        "Each cell's headline number at its plant's config seed, its mean [95 % interval] over the "
+        "seeds, and the plant's paper's number where the cell is that paper's method on its own rig:",
+        "",
+    ]
+    cells = []
+    for r in rows:
+        if r["metric"] in (CROSS_HEADLINES.get(r["plant"]), "stairs_mean_abs_error_pct", "(not applicable)"):
+            over = f"{r['seed_mean']} [{r['ci95_low']}, {r['ci95_high']}]" if r["seeds"] != "0" else ""
+            own = "" if r["own_paper_on_own_rig"] == "nan" else r["own_paper_on_own_rig"]
+            cells.append([r["plant"], r["method"], r["metric"], r["value"], over, own, r["note"]])
+    header = ["plant", "method", "metric", "config seed", "over seeds", "own paper, own rig", "note"]
+    lines += [
+        markdown_table(header, cells),
+        "Every metric: [cross/method_by_plant.md](cross/method_by_plant.md).",
+        "",
+    ]
+    if figures:
+        links = [f"[{Path(f).stem}]({Path(f).relative_to(results_dir.parent)})" for f in figures]
+        lines += ["Figures: " + ", ".join(links), ""]
+    return "\n".join(lines)
+
+
+def write_report(papers: list[dict], out: str | Path, cross: dict | None = None) -> None:
     """``papers``: dicts with name, title, results_dir, readme (relative to results/), figures (PNG paths),
-    sweep_hash (today's inputs hash of its sweep) and sweep_refresh (the command that rebuilds it)."""
+    sweep_hash (today's inputs hash of its sweep) and sweep_refresh (the command that rebuilds it);
+    ``cross``: the method-by-plant study's results_dir, readme and figures, for its section."""
     parts = [
         "# Replication report",
         "",
@@ -114,4 +157,6 @@ def write_report(papers: list[dict], out: str | Path) -> None:
     for p in papers:
         parts.append(paper_section(p["name"], p["title"], Path(p["results_dir"]), p["readme"], p["figures"],
                                    p["sweep_hash"], p["sweep_refresh"]))  # fmt: skip
+    if cross is not None:
+        parts.append(cross_section(Path(cross["results_dir"]), cross["readme"], cross["figures"]))
     Path(out).write_text("\n".join(parts))

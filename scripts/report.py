@@ -6,7 +6,7 @@ from common.workflow import rule_logger
 
 def main(smk):
     log = rule_logger(smk)
-    write_report(smk.params.papers, smk.output.report)
+    write_report(smk.params.papers, smk.output.report, smk.params.cross)
     log.info("wrote %s", smk.output.report)
 
 

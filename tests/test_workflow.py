@@ -12,6 +12,7 @@ from contextlib import contextmanager
 import pytest
 
 from common.rule_inputs import code_inputs
+from papers.cross import registry as cross
 from papers.p1_kmpc import registry as p1
 from papers.robustness_registry import SWEPT, module_path
 
@@ -107,7 +108,13 @@ def test_the_workflow_is_up_to_date(repo):
 def test_changing_p1s_horizon_reruns_exactly_what_reads_the_mpc(repo):
     only_all = dry_run(repo, "--config", "p1_kmpc={mpc: {horizon: 21}}")  # `all` builds no sweep
     main_rules = {"p1_run", "p1_analysis", "p1_ablation", "p1_tables", "p1_figures", "p1_compare", "report"}
-    assert {j["rule"] for j in only_all} == main_rules | {"all"}
+    # the method-by-plant study reads p1's mpc section in every cell with p1's plant (its input range) or
+    # one of p1's methods, and in no other
+    cross_rules = {"cross_cell", "cross_variant_cell", "cross_tables", "cross_figures"}
+    assert {j["rule"] for j in only_all} == main_rules | cross_rules | {"all"}
+    cross_cells = {j["wildcards"] for j in only_all if j["rule"] == "cross_cell"}
+    reading_p1 = [c.split("@") for c in cross.CELLS if c.startswith("p1_") or c.endswith("@p1_slack_wire")]
+    assert cross_cells == {f"method={m}, plant={p}" for m, p in reading_p1}
     jobs = dry_run(repo, "p1_kmpc_sweep", "--config", "p1_kmpc={mpc: {horizon: 21}}")
     direct = {(j["rule"], j["wildcards"]) for j in jobs if "params" in j["reason"].lower()}
     mpc_runs = {f"experiment={name}" for name, run in p1.RUNS.items() if "mpc" in run.sections}
@@ -116,12 +123,14 @@ def test_changing_p1s_horizon_reruns_exactly_what_reads_the_mpc(repo):
     p1_variants |= {("p1_kmpc_reading_row", f"variant={r}") for r in readings_of(repo, "p1_kmpc")}
     # rules whose inputs did not change rerun for their params; p1_ablation also reads the MPC, but
     # Snakemake names only its first reason (its input runs are rerun too)
-    assert direct == ({("p1_run", w) for w in mpc_runs} | {("p1_seed_row", w) for w in seeds}
-                      | {("p1_analysis", "")} | p1_variants)  # fmt: skip
+    direct_cross = {(r, w) for r, w in direct if r.startswith("cross_")}
+    assert {w for r, w in direct_cross if r == "cross_cell"} == cross_cells
+    assert direct - direct_cross == ({("p1_run", w) for w in mpc_runs} | {("p1_seed_row", w) for w in seeds}
+                                     | {("p1_analysis", "")} | p1_variants)  # fmt: skip
     assert {j["rule"] for j in jobs} == {"p1_run", "p1_seed_row", "p1_analysis", "p1_ablation", "p1_tables",
                                          "p1_seeds", "p1_figures", "p1_compare", "p1_kmpc_variant_row",
                                          "p1_kmpc_robustness", "p1_kmpc_reading_row", "p1_kmpc_readings",
-                                         "p1_kmpc_sweep", "report", "all"}  # fmt: skip
+                                         "p1_kmpc_sweep", "report", "all"} | cross_rules  # fmt: skip
     assert "experiment=cosine_method1" not in {j["wildcards"] for j in jobs}
 
 

@@ -1,0 +1,140 @@
+"""One cell of the method-by-plant table: a method identified on a plant by its own paper's recipe, then run
+on that plant's own task and on the family's staircase, with each task's metrics.
+
+How a method meets a plant it was not written for: the plant is built by its own paper's ``make_plant``
+and named by ``siso.SisoPlant`` (its ranges, units, sample time and task); the method takes from it only
+what its paper's method takes from its own rig: the identification data its recipe collects (scaled to
+the plant's input range), the input bounds of its MPC (and p3's output bounds), and the measurement and
+reference each step. Everything else is the method's own paper's config, unchanged (weights, horizons,
+lifts, network sizes, ridge rule).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from common.mpc import SolverFailure
+from common.simulate import Trajectory
+from papers.cross import siso
+from papers.p1_kmpc import experiments as p1
+from papers.p1_kmpc.methods import NNInverse, NoStableRidge
+from papers.p3_dc_motor import experiments as p3
+from papers.p3_dc_motor.predictors import fit_koopman, fit_tf, predictor_parts
+
+
+@dataclass(frozen=True)
+class Method:
+    """A method of the SISO family: its paper, its name there (the name its runs carry) and its recipe."""
+
+    paper: str
+    own_name: str
+    recipe: str  # "sweep" (p1 eq. 29) or "step" (p3 Sec. III-A)
+    needs_kinematics: bool = False  # Method 1 is eq. (6), the geometry of a constant-curvature tube
+
+
+METHODS = {
+    "p1_kmpc": Method("p1_kmpc", "kmpc", "sweep"),
+    "p1_nn": Method("p1_kmpc", "nn", "sweep"),
+    "p1_method1": Method("p1_kmpc", "method1", "sweep", needs_kinematics=True),
+    "p3_koopman_1": Method("p3_dc_motor", "Koopman_1", "step"),
+    "p3_koopman_2": Method("p3_dc_motor", "Koopman_2", "step"),
+    "p3_koopman_3": Method("p3_dc_motor", "Koopman_3", "step"),
+    "p3_tf": Method("p3_dc_motor", "TF", "step"),
+}
+
+#: plants with the model a method needs, where not every plant has it
+KINEMATIC_PLANTS = ("p1_slack_wire",)
+
+
+def not_applicable(method: str, plant: str) -> str:
+    """Why ``method`` cannot run on ``plant`` ('' where it can)."""
+    if METHODS[method].needs_kinematics and plant not in KINEMATIC_PLANTS:
+        return ("Method 1 is eq. (6), the motor angle from the wire geometry r / R1 of a constant-curvature "
+                "tube; a DC motor has no kinematic model of that kind")  # fmt: skip
+    return ""
+
+
+def p1_controller(method: Method, plant: siso.SisoPlant, p1cfg: dict, hold_samples: int):
+    """p1's Method 1, NN inverse or K-MPC, identified from the sweep on ``plant`` (Secs. III, IV-C, IV-D)."""
+    if method.own_name == "method1":
+        return p1.method1(p1cfg), {}
+    sweep = siso.sweep_record(plant, p1cfg, hold_samples)
+    if method.own_name == "nn":
+        return NNInverse(p1.fit_nn(p1cfg, sweep)), {}
+    model = p1.fit_model(p1cfg, sweep)
+    mpc = p1cfg["mpc"] if plant.paper == method.paper else {**p1cfg["mpc"], "input_range": plant.u_range}
+    cfg = {**p1cfg, "mpc": mpc}
+    probe = p1.kmpc(cfg, model)  # its own solver, so the run's warm starts are not touched
+    notes = {"model_spectral_radius": float(np.abs(model.eigenvalues).max()),
+             "command_per_measured_output": measurement_sensitivity(probe, plant)}  # fmt: skip
+    return p1.kmpc(cfg, model), notes
+
+
+def measurement_sensitivity(ctl, plant: siso.SisoPlant) -> float:
+    """How much K-MPC's command moves with the measured output (input units per output unit): asked for
+    the reference at 3/4 of the output range with the output measured 1/10 of the range above and below it.
+    0 means a static inverse of the reference (p1's ``inverse_maps`` asks the same on p1's plant). Rounded
+    to 1e-6 of the input range per output range: the solver's tolerance is 1e-8, so below that it is noise."""
+    (lo, hi), (u_lo, u_hi) = plant.y_range, plant.u_range
+    r, d = lo + 0.75 * (hi - lo), 0.1 * (hi - lo)
+    above, below = (float(ctl.step([r + s], [r])[0]) for s in (d, -d))
+    unit = (u_hi - u_lo) / (hi - lo)  # input range per output range
+    return round(abs(above - below) / (2 * d) / unit, 6) * unit
+
+
+def p3_controller(method: Method, plant: siso.SisoPlant, p3cfg: dict):
+    """p3's Koopman_1-3 or TF model, fitted on the step record of ``plant``, in the MPC of eq. (4) with the
+    controller p3's Table II uses (MATLAB's defaults) and the plant's input and output bounds."""
+    record = siso.step_record(plant, p3cfg)
+    y, u = record.y[:, 0], record.u[:-1, 0]
+    name = method.own_name
+    model = fit_tf(y, u, plant.dt) if name == "TF" else fit_koopman(y, u, p3cfg["predictors"][name])
+    mpc = p3cfg["mpc"]
+    if plant.paper != method.paper:
+        (u_lo, u_hi), (y_lo, y_hi) = plant.u_range, plant.y_range
+        mpc = {**mpc, "u_min_v": u_lo, "u_max_v": u_hi, "x_min_rpm": y_lo, "x_max_rpm": y_hi}
+    parts = predictor_parts(model)
+    spectral = float(np.abs(np.linalg.eigvals(parts[0])).max())
+    return p3.build_controller(mpc, mpc["paper_controller"], parts), {"model_spectral_radius": spectral}
+
+
+def controller_on(method_name: str, plant: siso.SisoPlant, paper_cfgs: dict, cross: dict):
+    """The method's controller identified on ``plant``, and what the identification reports."""
+    method = METHODS[method_name]
+    cfg = {**paper_cfgs[method.paper], "seed": plant.cfg["seed"]}
+    if method.paper == "p1_kmpc":
+        return p1_controller(method, plant, cfg, cross["recipes"]["sweep_hold_samples"])
+    return p3_controller(method, plant, cfg)
+
+
+def run_cell(method_name: str, plant_name: str, paper_cfgs: dict, cross: dict, seed: int) -> dict:
+    """The cell at ``seed``: {"metrics": {...}, "runs": {task: Trajectory}, "failure": ''}. ``failure`` says
+    why a method could not be identified on the plant (no runs then) or why its MPC found no input in a
+    task (that task has no run and no metrics); a metric a cell lacks at a seed is NaN in the tables."""
+    plant = siso.build_plant(plant_name, paper_cfgs, seed)
+    reason = not_applicable(method_name, plant_name)
+    if reason:
+        raise ValueError(f"{method_name} does not apply to {plant_name}: {reason}")
+    own = METHODS[method_name].own_name
+    try:
+        ctl, notes = controller_on(method_name, plant, paper_cfgs, cross)
+    except NoStableRidge as e:
+        return {"metrics": {}, "runs": {}, "failure": f"identification: {e}"}
+    stairs = cross["staircase"]
+    tasks = {plant.task: (siso.own_reference(plant), siso.task_stream(plant, own)),
+             "staircase": (siso.staircase_reference(plant, stairs), f"staircase_{own}")}  # fmt: skip
+    runs: dict[str, Trajectory] = {}
+    failures = []
+    for task, (reference, stream) in tasks.items():
+        try:
+            runs[task] = siso.run_task(plant, ctl, reference, stream)
+        except SolverFailure as e:  # the method's MPC has no input to send on this plant: the cell's result
+            failures.append(f"{task}: {e}")
+    metrics = dict(notes)
+    if plant.task in runs:
+        metrics |= siso.own_metrics(plant, runs[plant.task])
+    if "staircase" in runs:
+        metrics |= siso.staircase_metrics(plant, runs["staircase"], stairs)
+    return {"metrics": metrics, "runs": runs, "failure": "; ".join(failures)}

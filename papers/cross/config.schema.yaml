@@ -1,0 +1,46 @@
+$schema: https://json-schema.org/draft/2020-12/schema
+title: cross (method-by-plant) config
+type: object
+additionalProperties: false
+required: [seeds, recipes, staircase, variants]
+properties:
+  seeds:
+    type: array
+    minItems: 2
+    uniqueItems: true
+    items: {type: integer, minimum: 0}
+  recipes:
+    type: object
+    additionalProperties: false
+    required: [sweep_hold_samples]
+    properties:
+      sweep_hold_samples: {type: integer, minimum: 1}
+  staircase:
+    type: object
+    additionalProperties: false
+    required: [levels, hold_samples]
+    properties:
+      levels:
+        type: array
+        minItems: 1
+        items: {type: number, minimum: 0, maximum: 1}
+      hold_samples: {type: integer, minimum: 1}
+  variants:
+    type: object
+    additionalProperties:
+      type: object
+      additionalProperties: false
+      required: [changes, cells]
+      properties:
+        changes:
+          type: object
+          additionalProperties: false
+          minProperties: 1
+          properties:
+            cross: {type: object}
+            p1_kmpc: {type: object}
+            p3_dc_motor: {type: object}
+        cells:
+          type: array
+          minItems: 1
+          items: {type: string, pattern: "^[a-z0-9_]+@[a-z0-9_]+$"}

@@ -1,0 +1,27 @@
+# The method-by-plant study, SISO family: each method identified on each plant by its own paper's recipe,
+# scaled to that plant's input range, then run on the plant's own task and on the family's staircase.
+# The plants and the methods keep their own papers' configs (papers/p1_kmpc, papers/p3_dc_motor: weights,
+# horizons, lifts, networks, bounds, noise); a change there reruns the cells that read it.
+# Units are in the key names. Each cell's table value is at its plant's own paper's config seed.
+seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]  # every cell runs at each (its plant's paper's seed among them)
+
+recipes:
+  sweep_hold_samples: 5   # p1's eq. (29) sweep on a plant with dynamics: samples each command is held before
+                          # the output is read ("when the manipulator's deformation is stable, the data is
+                          # collected", p1 Sec. IV-D); the motor settles in about 0.5 s (assumption, 1..10)
+
+staircase:                # the task both SISO plants run, in each plant's own units (assumption)
+  levels: [0.25, 0.75, 0.5]  # fractions of the plant's output range (p1 +-pi/6 rad, p3 0..260 RPM)
+  hold_samples: 30        # samples each level is held (p1: 30 commands; p3: 3 s, six times its settling)
+
+variants:                 # one factor each, run through the cells it touches at every seed (results/cross/variants.md)
+  sweep_hold_1:           # the low end of recipes.sweep_hold_samples: p1's sweep one command per motor sample
+    changes: {cross: {recipes: {sweep_hold_samples: 1}}}
+    cells: [p1_kmpc@p3_dc_motor, p1_nn@p3_dc_motor]
+  kmpc_first_input:       # p1's K-MPC sending the first input of one solve from the lifted measurement (p1's
+    changes: {p1_kmpc: {mpc: {command: first_input}}}  # reading of Sec. III-B 2), not Fig. 9's receding steps
+    cells: [p1_kmpc@p1_slack_wire, p1_kmpc@p3_dc_motor]
+  p3_eq4_lifted:          # p3's MPC as eq. (4) writes it (inputs, no rate term, the lifted measurement and the
+    changes: {p3_dc_motor: {mpc: {paper_controller: eq4_lifted}}}  # last one-step error), not MATLAB's defaults
+    cells: [p3_koopman_1@p1_slack_wire, p3_koopman_2@p1_slack_wire, p3_koopman_3@p1_slack_wire, p3_tf@p1_slack_wire,
+            p3_koopman_1@p3_dc_motor, p3_koopman_2@p3_dc_motor, p3_koopman_3@p3_dc_motor, p3_tf@p3_dc_motor]

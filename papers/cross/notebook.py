@@ -1,0 +1,96 @@
+# ---
+# jupyter:
+#   jupytext:
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#   kernelspec:
+#     display_name: Python 3
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# # Method by plant: each SISO method on every SISO plant
+#
+# This notebook walks through what `snakemake cross_all` produced: p1's K-MPC, NN inverse and Method 1
+# and p3's Koopman_1-3 and TF MPCs, each identified on p1's slack-wire manipulator and on p3's DC motor by
+# its own paper's recipe, then run on the plant's own task and on the staircase both plants share. It
+# reads `results/` only; run the workflow first (`bash run.sh reproduce cross_all`).
+
+# %%
+import json
+
+import numpy as np
+
+from common.notebook import results_dir, show_figure, show_table
+from common.recording import read_scalars
+from common.simulate import Trajectory
+from common.tables import read_table
+from papers.cross.registry import CELLS, NOT_APPLICABLE
+
+RES = results_dir("cross")
+
+# %% [markdown]
+# ## The cells
+# Every method runs on every plant except where it needs a model the plant does not have:
+
+# %%
+print(len(CELLS), "cells:", ", ".join(CELLS))
+for cell, reason in NOT_APPLICABLE.items():
+    print(f"not applicable: {cell}: {reason}")
+
+# %% [markdown]
+# ## Every method's response (config seeds)
+# Top: the wire, on p1's cosine and on the staircase. Bottom: the motor, on p3's 50 RPM step and on the
+# staircase.
+
+# %%
+show_figure(RES, "siso_responses")
+
+# %% [markdown]
+# ## Each plant's headline number, per method
+# At the plant's own config seed, and the mean over the ten seeds. On its own paper's plant, a method's
+# value is that paper's own result (the tests check it); the paper's published number is beside it.
+
+# %%
+rows = read_table(RES / "method_by_plant.csv")
+headline = {"p1_slack_wire": "mean_abs_error_rad", "p3_dc_motor": "rmse_rpm"}
+for r in rows:
+    if r["metric"] == headline[r["plant"]]:
+        own = (
+            "" if r["own_paper_on_own_rig"] == "nan" else f"   (paper, own rig: {r['own_paper_on_own_rig']})"
+        )
+        print(
+            f"{r['plant']:14s} {r['method']:13s} {r['metric']:20s} {r['value']:>8s}",
+            f" seeds: {r['seed_mean']}{own}",
+        )
+
+# %% [markdown]
+# ## What generalises
+# Each claim at the config seeds and over the seeds, with its margin (positive where it holds):
+
+# %%
+show_table(RES, "claims")
+
+# %% [markdown]
+# ## Why: the variants
+# Each variant changes one factor and reruns the cells it touches. The one to read first: K-MPC's command
+# does not depend on the measured output (`command_per_measured_output` 0), so it cannot correct what its
+# model misses; p3's MPCs correct it every step, under either of p3's readings of its MPC block.
+
+# %%
+show_table(RES, "variants")
+
+# %% [markdown]
+# ## One cell in detail: p3's Koopman_3 on the slack wire
+# The saved run at the wire's config seed, and the same signals read back from its Rerun recording.
+
+# %%
+run = Trajectory.load(RES / "runs" / "p3_koopman_3@p1_slack_wire" / "own_task.npz")
+errors = np.abs(run.y[1:, 0] - run.r[:-1, 0])
+print(f"mean |angle error| {np.nanmean(errors):.4f} rad over {np.isfinite(errors).sum()} commands")
+scalars = read_scalars(RES / "recordings" / "p3_koopman_3@p1_slack_wire.rrd")
+print("recorded series:", sorted(scalars))
+cell = json.loads((RES / "cells" / "p3_koopman_3@p1_slack_wire.json").read_text())
+print("seeds run:", sorted(cell["seeds"], key=int))

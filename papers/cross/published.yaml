@@ -1,0 +1,61 @@
+# The method-by-plant study publishes nothing of its own: the numbers beside its cells are each plant's
+# paper's own (registry.OWN_RIG points at their check rows). What it adds are its assumptions (how a
+# recipe is scaled to a plant it was not written for, and the shared task) and its claims: the papers'
+# comparisons asked on the other plant of the family.
+assumptions:
+  - id: sweep_hold
+    key: recipes.sweep_hold_samples
+    value: 5
+    range: [1, 10]
+    low_reason: "one command per sample of the task: the model then predicts at the loop's own period, as
+      p1's quasi-static sweep does on its own plant"
+    high_reason: "1 s a command, twice the motor's open-loop settling: every reading is of a settled speed, as
+      p1 reads a settled tube; longer only lengthens the record"
+  - id: staircase_hold
+    key: staircase.hold_samples
+    value: 30
+    range: [10, 60]
+    low_reason: "1 s on the motor, twice its settling: the level is reached before the next"
+    high_reason: "6 s on the motor; on p1, 60 commands at one angle: longer holds only weight the steady
+      state more"
+
+claims:
+  - id: kmpc_beats_tf_on_motor
+    text: "Does p1's Legendre-lifted K-MPC beat p3's transfer-function MPC on the motor? (RMSE of p3's 50 RPM step)"
+    uses:
+      kmpc: {table: method_by_plant, row: p1_kmpc@p3_dc_motor, column: rmse_rpm}
+      tf: {table: method_by_plant, row: p3_tf@p3_dc_motor, column: rmse_rpm}
+    holds_if: "kmpc < tf"
+    margin: "tf - kmpc"
+  - id: kmpc_beats_nn_on_motor
+    text: "p1 Sec. IV-D's \"the K-MPC algorithm is superior to the neural network\", on the motor (RMSE of the step)"
+    uses:
+      kmpc: {table: method_by_plant, row: p1_kmpc@p3_dc_motor, column: rmse_rpm}
+      nn: {table: method_by_plant, row: p1_nn@p3_dc_motor, column: rmse_rpm}
+    holds_if: "kmpc < nn"
+    margin: "nn - kmpc"
+  - id: p3_koopman_beats_method1_on_slack_wire
+    text: "Do p3's observables model a slack wire? Its best Koopman MPC against p1's Method 1 (mean |angle error| of the cosine)"
+    uses:
+      koopman_1: {table: method_by_plant, row: p3_koopman_1@p1_slack_wire, column: mean_abs_error_rad}
+      koopman_2: {table: method_by_plant, row: p3_koopman_2@p1_slack_wire, column: mean_abs_error_rad}
+      koopman_3: {table: method_by_plant, row: p3_koopman_3@p1_slack_wire, column: mean_abs_error_rad}
+      method1: {table: method_by_plant, row: p1_method1@p1_slack_wire, column: mean_abs_error_rad}
+    holds_if: "min(koopman_1, koopman_2, koopman_3) < method1"
+    margin: "method1 - min(koopman_1, koopman_2, koopman_3)"
+  - id: p1_kmpc_beats_p3_koopman_on_slack_wire
+    text: "Does the Legendre lift beat p3's observables on the wire they were designed for? p1's K-MPC against p3's best Koopman MPC (mean |angle error| of the cosine)"
+    uses:
+      kmpc: {table: method_by_plant, row: p1_kmpc@p1_slack_wire, column: mean_abs_error_rad}
+      koopman_1: {table: method_by_plant, row: p3_koopman_1@p1_slack_wire, column: mean_abs_error_rad}
+      koopman_2: {table: method_by_plant, row: p3_koopman_2@p1_slack_wire, column: mean_abs_error_rad}
+      koopman_3: {table: method_by_plant, row: p3_koopman_3@p1_slack_wire, column: mean_abs_error_rad}
+    holds_if: "kmpc < min(koopman_1, koopman_2, koopman_3)"
+    margin: "min(koopman_1, koopman_2, koopman_3) - kmpc"
+  - id: p3_tf_within_koopman_on_slack_wire
+    text: "p3's \"Koopman_3 and TF models have ... approximately similar closed-loop characteristics\", on the wire: |TF - Koopman_3| within 25 % of Koopman_3 (mean |angle error|)"
+    uses:
+      koopman_3: {table: method_by_plant, row: p3_koopman_3@p1_slack_wire, column: mean_abs_error_rad}
+      tf: {table: method_by_plant, row: p3_tf@p1_slack_wire, column: mean_abs_error_rad}
+    holds_if: "abs(tf - koopman_3) <= 0.25 * koopman_3"
+    margin: "0.25 * koopman_3 - abs(tf - koopman_3)"

@@ -1,0 +1,156 @@
+"""The method-by-plant tables from the cells' results: per cell and metric, the value at the plant's config
+seed, the mean and 95 % t interval over the seeds, and the plant's paper's own number where the cell is
+that paper's method on its own rig; and the study's claims judged at the config seeds and over the seeds
+(``common.seeds``: margin, interval, verdict)."""
+
+from __future__ import annotations
+
+import math
+
+from common.seeds import claim_holds, claim_margin, margin_verdict, mean_interval
+from papers.cross.registry import NOT_APPLICABLE, OWN_RIG, PLANTS
+
+
+def cell_name(method: str, plant: str) -> str:
+    return f"{method}@{plant}"
+
+
+def published_value(published: dict, paper: str, table: str, row: str, column: str) -> float:
+    """The published value of the check row of ``paper`` whose reproduced cell is (table, row, column)."""
+    for p in published[paper]["numbers"]:
+        if p.get("reproduced") == {"table": table, "row": row, "column": column}:
+            return float(p["value"])
+    raise KeyError(f"{paper}/published.yaml has no check row read from {table} {row} {column}")
+
+
+def read_cell(data: dict, like: dict | None = None) -> dict:
+    """A cell's JSON (``scripts/cell.py``: null for a NaN) with every seed carrying every metric the cell
+    reports at any seed, or that the cell ``like`` reports (a variant's cell: the default's metrics), NaN
+    where it has none there (it failed)."""
+    names = {k for s in data["seeds"].values() for k in s["metrics"]}
+    if like is not None:
+        names |= {k for s in like["seeds"].values() for k in s["metrics"]}
+
+    def value(metrics: dict, name: str) -> float:
+        return math.nan if metrics.get(name) is None else float(metrics[name])
+
+    seeds = {seed: {"failure": s["failure"], "metrics": {k: value(s["metrics"], k) for k in names}}
+             for seed, s in data["seeds"].items()}  # fmt: skip
+    return {**data, "seeds": seeds}
+
+
+def seed_tables(cells: dict[str, dict], seed: int) -> dict:
+    """The values the claims read at ``seed``: {"method_by_plant": {cell: {metric: value}}}."""
+    return {"method_by_plant": {name: c["seeds"][str(seed)]["metrics"] for name, c in cells.items()}}
+
+
+def metric_rows(cells: dict[str, dict], published: dict, config_seeds: dict[str, int]) -> list[dict]:
+    """One row per cell and metric: config-seed value, seed mean and 95 % interval, own-rig number."""
+    rows = []
+    for name, c in cells.items():
+        method, plant = name.split("@")
+        at_config = c["seeds"][str(config_seeds[plant])]
+        metrics = sorted({k for s in c["seeds"].values() for k in s["metrics"]}, key=_metric_order)
+        failed = {int(s): v["failure"] for s, v in c["seeds"].items() if v["failure"]}
+        for metric in metrics or ["(none)"]:
+            values = [s["metrics"].get(metric, math.nan) for s in c["seeds"].values()]
+            mean, lo, hi = mean_interval(values)
+            own = OWN_RIG.get((method, plant, metric))
+            rows.append({
+                "plant": plant, "method": method, "metric": metric,
+                "config_seed": config_seeds[plant], "value": at_config["metrics"].get(metric, math.nan),
+                "seed_mean": mean, "ci95_low": lo, "ci95_high": hi,
+                "seeds_finite": sum(math.isfinite(v) for v in values), "seeds": len(values),
+                "own_paper_on_own_rig": published_value(published, *own) if own else math.nan,
+                "note": _note(failed),
+            })  # fmt: skip
+    for name, reason in NOT_APPLICABLE.items():
+        method, plant = name.split("@")
+        nan = math.nan
+        rows.append({"plant": plant, "method": method, "metric": "(not applicable)",
+                     "config_seed": config_seeds[plant], "value": nan, "seed_mean": nan, "ci95_low": nan,
+                     "ci95_high": nan, "seeds_finite": 0, "seeds": 0, "own_paper_on_own_rig": nan,
+                     "note": reason})  # fmt: skip
+    order = list(PLANTS)
+    return sorted(rows, key=lambda r: order.index(r["plant"]))
+
+
+#: metrics that describe the identified model or controller rather than a task, tabled after the tasks'
+DIAGNOSTICS = ("model_spectral_radius", "command_per_measured_output")
+
+
+def _metric_order(metric: str) -> tuple[int, str]:
+    """The plant's own task's metrics first, then the staircase's, then the diagnostics."""
+    return (metric.startswith("stairs_") + 2 * (metric in DIAGNOSTICS), metric)
+
+
+def _note(failed: dict[int, str]) -> str:
+    """Each distinct failure of the cell and the seeds it happened at."""
+    seeds_of: dict[str, list[int]] = {}
+    for seed, failure in sorted(failed.items()):
+        seeds_of.setdefault(failure, []).append(seed)
+    return "; ".join(f"{failure} (seed {', '.join(map(str, s))})" for failure, s in seeds_of.items())
+
+
+def claim_rows(
+    cells: dict[str, dict], claims: list[dict], config_seeds: dict[str, int], seeds: list[int]
+) -> list[dict]:
+    """Each claim at the config seeds (each cell at its plant's) and its margin over the seeds."""
+    at_config = {"method_by_plant": {name: c["seeds"][str(config_seeds[name.split("@")[1]])]["metrics"]
+                                     for name, c in cells.items()}}  # fmt: skip
+    rows = []
+    for claim in claims:
+        margins = [claim_margin(claim, seed_tables(cells, s)) for s in seeds]
+        held = sum(claim_holds(claim, seed_tables(cells, s)) for s in seeds)
+        v = margin_verdict(margins)
+        rows.append({"id": claim["id"], "holds": claim_holds(claim, at_config),
+                     "margin": claim_margin(claim, at_config), "held_at_seeds": f"{held} of {len(seeds)}",
+                     "margin_mean": v["mean"], "margin_ci95_low": v["ci95_low"],
+                     "margin_ci95_high": v["ci95_high"], "over_seeds": v["verdict"],
+                     "text": claim["text"]})  # fmt: skip
+    return rows
+
+
+#: the metrics the variants table shows per cell: the plant's own headline number and the staircase's
+VARIANT_METRICS = (
+    "mean_abs_error_rad",
+    "rmse_rpm",
+    "stairs_mean_abs_error_pct",
+    "command_per_measured_output",
+)
+
+
+def variant_rows(cells: dict, variants: dict[str, dict], claims: list[dict], config_seeds: dict,
+                 seeds: list[int]) -> list[dict]:  # fmt: skip
+    """Per variant: each cell it reruns, its headline metrics at the config seed and over the seeds beside
+    the default's; then each claim with the variant's cells in place of the default's."""
+    rows = []
+    for variant, changed in variants.items():
+        for name, c in changed.items():
+            plant = name.split("@")[1]
+            seed = str(config_seeds[plant])
+            for metric in VARIANT_METRICS:
+                if (
+                    metric not in c["seeds"][seed]["metrics"]
+                    and metric not in cells[name]["seeds"][seed]["metrics"]
+                ):
+                    continue
+                default = [s["metrics"].get(metric, math.nan) for s in cells[name]["seeds"].values()]
+                under = [s["metrics"].get(metric, math.nan) for s in c["seeds"].values()]
+                mean, lo, hi = mean_interval(under)
+                failed = {int(s): v["failure"] for s, v in c["seeds"].items() if v["failure"]}
+                rows.append({"variant": variant, "row": name, "quantity": metric,
+                             "default": cells[name]["seeds"][seed]["metrics"].get(metric, math.nan),
+                             "value": c["seeds"][seed]["metrics"].get(metric, math.nan),
+                             "default_seed_mean": mean_interval(default)[0], "seed_mean": mean,
+                             "ci95_low": lo, "ci95_high": hi, "note": _note(failed)})  # fmt: skip
+        for claim in claim_rows({**cells, **changed}, claims, config_seeds, seeds):
+            default = next(r for r in claim_rows(cells, [c for c in claims if c["id"] == claim["id"]],
+                                                 config_seeds, seeds))  # fmt: skip
+            rows.append({"variant": variant, "row": f"claim {claim['id']}", "quantity": "margin",
+                         "default": default["margin"], "value": claim["margin"],
+                         "default_seed_mean": default["margin_mean"], "seed_mean": claim["margin_mean"],
+                         "ci95_low": claim["margin_ci95_low"], "ci95_high": claim["margin_ci95_high"],
+                         "note": f"over seeds: {claim['over_seeds']} "
+                                 f"(default: {default['over_seeds']})"})  # fmt: skip
+    return rows

@@ -1,0 +1,131 @@
+# The method-by-plant study (papers/cross/README.md): each SISO method identified on each SISO plant by its
+# own paper's recipe, run on the plant's own task and on the staircase, over the study's seeds.
+import papers.cross.registry as cross
+from papers.cross.variants import checked as _checked_variants, configs_under as _configs_under
+
+CR = "results/cross"
+#: the config sections a cell reads, per paper (a method's, and a plant's)
+CROSS_SECTIONS = {
+    "p1_kmpc": ("seed", "plant", "method1", "identification", "nn", "mpc", "verification", "cosine"),
+    "p3_dc_motor": ("seed", "plant", "collect", "predictors", "mpc", "stepinfo"),
+}
+CROSS_CFG = load_paper_config("papers/cross", typed(config.get("cross")))
+CROSS_VARIANTS = _checked_variants(CROSS_CFG["variants"], CFG, CROSS_CFG)
+CROSS_VARIANT_CELLS = [f"{v}/{c}" for v, spec in CROSS_VARIANTS.items() for c in spec["cells"]]
+
+
+def cross_paper_cfgs(wildcards):
+    """The configs of the method's paper and of the plant's paper, only the sections a cell reads."""
+    papers = {cross.METHODS[wildcards.method].paper, cross.PLANTS[wildcards.plant]}
+    return {p: sections(CFG[p], *CROSS_SECTIONS[p]) for p in sorted(papers)}
+
+
+def cross_variant_cfgs(wildcards):
+    """(the papers' configs, the study's) of a cell under the variant ``wildcards.variant``."""
+    return _configs_under(CROSS_VARIANTS[wildcards.variant]["changes"], cross_paper_cfgs(wildcards), CROSS_CFG)
+
+
+rule cross_all:
+    input:
+        f"{CR}/method_by_plant.csv",
+        f"{CR}/claims.csv",
+        expand(f"{CR}/figures/{{fig}}.{{ext}}", fig=cross.FIGURES, ext=["png", "pdf"]),
+        expand(f"{CR}/recordings/{{cell}}.rrd", cell=cross.CELLS),
+
+
+rule cross_cell:
+    input:
+        code=rule_code("papers/cross/scripts/cell.py"),
+    output:
+        cell=f"{CR}/cells/{{method}}@{{plant}}.json",
+        own=f"{CR}/runs/{{method}}@{{plant}}/own_task.npz",
+        stairs=f"{CR}/runs/{{method}}@{{plant}}/staircase.npz",
+        rrd=f"{CR}/recordings/{{method}}@{{plant}}.rrd",
+    wildcard_constraints:
+        method="|".join(cross.METHODS),
+        plant="|".join(cross.PLANTS),
+    params:
+        paper_cfgs=cross_paper_cfgs,
+        cross=CROSS_CFG,
+    log:
+        f"{CR}/logs/cell_{{method}}@{{plant}}.log",
+    benchmark:
+        f"{CR}/benchmarks/cell_{{method}}@{{plant}}.tsv"
+    conda:
+        "../../environment.yml"
+    script:
+        "scripts/cell.py"
+
+
+rule cross_variant_cell:
+    input:
+        code=rule_code("papers/cross/scripts/cell.py"),
+    output:
+        cell=f"{CR}/variants/{{variant}}/{{method}}@{{plant}}.json",
+    wildcard_constraints:
+        variant="|".join(CROSS_VARIANTS),
+        method="|".join(cross.METHODS),
+        plant="|".join(cross.PLANTS),
+    params:
+        paper_cfgs=lambda wc: cross_variant_cfgs(wc)[0],
+        cross=lambda wc: cross_variant_cfgs(wc)[1],
+    log:
+        f"{CR}/logs/variant_{{variant}}_{{method}}@{{plant}}.log",
+    benchmark:
+        f"{CR}/benchmarks/variant_{{variant}}_{{method}}@{{plant}}.tsv"
+    conda:
+        "../../environment.yml"
+    script:
+        "scripts/cell.py"
+
+
+rule cross_tables:
+    input:
+        cells=expand(f"{CR}/cells/{{cell}}.json", cell=cross.CELLS),
+        variant_cells=expand(f"{CR}/variants/{{vc}}.json", vc=CROSS_VARIANT_CELLS),
+        published=[f"papers/{p}/published.yaml" for p in sorted(set(cross.PLANTS.values()))],
+        claims="papers/cross/published.yaml",
+        code=rule_code("papers/cross/scripts/tables.py"),
+    output:
+        table=f"{CR}/method_by_plant.csv",
+        table_md=f"{CR}/method_by_plant.md",
+        claims=f"{CR}/claims.csv",
+        claims_md=f"{CR}/claims.md",
+        variants=f"{CR}/variants.csv",
+        variants_md=f"{CR}/variants.md",
+    params:
+        papers=sorted(set(cross.PLANTS.values())),
+        config_seeds={plant: CFG[paper]["seed"] for plant, paper in cross.PLANTS.items()},
+        seeds=CROSS_CFG["seeds"],
+        variant_cells=CROSS_VARIANT_CELLS,
+    log:
+        f"{CR}/logs/tables.log",
+    benchmark:
+        f"{CR}/benchmarks/tables.tsv"
+    conda:
+        "../../environment.yml"
+    script:
+        "scripts/tables.py"
+
+
+rule cross_figures:
+    input:
+        own=expand(f"{CR}/runs/{{cell}}/own_task.npz", cell=cross.CELLS),
+        stairs=expand(f"{CR}/runs/{{cell}}/staircase.npz", cell=cross.CELLS),
+        code=rule_code("papers/cross/scripts/figures.py"),
+    output:
+        png=f"{CR}/figures/{{fig}}.png",
+        pdf=f"{CR}/figures/{{fig}}.pdf",
+    wildcard_constraints:
+        fig="|".join(cross.FIGURES),
+    params:
+        cells=cross.CELLS,
+        caption=lambda wc: cross.FIGURES[wc.fig],
+    log:
+        f"{CR}/logs/figure_{{fig}}.log",
+    benchmark:
+        f"{CR}/benchmarks/figure_{{fig}}.tsv"
+    conda:
+        "../../environment.yml"
+    script:
+        "scripts/figures.py"

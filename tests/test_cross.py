@@ -1,0 +1,117 @@
+"""The method-by-plant study (papers/cross): its wiring, and its outputs (run `snakemake all` first)."""
+
+import math
+
+import numpy as np
+import pytest
+from rerun.chunk import RrdReader
+
+from common.config import ConfigError, load_paper_config
+from common.tables import read_table
+from papers.cross import siso
+from papers.cross.registry import CELLS, NOT_APPLICABLE, OWN_RIG, PLANTS
+from papers.cross.variants import checked, configs_under
+
+
+@pytest.fixture(scope="module")
+def cfgs():
+    return {p: load_paper_config(f"papers/{p}") for p in ("p1_kmpc", "p3_dc_motor")}
+
+
+@pytest.fixture
+def cross_results(repo):
+    path = repo / "results" / "cross"
+    if not (path / "method_by_plant.csv").exists():
+        pytest.fail("results/cross is missing: run `snakemake all` first")
+    return path
+
+
+def test_every_method_runs_on_every_plant_except_where_it_needs_a_model_the_plant_lacks():
+    assert len(CELLS) + len(NOT_APPLICABLE) == 7 * len(PLANTS)
+    assert list(NOT_APPLICABLE) == ["p1_method1@p3_dc_motor"]
+    assert "kinematic model" in NOT_APPLICABLE["p1_method1@p3_dc_motor"]
+
+
+def test_p1s_sweep_on_the_motor_spans_its_input_range_and_holds_each_command(cfgs):
+    motor = siso.build_plant("p3_dc_motor", cfgs, 3)
+    record = siso.sweep_record(motor, cfgs["p1_kmpc"], hold_samples=2)
+    u = record["u"]
+    assert u[0] == 0.0 and u[40] == 12.0 and u[-1] == 0.0 and len(u) == 81  # eq. (29), scaled to 0..12 V
+    np.testing.assert_allclose(np.diff(u[:41]), 0.3)
+    assert record["measured"].shape == (cfgs["p1_kmpc"]["identification"]["repetitions"], 81)
+
+
+def test_p3s_step_on_the_wire_is_the_top_of_its_motor_range(cfgs):
+    wire = siso.build_plant("p1_slack_wire", cfgs, 1)
+    record = siso.step_record(wire, cfgs["p3_dc_motor"])
+    assert len(record.t) == 101  # p3's record: 10 s at 0.1 s
+    np.testing.assert_array_equal(record.u[:-1, 0], cfgs["p1_kmpc"]["mpc"]["u_max_rad"])
+
+
+def test_the_staircase_is_at_fractions_of_each_plants_output_range(cfgs):
+    stairs = {"levels": [0.25, 0.75, 0.5], "hold_samples": 3}
+    wire, motor = siso.build_plant("p1_slack_wire", cfgs, 1), siso.build_plant("p3_dc_motor", cfgs, 3)
+    limit = cfgs["p1_kmpc"]["plant"]["bend_limit_rad"]
+    np.testing.assert_allclose(siso.staircase_reference(wire, stairs)[:-1:3, 0], [-limit / 2, limit / 2, 0.0])
+    np.testing.assert_allclose(siso.staircase_reference(motor, stairs)[:-1:3, 0], [65.0, 195.0, 130.0])
+    assert math.isnan(siso.staircase_reference(motor, stairs)[-1, 0])
+
+
+def test_a_variant_cannot_set_a_key_its_paper_does_not_have_nor_name_a_cell_that_does_not_run(cfgs):
+    cross = load_paper_config("papers/cross")
+    bad_key = {"v": {"changes": {"p3_dc_motor": {"mpc": {"no_such_key": 1}}}, "cells": ["p3_tf@p3_dc_motor"]}}
+    with pytest.raises(ConfigError, match="p3_dc_motor under cross.variants.v"):
+        checked(bad_key, cfgs, cross)
+    no_cell = {
+        "v": {
+            "changes": {"cross": {"recipes": {"sweep_hold_samples": 1}}},
+            "cells": ["p1_method1@p3_dc_motor"],
+        }
+    }
+    with pytest.raises(ConfigError, match="no such cell"):
+        checked(no_cell, cfgs, cross)
+    papers, own = configs_under({"cross": {"recipes": {"sweep_hold_samples": 1}}}, {}, cross)
+    assert own["recipes"]["sweep_hold_samples"] == 1 and papers == {}
+
+
+def test_a_method_on_its_own_papers_plant_runs_that_papers_own_run(repo, cross_results):
+    """Known answer: the cell of a paper's method on its own plant, at its config seed, is that paper's own
+    result table's number (same data, same noise streams, same controller)."""
+    rows = {
+        (r["method"], r["plant"], r["metric"]): r for r in read_table(cross_results / "method_by_plant.csv")
+    }
+    assert OWN_RIG
+    for (method, plant, metric), (paper, table, row, column) in OWN_RIG.items():
+        theirs = {r[next(iter(r))]: r for r in read_table(repo / "results" / paper / table)}[row][column]
+        assert rows[(method, plant, metric)]["value"] == theirs, (method, plant, metric)
+
+
+def test_every_cell_is_tabled_with_ten_seeds_and_the_inapplicable_one_with_its_reason(cross_results):
+    rows = read_table(cross_results / "method_by_plant.csv")
+    for cell in CELLS:
+        method, plant = cell.split("@")
+        mine = [r for r in rows if (r["method"], r["plant"]) == (method, plant)]
+        assert mine and all(r["seeds"] == "10" for r in mine), cell
+    (na,) = [r for r in rows if r["metric"] == "(not applicable)"]
+    assert na["note"] == NOT_APPLICABLE[f"{na['method']}@{na['plant']}"]
+
+
+def test_a_claim_holds_exactly_where_its_margin_is_positive(cross_results):
+    for c in read_table(cross_results / "claims.csv"):
+        assert (c["holds"] == "True") == (float(c["margin"]) > 0), c["id"]
+
+
+def test_every_cell_is_recorded_on_the_two_timelines_with_a_blueprint(cross_results):
+    for cell in CELLS:
+        reader = RrdReader(cross_results / "recordings" / f"{cell}.rrd")
+        chunks = list(reader.stream())
+        assert set().union(*(set(c.timeline_names) for c in chunks)) == {"step", "time"}, cell
+        assert reader.blueprints(), cell
+
+
+def test_the_report_states_every_claim_with_its_verdict_and_links_the_figure(repo, cross_results):
+    report = (repo / "results" / "REPORT.md").read_text()
+    section = report[report.index("## Method by plant") :]
+    for c in read_table(cross_results / "claims.csv"):
+        assert f"**{c['over_seeds']}** ({c['held_at_seeds']} seeds" in section, c["id"]
+    assert "[siso_responses](cross/figures/siso_responses.png)" in section
