@@ -9,6 +9,7 @@ from rerun.chunk import RrdReader
 from common.config import ConfigError, load_paper_config
 from common.tables import read_table
 from papers.cross import siso
+from papers.cross.cells import METHODS
 from papers.cross.registry import CELLS, NOT_APPLICABLE, OWN_RIG, PLANTS
 from papers.cross.variants import checked, configs_under
 
@@ -27,7 +28,7 @@ def cross_results(repo):
 
 
 def test_every_method_runs_on_every_plant_except_where_it_needs_a_model_the_plant_lacks():
-    assert len(CELLS) + len(NOT_APPLICABLE) == 7 * len(PLANTS)
+    assert len(CELLS) + len(NOT_APPLICABLE) == len(METHODS) * len(PLANTS)
     assert list(NOT_APPLICABLE) == ["p1_method1@p3_dc_motor"]
     assert "kinematic model" in NOT_APPLICABLE["p1_method1@p3_dc_motor"]
 
@@ -101,12 +102,21 @@ def test_a_claim_holds_exactly_where_its_margin_is_positive(cross_results):
         assert (c["holds"] == "True") == (float(c["margin"]) > 0), c["id"]
 
 
-def test_every_cell_is_recorded_on_the_two_timelines_with_a_blueprint(cross_results):
+def test_every_cell_is_recorded_on_the_two_timelines_with_a_blueprint_or_says_why_it_has_no_run(
+    cross_results,
+):
     for cell in CELLS:
         reader = RrdReader(cross_results / "recordings" / f"{cell}.rrd")
         chunks = list(reader.stream())
-        assert set().union(*(set(c.timeline_names) for c in chunks)) == {"step", "time"}, cell
         assert reader.blueprints(), cell
+        with np.load(cross_results / "runs" / cell / "own_task.npz") as run:
+            failure = str(run["failure"]) if "failure" in run.files else ""
+        if failure:
+            texts = [t for c in chunks if c.entity_path == "/failure"
+                     for t in c.to_record_batch().to_pydict().get("TextDocument:text", [])]  # fmt: skip
+            assert [failure] in texts, cell
+            continue
+        assert set().union(*(set(c.timeline_names) for c in chunks)) == {"step", "time"}, cell
 
 
 def test_the_report_states_every_claim_with_its_verdict_and_links_the_figure(repo, cross_results):

@@ -17,7 +17,7 @@ import numpy as np
 
 from common.mpc import SolverFailure
 from common.simulate import Trajectory
-from papers.cross import siso
+from papers.cross import p2_siso, siso
 from papers.p1_kmpc import experiments as p1
 from papers.p1_kmpc.methods import NNInverse, NoStableRidge
 from papers.p3_dc_motor import experiments as p3
@@ -30,7 +30,7 @@ class Method:
 
     paper: str
     own_name: str
-    recipe: str  # "sweep" (p1 eq. 29) or "step" (p3 Sec. III-A)
+    recipe: str  # "sweep" (p1 eq. 29), "step" (p3 Sec. III-A) or "multisine" (p2 eq. 1)
     needs_kinematics: bool = False  # Method 1 is eq. (6), the geometry of a constant-curvature tube
 
 
@@ -42,6 +42,7 @@ METHODS = {
     "p3_koopman_2": Method("p3_dc_motor", "Koopman_2", "step"),
     "p3_koopman_3": Method("p3_dc_motor", "Koopman_3", "step"),
     "p3_tf": Method("p3_dc_motor", "TF", "step"),
+    "p2_fuzzy_pid": Method("p2_narx_fuzzy", "fuzzy_pid", "multisine"),
 }
 
 #: plants with the model a method needs, where not every plant has it
@@ -106,6 +107,8 @@ def controller_on(method_name: str, plant: siso.SisoPlant, paper_cfgs: dict, cro
     cfg = {**paper_cfgs[method.paper], "seed": plant.cfg["seed"]}
     if method.paper == "p1_kmpc":
         return p1_controller(method, plant, cfg, cross["recipes"]["sweep_hold_samples"])
+    if method.paper == "p2_narx_fuzzy":
+        return p2_siso.controller(plant, cfg, cross["p2"])
     return p3_controller(method, plant, cfg)
 
 
@@ -120,8 +123,9 @@ def run_cell(method_name: str, plant_name: str, paper_cfgs: dict, cross: dict, s
     own = METHODS[method_name].own_name
     try:
         ctl, notes = controller_on(method_name, plant, paper_cfgs, cross)
-    except NoStableRidge as e:
-        return {"metrics": {}, "runs": {}, "failure": f"identification: {e}"}
+    except (NoStableRidge, siso.IdentificationFailure) as e:
+        measured = e.measured if isinstance(e, siso.IdentificationFailure) else {}
+        return {"metrics": measured, "runs": {}, "failure": f"identification: {e}"}
     stairs = cross["staircase"]
     tasks = {plant.task: (siso.own_reference(plant), siso.task_stream(plant, own)),
              "staircase": (siso.staircase_reference(plant, stairs), f"staircase_{own}")}  # fmt: skip

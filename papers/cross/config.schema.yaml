@@ -2,7 +2,7 @@ $schema: https://json-schema.org/draft/2020-12/schema
 title: cross (method-by-plant) config
 type: object
 additionalProperties: false
-required: [seeds, recipes, staircase, variants]
+required: [seeds, recipes, p2, staircase, variants]
 properties:
   seeds:
     type: array
@@ -15,6 +15,14 @@ properties:
     required: [sweep_hold_samples]
     properties:
       sweep_hold_samples: {type: integer, minimum: 1}
+  p2:
+    type: object
+    additionalProperties: false
+    required: [band_scaled, relay_amplitude, relay_hysteresis]
+    properties:
+      band_scaled: {type: boolean}
+      relay_amplitude: {type: number, exclusiveMinimum: 0, maximum: 0.5}
+      relay_hysteresis: {type: number, minimum: 0, maximum: 0.5}
   staircase:
     type: object
     additionalProperties: false
@@ -39,6 +47,7 @@ properties:
           properties:
             cross: {type: object}
             p1_kmpc: {type: object}
+            p2_narx_fuzzy: {type: object}
             p3_dc_motor: {type: object}
         cells:
           type: array

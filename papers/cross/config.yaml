@@ -10,6 +10,12 @@ recipes:
                           # the output is read ("when the manipulator's deformation is stable, the data is
                           # collected", p1 Sec. IV-D); the motor settles in about 0.5 s (assumption, 1..10)
 
+p2:                       # p2's SISO form: what p2 states in its rig's units, scaled to a plant (assumptions)
+  band_scaled: true       # eq. (1)'s band at p2's fractions of the sample rate (0.02-0.5 Hz at 20 Hz: 0.001-0.025
+                          # of it); false: p2's hertz as they are
+  relay_amplitude: 0.02   # the relay's +-d, of the output range (p2: 5 mm of a workspace some 250 mm across)
+  relay_hysteresis: 0.004 # its hysteresis, of the output range (p2: 1 mm, a fifth of d)
+
 staircase:                # the task both SISO plants run, in each plant's own units (assumption)
   levels: [0.25, 0.75, 0.5]  # fractions of the plant's output range (p1 +-pi/6 rad, p3 0..260 RPM)
   hold_samples: 30        # samples each level is held (p1: 30 commands; p3: 3 s, six times its settling)
@@ -21,6 +27,12 @@ variants:                 # one factor each, run through the cells it touches at
   kmpc_first_input:       # p1's K-MPC sending the first input of one solve from the lifted measurement (p1's
     changes: {p1_kmpc: {mpc: {command: first_input}}}  # reading of Sec. III-B 2), not Fig. 9's receding steps
     cells: [p1_kmpc@p1_slack_wire, p1_kmpc@p3_dc_motor]
+  p2_band_in_hertz:       # eq. (1)'s band in p2's hertz as they are, not at p2's fractions of the sample rate
+    changes: {cross: {p2: {band_scaled: false}}}
+    cells: [p2_fuzzy_pid@p1_slack_wire, p2_fuzzy_pid@p3_dc_motor]
+  p2_relay_amplitude_high:  # the high end of p2.relay_amplitude: a relay five times p2's share of the range
+    changes: {cross: {p2: {relay_amplitude: 0.05}}}
+    cells: [p2_fuzzy_pid@p1_slack_wire, p2_fuzzy_pid@p3_dc_motor]
   p3_eq4_lifted:          # p3's MPC as eq. (4) writes it (inputs, no rate term, the lifted measurement and the
     changes: {p3_dc_motor: {mpc: {paper_controller: eq4_lifted}}}  # last one-step error), not MATLAB's defaults
     cells: [p3_koopman_1@p1_slack_wire, p3_koopman_2@p1_slack_wire, p3_koopman_3@p1_slack_wire, p3_tf@p1_slack_wire,

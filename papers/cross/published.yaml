@@ -11,6 +11,21 @@ assumptions:
       p1's quasi-static sweep does on its own plant"
     high_reason: "1 s a command, twice the motor's open-loop settling: every reading is of a settled speed, as
       p1 reads a settled tube; longer only lengthens the record"
+  - id: p2_relay_amplitude
+    key: p2.relay_amplitude
+    value: 0.02
+    range: [0.01, 0.05]
+    low_reason: "p2's 5 mm is 1-2 % of its arm's workspace; 1 % is still ten times the motor's encoder step"
+    high_reason: "5 % of the range: a relay test that large is no longer a small-signal test of the home
+      point"
+  - id: p2_relay_hysteresis
+    key: p2.relay_hysteresis
+    value: 0.004
+    range: [0.002, 0.01]
+    low_reason: "p2 sets it at twice its cameras' noise: p1's camera noise in angle and the motor's 1.25 RPM
+      encoder step are both about 0.2-0.5 % of their ranges"
+    high_reason: "half of the relay's amplitude: larger and the describing function's sqrt(a^2 - eps^2) is
+      dominated by the hysteresis"
   - id: staircase_hold
     key: staircase.hold_samples
     value: 30
@@ -20,6 +35,13 @@ assumptions:
       state more"
 
 claims:
+  - id: p2_fuzzy_pid_beats_tf_on_motor
+    text: "Does p2's fuzzy-scheduled PID, tuned by its relay test, beat p3's transfer-function MPC on the motor? (RMSE of p3's 50 RPM step)"
+    uses:
+      fuzzy_pid: {table: method_by_plant, row: p2_fuzzy_pid@p3_dc_motor, column: rmse_rpm}
+      tf: {table: method_by_plant, row: p3_tf@p3_dc_motor, column: rmse_rpm}
+    holds_if: "fuzzy_pid < tf"
+    margin: "tf - fuzzy_pid"
   - id: kmpc_beats_tf_on_motor
     text: "Does p1's Legendre-lifted K-MPC beat p3's transfer-function MPC on the motor? (RMSE of p3's 50 RPM step)"
     uses:

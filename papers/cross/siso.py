@@ -25,6 +25,15 @@ from papers.p3_dc_motor import experiments as p3
 from papers.p3_dc_motor.plant import make_plant as make_p3_plant
 
 
+class IdentificationFailure(ValueError):
+    """A method's recipe gave no model or no tuning on this plant (the cell's result, not an error);
+    ``measured``: what the recipe did measure, tabled with the failure."""
+
+    def __init__(self, message: str, measured: dict[str, float]):
+        super().__init__(message)
+        self.measured = measured
+
+
 @dataclass(frozen=True)
 class SisoPlant:
     """One plant of the family: its factory, the ranges its paper states, its sample time and units, the

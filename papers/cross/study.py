@@ -76,7 +76,14 @@ def metric_rows(cells: dict[str, dict], published: dict, config_seeds: dict[str,
 
 
 #: metrics that describe the identified model or controller rather than a task, tabled after the tasks'
-DIAGNOSTICS = ("model_spectral_radius", "command_per_measured_output")
+DIAGNOSTICS = (
+    "model_spectral_radius",
+    "command_per_measured_output",
+    "ultimate_gain",
+    "ultimate_period_s",
+    "relay_cycles",
+    "relay_output_amplitude_pct",
+)
 
 
 def _metric_order(metric: str) -> tuple[int, str]:
@@ -113,6 +120,7 @@ def claim_rows(
 
 #: the metrics the variants table shows per cell: the plant's own headline number and the staircase's
 VARIANT_METRICS = (
+    "relay_output_amplitude_pct",
     "mean_abs_error_rad",
     "rmse_rpm",
     "stairs_mean_abs_error_pct",
@@ -129,6 +137,8 @@ def variant_rows(cells: dict, variants: dict[str, dict], claims: list[dict], con
         for name, c in changed.items():
             plant = name.split("@")[1]
             seed = str(config_seeds[plant])
+            failed = {int(s): v["failure"] for s, v in c["seeds"].items() if v["failure"]}
+            tabled = len(rows)
             for metric in VARIANT_METRICS:
                 if (
                     metric not in c["seeds"][seed]["metrics"]
@@ -138,12 +148,16 @@ def variant_rows(cells: dict, variants: dict[str, dict], claims: list[dict], con
                 default = [s["metrics"].get(metric, math.nan) for s in cells[name]["seeds"].values()]
                 under = [s["metrics"].get(metric, math.nan) for s in c["seeds"].values()]
                 mean, lo, hi = mean_interval(under)
-                failed = {int(s): v["failure"] for s, v in c["seeds"].items() if v["failure"]}
                 rows.append({"variant": variant, "row": name, "quantity": metric,
                              "default": cells[name]["seeds"][seed]["metrics"].get(metric, math.nan),
                              "value": c["seeds"][seed]["metrics"].get(metric, math.nan),
                              "default_seed_mean": mean_interval(default)[0], "seed_mean": mean,
                              "ci95_low": lo, "ci95_high": hi, "note": _note(failed)})  # fmt: skip
+            if len(rows) == tabled:  # neither the default nor the variant has a number here: say why
+                nan = math.nan
+                rows.append({"variant": variant, "row": name, "quantity": "(none)", "default": nan,
+                             "value": nan, "default_seed_mean": nan, "seed_mean": nan, "ci95_low": nan,
+                             "ci95_high": nan, "note": _note(failed)})  # fmt: skip
         for claim in claim_rows({**cells, **changed}, claims, config_seeds, seeds):
             default = next(r for r in claim_rows(cells, [c for c in claims if c["id"] == claim["id"]],
                                                  config_seeds, seeds))  # fmt: skip

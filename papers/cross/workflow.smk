@@ -7,6 +7,7 @@ CR = "results/cross"
 #: the config sections a cell reads, per paper (a method's, and a plant's)
 CROSS_SECTIONS = {
     "p1_kmpc": ("seed", "plant", "method1", "identification", "nn", "mpc", "verification", "cosine"),
+    "p2_narx_fuzzy": ("seed", "plant", "excitation", "narx", "control"),
     "p3_dc_motor": ("seed", "plant", "collect", "predictors", "mpc", "stepinfo"),
 }
 CROSS_CFG = load_paper_config("papers/cross", typed(config.get("cross")))

@@ -15,18 +15,22 @@ from papers.p2_narx_fuzzy.plant import TendonArm, make_plant
 from papers.p2_narx_fuzzy.registry import GAIN_ABLATIONS
 
 
-def multisine(cfg: dict, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Eq. (1) per servo: sum of sines with log-uniform frequencies in the band and random phases.
+def multisine(
+    cfg: dict, rng: np.random.Generator, inputs: int = 6
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Eq. (1) per servo (``inputs`` of them; the arm has six): sum of sines with log-uniform frequencies in
+    the band and random phases.
 
-    Returns the signals (samples, 6) [deg], their frequencies (6, n) [Hz] and amplitudes (6, n) [deg].
+    Returns the signals (samples, inputs) [deg], their frequencies (inputs, n) [Hz] and amplitudes
+    (inputs, n) [deg].
     """
     e = cfg["excitation"]
     dt = cfg["plant"]["sample_time_s"]
     t = np.arange(e["samples"]) * dt
     n = e["sines_per_servo"]
-    f = np.exp(rng.uniform(np.log(e["min_frequency_hz"]), np.log(e["max_frequency_hz"]), (6, n)))
-    phase = rng.uniform(0, 2 * np.pi, (6, n))
-    A = np.full((6, n), e["amplitude_deg"] / n)
+    f = np.exp(rng.uniform(np.log(e["min_frequency_hz"]), np.log(e["max_frequency_hz"]), (inputs, n)))
+    phase = rng.uniform(0, 2 * np.pi, (inputs, n))
+    A = np.full((inputs, n), e["amplitude_deg"] / n)
     q = e["centre_deg"] + np.einsum(
         "ij,tij->ti", A, np.sin(2 * np.pi * f[None] * t[:, None, None] + phase[None])
     )

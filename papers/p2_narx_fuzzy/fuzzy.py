@@ -123,39 +123,39 @@ class TaskSpacePID:
     inference (``SCHEDULERS``); None runs the fixed-gain PID (mid-range Kp', Kd' and ``fixed_alpha``).
     ``integral``: ``eq7`` as eq. (7) writes it, the current Ki times the integral of e; ``of_ki_e`` the
     integral of Ki e dt (the usual gain-scheduled form, in which a scheduled change of Ki does not kick
-    the output; a reading).
+    the output; a reading). ``axes``: the task space's dimensions (the arm's three; one on a SISO plant).
     """
 
     def __init__(self, dt, kp_range, kd_range, e_range_mm, de_range_mm_s, jacobian, q_home, q_min, q_max,
                  scheduler: str | None = "mamdani", fixed_alpha: float = 3.0,
                  damping: float = 1e-2, integral: str = "eq7", terms: str = "pid",
-                 anti_windup: bool = True):  # fmt: skip
+                 anti_windup: bool = True, axes: int = 3):  # fmt: skip
         if integral not in ("eq7", "of_ki_e"):
             raise ValueError(f"integral must be 'eq7' or 'of_ki_e', got {integral!r}")
         if terms not in TERMS:
             raise ValueError(f"terms must be one of {TERMS}, got {terms!r}")
         self.dt, self.scheduler, self.fixed_alpha, self.integral_form = dt, scheduler, fixed_alpha, integral
-        self.use_i, self.use_d, self.anti_windup = terms != "pd", terms != "pi", anti_windup
-        # (lo, hi) per axis: scalars or arrays of 3
-        self.kp_range = tuple(np.broadcast_to(np.asarray(v, float), (3,)) for v in kp_range)
-        self.kd_range = tuple(np.broadcast_to(np.asarray(v, float), (3,)) for v in kd_range)
+        self.use_i, self.use_d, self.anti_windup, self.axes = terms != "pd", terms != "pi", anti_windup, axes
+        # (lo, hi) per axis: scalars or arrays of ``axes``
+        self.kp_range = tuple(np.broadcast_to(np.asarray(v, float), (axes,)) for v in kp_range)
+        self.kd_range = tuple(np.broadcast_to(np.asarray(v, float), (axes,)) for v in kd_range)
         self.e_range, self.de_range = e_range_mm, de_range_mm_s
         self.jacobian, self.damping = jacobian, damping
         self.q_home, self.q_min, self.q_max = np.asarray(q_home, float), q_min, q_max
         self.reset()
 
     def reset(self) -> None:
-        self.integral = np.zeros(3)
+        self.integral = np.zeros(self.axes)
         self.e_prev: np.ndarray | None = None
-        self.g_prev = np.zeros(3)
+        self.g_prev = np.zeros(self.axes)
         self.q = self.q_home.copy()
         self.gains: list[np.ndarray] = []
 
     def gains_for(self, e: np.ndarray, de: np.ndarray) -> np.ndarray:
-        """(3, 3): Kp, Ki, Kd per axis (eqs. 6, 9)."""
+        """(axes, 3): Kp, Ki, Kd per axis (eqs. 6, 9)."""
         out = []
-        e_range = np.broadcast_to(self.e_range, (3,))
-        de_range = np.broadcast_to(self.de_range, (3,))
+        e_range = np.broadcast_to(self.e_range, (self.axes,))
+        de_range = np.broadcast_to(self.de_range, (self.axes,))
         for i, (ei, dei, er, der) in enumerate(zip(e, de, e_range, de_range, strict=True)):
             if self.scheduler is not None:
                 kp_n, kd_n, alpha = schedule(ei / er, dei / der, self.scheduler)
@@ -169,7 +169,7 @@ class TaskSpacePID:
     def step(self, y, r) -> np.ndarray:
         y = np.asarray(y, float)
         e = np.asarray(r, float) - y  # eq. 8
-        de = np.zeros(3) if self.e_prev is None else (e - self.e_prev) / self.dt
+        de = np.zeros(self.axes) if self.e_prev is None else (e - self.e_prev) / self.dt
         self.e_prev = e
         K = self.gains_for(e, de)
         self.gains.append(K)
@@ -182,7 +182,7 @@ class TaskSpacePID:
         ki, kd = ki * self.use_i, K[:, 2] * self.use_d
         g = K[:, 0] * e + ki * trial + kd * de  # eq. 7
         J = self.jacobian(self.q, y)
-        J_pinv = J.T @ np.linalg.inv(J @ J.T + self.damping * np.eye(3))
+        J_pinv = J.T @ np.linalg.inv(J @ J.T + self.damping * np.eye(self.axes))
         q = self.q + J_pinv @ (g - self.g_prev)
         if self.anti_windup and np.any((q < self.q_min) | (q > self.q_max)):
             g = K[:, 0] * e + ki * self.integral + kd * de  # hold the integral while saturated

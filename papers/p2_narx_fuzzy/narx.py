@@ -55,14 +55,14 @@ def free_run(net: FittedNet, q, x0: np.ndarray, current_input: bool = True) -> n
 
 
 def static_gain(net: FittedNet, q: np.ndarray, x: np.ndarray) -> np.ndarray:
-    """dx/dq (3 x 6) of the model's steady state x = f(q, q, x, x) near (q, x), from the net's Jacobian:
-    (I - df/dx1 - df/dx2)^-1 (df/dq1 + df/dq2)."""
+    """dx/dq (3 x 6 on the arm; outputs x inputs) of the model's steady state x = f(q, q, x, x) near
+    (q, x), from the net's Jacobian: (I - df/dx1 - df/dx2)^-1 (df/dq1 + df/dq2)."""
     phi = np.concatenate([q, q, x, x])
     D = input_jacobian(net, phi)
-    n_q = len(q)
+    n_q, n_x = len(q), len(x)
     Fq = D[:, :n_q] + D[:, n_q : 2 * n_q]
-    Fx = D[:, 2 * n_q : 2 * n_q + 3] + D[:, 2 * n_q + 3 :]
-    return np.linalg.solve(np.eye(3) - Fx, Fq)
+    Fx = D[:, 2 * n_q : 2 * n_q + n_x] + D[:, 2 * n_q + n_x :]
+    return np.linalg.solve(np.eye(n_x) - Fx, Fq)
 
 
 class NarxPlant:

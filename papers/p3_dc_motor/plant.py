@@ -19,6 +19,7 @@ Sec. III-A) and the friction torques (gearbox lubrication and temperature). The 
 
 from __future__ import annotations
 
+import math
 from collections import deque
 from dataclasses import dataclass
 
@@ -142,6 +143,7 @@ class EncoderDCMotor:
             raise ValueError(f"dt {self.dt} s must be a multiple of substep_s {params.substep_s} s")
         R, L, k, J = params.resistance_ohm, params.inductance_h, params.torque_constant, params.inertia
         self._b_nominal = params.friction[1]
+        self._k = params.torque_constant  # a property of the parameters: computed once, not every sub-step
         h = params.substep_s
         self._Ac = np.array([[-R / L, -k / L, 0.0], [k / J, 0.0, 0.0], [0.0, 1.0, 0.0]])
         self._Bc = np.array([[1.0 / L, 0.0], [0.0, 1.0 / J], [0.0, 0.0]])
@@ -175,27 +177,33 @@ class EncoderDCMotor:
         return float(duty * self.supply_v / p.pwm_levels)
 
     def _edge_index(self, theta: float) -> int:
-        return int(np.floor(theta * self.p.pulses_per_motor_rev / (2 * np.pi) + self.phase))
+        return math.floor(theta * self.p.pulses_per_motor_rev / (2 * np.pi) + self.phase)
 
     def _substep(self, v: float) -> None:
         i, w, _ = self.x
-        k = self.p.torque_constant
+        k = self._k
         if w == 0.0 and abs(k * i) <= self.tc:
             self.x[0] = self._a_stuck * i + (1 - self._a_stuck) * v / self.p.resistance_ohm
             return
         direction = np.sign(w) if w != 0.0 else np.sign(k * i)
-        nxt = self._Ad @ self.x + self._Bd @ np.array([v, -self.tc * direction])
+        drive = self._drive.get(direction)  # Bd [v, -Tc sign(w)]: one per direction within a sample
+        if drive is None:
+            drive = self._drive[direction] = self._Bd @ np.array([v, -self.tc * direction])
+        nxt = self._Ad @ self.x + drive
         if w != 0.0 and np.sign(nxt[1]) != np.sign(w):
             nxt[1] = 0.0  # friction stops the rotor inside the sub-step
         self.x = nxt
 
     def step(self, u) -> np.ndarray:
         self.voltage = self.driver_voltage(float(np.asarray(u).reshape(-1)[0]))
+        self._drive: dict = {}  # the voltage is held over the sample: its input term per friction direction
+        before = self._edge_index(self.x[2])
         for _ in range(self.n_sub):
-            before = self._edge_index(self.x[2])
             self._substep(self.voltage)
+            after = self._edge_index(self.x[2])
             # one channel only (c2 unconnected): an edge crossed either way is counted
-            self.edges += abs(self._edge_index(self.x[2]) - before)
+            self.edges += abs(after - before)
+            before = after
         return np.array([self.chain.sample(self.edges)])
 
     @property

@@ -7,6 +7,8 @@ import json
 import math
 
 import numpy as np
+import rerun as rr
+import rerun.blueprint as rrb
 
 from common.recording import log_trajectory, open_recording, send_blueprint
 from common.workflow import Progress, rule_logger, stage
@@ -32,6 +34,11 @@ def save_runs(smk, cell: dict) -> None:
         views[f"{task}: input [{traj.names['u'][0]}]"] = paths["inputs"]
     if views:
         send_blueprint(rec, views)
+    else:  # no run to show: the recording says why
+        rec.log("/failure", rr.TextDocument(cell["failure"]), static=True)
+        rec.send_blueprint(
+            rrb.Blueprint(rrb.TextDocumentView(origin="/failure", name="why this cell has no run"))
+        )
     rec.flush()
 
 

@@ -1,0 +1,123 @@
+"""p2's method in its SISO form on a SISO plant: the NARX model of Sec. 3.3 identified from eq. (1)'s
+multi-sine, and the fuzzy-scheduled PID of Sec. 4 (eqs. 5-9) with Zhao-Tomizuka-Isaka's gain ranges from
+a relay experiment on the plant (p2's default ``control.ultimate_cycle: relay_arm``), mapped to the plant's
+input through the identified model's static gain, as p2 maps its three axes to six servos through the
+model's Jacobian.
+
+What p2 states in its own rig's units and this module scales to the plant (``cross.p2`` in config.yaml,
+each an assumption): the multi-sine's centre and amplitude (p2: the servos' range, 50 +- 50 deg: here the
+middle of the input range +- half of it), its frequency band (p2: 0.02-0.5 Hz at 20 samples per second:
+here the same fractions of the plant's sample rate), the relay's amplitude and hysteresis (p2: 5 mm and
+1 mm about the tip: here fractions of the output range) and the operating point ("home": p2's
+excitation centre, here the middle of the input range). Everything else is p2's config as it is: the
+network (2 delays, 10 hidden, cascade, trainlm, validation stop on a separate record), the fuzzy
+scheduler, eq. (7)'s integral, the anti-windup, the Jacobian damping.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from common.relay import relay_experiment
+from common.simulate import run_open_loop
+from common.workflow import rng_for
+from papers.cross import siso
+from papers.p2_narx_fuzzy.experiments import damped_pinv, gain_ranges, multisine
+from papers.p2_narx_fuzzy.fuzzy import TaskSpacePID
+from papers.p2_narx_fuzzy.narx import fit_narx, regressors, static_gain
+
+
+def excitation_cfg(plant: siso.SisoPlant, p2cfg: dict, scaling: dict) -> dict:
+    """p2's ``excitation`` block on ``plant``: its sample count and sines as p2's, its centre and amplitude
+    spanning the plant's input range, its band at p2's fractions of the sample rate (``band_scaled``) or
+    in p2's hertz."""
+    e, lo, hi = p2cfg["excitation"], *plant.u_range
+    ratio = p2cfg["plant"]["sample_time_s"] / plant.dt if scaling["band_scaled"] else 1.0
+    band = {
+        "min_frequency_hz": e["min_frequency_hz"] * ratio,
+        "max_frequency_hz": e["max_frequency_hz"] * ratio,
+    }
+    return {**e, "centre_deg": (lo + hi) / 2, "amplitude_deg": (hi - lo) / 2, **band}
+
+
+def collect(plant: siso.SisoPlant, p2cfg: dict, scaling: dict, record: str) -> tuple[np.ndarray, np.ndarray]:
+    """Eq. (1)'s multi-sine on the plant's input (``record``: 'training' or 'validation', independent
+    draws, as p2 collects them): the inputs q(k) and the outputs x(k) measured after each, (n, 1) each."""
+    cfg = {"excitation": excitation_cfg(plant, p2cfg, scaling), "plant": {"sample_time_s": plant.dt}}
+    q, _, _ = multisine(cfg, rng_for(plant.cfg["seed"], f"excitation_{record}"), inputs=1)
+    traj = run_open_loop(plant.make(), q[1:], rng_for(plant.cfg["seed"], f"camera_{record}"))
+    return q, traj.y
+
+
+def fit(plant: siso.SisoPlant, p2cfg: dict, scaling: dict):
+    """Table II's NARX network in its SISO form (2 delays of one input and one output: 4 inputs, 10 hidden,
+    one output), trained as p2 trains it (``narx`` block: cascade, trainlm, the validation stop on the
+    separate record)."""
+    c = p2cfg["narx"]
+    q, x = collect(plant, p2cfg, scaling, "training")
+    separate = None
+    if c["division"] == "separate_record":
+        separate = regressors(*collect(plant, p2cfg, scaling, "validation"), delays=c["delays"],
+                              current_input=c["current_input"])  # fmt: skip
+    return fit_narx(q, x, c["hidden"], rng_for(plant.cfg["seed"], "narx"), c["current_input"],
+                    max_epochs=c["max_epochs"], val_fraction=c["val_fraction"],
+                    test_fraction=c["test_fraction"], cascade=c["network"] == "cascade",
+                    validation=separate)  # fmt: skip
+
+
+def home(plant: siso.SisoPlant, settle: int = 40):
+    """The operating point: the input at the middle of its range, held ``settle`` samples (p2 settles its
+    arm at the servos' home goals for 40 samples); (that input, the plant standing there, its output)."""
+    q_home = np.array([sum(plant.u_range) / 2])
+    p = plant.make()
+    p.reset(rng_for(plant.cfg["seed"], "home"))
+    for _ in range(settle):
+        y = p.step(q_home)
+    return q_home, p, float(y[0])
+
+
+def relay_cycle(plant: siso.SisoPlant, net, p2cfg: dict, scaling: dict):
+    """The relay experiment on the plant at home, through the controller's damped inverse of the model's
+    static gain there (p2's ``relay_cycles`` on one axis): its ``RelayCycle``."""
+    c = p2cfg["control"]
+    q_home, p, y0 = home(plant)
+    Jp = damped_pinv(static_gain(net, q_home, np.array([y0])), c["jacobian_damping"])
+    (lo, hi), span = plant.u_range, plant.y_range[1] - plant.y_range[0]
+
+    def step(u):
+        return p.step(np.clip(q_home + Jp[:, 0] * u, lo, hi))[0]
+
+    d, eps = scaling["relay_amplitude"] * span, scaling["relay_hysteresis"] * span
+    return relay_experiment(step, y0, y0, d, eps, c["relay_samples"], plant.dt)
+
+
+def controller(plant: siso.SisoPlant, p2cfg: dict, scaling: dict):
+    """p2's fuzzy-scheduled PID on one axis: ZTI's ranges from the relay's Ku, Tu; e normalised by the
+    training record's output extent, de/dt by that extent per Tu; the input through the damped inverse
+    of the model's static gain at the current input and measurement, clipped to the input range. Beside
+    it, what the relay measured (its cycles and its output's amplitude in per cent of the output range)."""
+    c = p2cfg["control"]
+    net = fit(plant, p2cfg, scaling)
+    cycle = relay_cycle(plant, net, p2cfg, scaling)
+    ku, tu = cycle.ku, cycle.tu_s
+    span = plant.y_range[1] - plant.y_range[0]
+    measured = {
+        "relay_cycles": float(cycle.cycles),
+        "relay_output_amplitude_pct": 100.0 * cycle.amplitude / span,
+    }
+    if not (cycle.detected and np.isfinite(ku) and np.isfinite(tu)):
+        raise siso.IdentificationFailure(
+            "the relay found no ultimate cycle on the plant (fewer than three "
+            "cycles, or an output amplitude under twice its hysteresis)",
+            measured,
+        )
+    kp, kd = gain_ranges(ku, tu)
+    e_range = net.y_map.hi - net.y_map.lo
+    q_home = np.array([sum(plant.u_range) / 2])
+    jacobian = lambda q, x: static_gain(net, q, x)  # noqa: E731
+    (u_lo, u_hi) = plant.u_range
+    ctl = TaskSpacePID(plant.dt, kp, kd, e_range, e_range / tu, jacobian, q_home, u_lo, u_hi,
+                       scheduler=c["scheduler"], fixed_alpha=c["fixed_alpha"], damping=c["jacobian_damping"],
+                       integral=c["integral"], terms=c["terms"], anti_windup=c["anti_windup"],
+                       axes=1)  # fmt: skip
+    return ctl, measured | {"ultimate_gain": float(ku), "ultimate_period_s": float(tu)}
