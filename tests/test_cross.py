@@ -10,8 +10,8 @@ from common.config import ConfigError, load_paper_config
 from common.tables import read_table
 from papers.cross import siso
 from papers.cross.cells import METHODS
+from papers.cross.configs import checked, configs_under
 from papers.cross.registry import CELLS, NOT_APPLICABLE, OWN_RIG, PLANTS
-from papers.cross.variants import checked, configs_under
 
 
 @pytest.fixture(scope="module")

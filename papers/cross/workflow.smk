@@ -1,29 +1,12 @@
 # The method-by-plant study (papers/cross/README.md): each SISO method identified on each SISO plant by its
 # own paper's recipe, run on the plant's own task and on the staircase, over the study's seeds.
 import papers.cross.registry as cross
-from papers.cross.variants import checked as _checked_variants, configs_under as _configs_under
+from papers.cross.configs import cell_configs, checked as _checked_variants, variant_cell_configs
 
 CR = "results/cross"
-#: the config sections a cell reads, per paper (a method's, and a plant's)
-CROSS_SECTIONS = {
-    "p1_kmpc": ("seed", "plant", "method1", "identification", "nn", "mpc", "verification", "cosine"),
-    "p2_narx_fuzzy": ("seed", "plant", "excitation", "narx", "control"),
-    "p3_dc_motor": ("seed", "plant", "collect", "predictors", "mpc", "stepinfo"),
-}
 CROSS_CFG = load_paper_config("papers/cross", typed(config.get("cross")))
 CROSS_VARIANTS = _checked_variants(CROSS_CFG["variants"], CFG, CROSS_CFG)
 CROSS_VARIANT_CELLS = [f"{v}/{c}" for v, spec in CROSS_VARIANTS.items() for c in spec["cells"]]
-
-
-def cross_paper_cfgs(wildcards):
-    """The configs of the method's paper and of the plant's paper, only the sections a cell reads."""
-    papers = {cross.METHODS[wildcards.method].paper, cross.PLANTS[wildcards.plant]}
-    return {p: sections(CFG[p], *CROSS_SECTIONS[p]) for p in sorted(papers)}
-
-
-def cross_variant_cfgs(wildcards):
-    """(the papers' configs, the study's) of a cell under the variant ``wildcards.variant``."""
-    return _configs_under(CROSS_VARIANTS[wildcards.variant]["changes"], cross_paper_cfgs(wildcards), CROSS_CFG)
 
 
 rule cross_all:
@@ -46,7 +29,7 @@ rule cross_cell:
         method="|".join(cross.METHODS),
         plant="|".join(cross.PLANTS),
     params:
-        paper_cfgs=cross_paper_cfgs,
+        paper_cfgs=lambda wc: cell_configs(wc.method, wc.plant, CFG),
         cross=CROSS_CFG,
     log:
         f"{CR}/logs/cell_{{method}}@{{plant}}.log",
@@ -68,8 +51,8 @@ rule cross_variant_cell:
         method="|".join(cross.METHODS),
         plant="|".join(cross.PLANTS),
     params:
-        paper_cfgs=lambda wc: cross_variant_cfgs(wc)[0],
-        cross=lambda wc: cross_variant_cfgs(wc)[1],
+        paper_cfgs=lambda wc: variant_cell_configs(CROSS_VARIANTS[wc.variant], wc.method, wc.plant, CFG, CROSS_CFG)[0],
+        cross=lambda wc: variant_cell_configs(CROSS_VARIANTS[wc.variant], wc.method, wc.plant, CFG, CROSS_CFG)[1],
     log:
         f"{CR}/logs/variant_{{variant}}_{{method}}@{{plant}}.log",
     benchmark:
