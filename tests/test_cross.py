@@ -27,6 +27,10 @@ def cross_results(repo):
     return path
 
 
+def test_the_registrys_plants_are_the_ones_siso_builds_each_from_its_paper():
+    assert PLANTS == {name: paper for name, (paper, _) in siso.PLANT_BUILDERS.items()}
+
+
 def test_every_method_runs_on_every_plant_except_where_it_needs_a_model_the_plant_lacks():
     assert len(CELLS) + len(NOT_APPLICABLE) == len(METHODS) * len(PLANTS)
     assert list(NOT_APPLICABLE) == ["p1_method1@p3_dc_motor"]

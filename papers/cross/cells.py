@@ -11,50 +11,16 @@ lifts, network sizes, ridge rule).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 
 from common.mpc import SolverFailure
 from common.simulate import Trajectory
 from papers.cross import p2_siso, siso
+from papers.cross.registry import METHODS, Method, not_applicable
 from papers.p1_kmpc import experiments as p1
 from papers.p1_kmpc.methods import NNInverse, NoStableRidge
 from papers.p3_dc_motor import experiments as p3
 from papers.p3_dc_motor.predictors import fit_koopman, fit_tf, predictor_parts
-
-
-@dataclass(frozen=True)
-class Method:
-    """A method of the SISO family: its paper, its name there (the name its runs carry) and its recipe."""
-
-    paper: str
-    own_name: str
-    recipe: str  # "sweep" (p1 eq. 29), "step" (p3 Sec. III-A) or "multisine" (p2 eq. 1)
-    needs_kinematics: bool = False  # Method 1 is eq. (6), the geometry of a constant-curvature tube
-
-
-METHODS = {
-    "p1_kmpc": Method("p1_kmpc", "kmpc", "sweep"),
-    "p1_nn": Method("p1_kmpc", "nn", "sweep"),
-    "p1_method1": Method("p1_kmpc", "method1", "sweep", needs_kinematics=True),
-    "p3_koopman_1": Method("p3_dc_motor", "Koopman_1", "step"),
-    "p3_koopman_2": Method("p3_dc_motor", "Koopman_2", "step"),
-    "p3_koopman_3": Method("p3_dc_motor", "Koopman_3", "step"),
-    "p3_tf": Method("p3_dc_motor", "TF", "step"),
-    "p2_fuzzy_pid": Method("p2_narx_fuzzy", "fuzzy_pid", "multisine"),
-}
-
-#: plants with the model a method needs, where not every plant has it
-KINEMATIC_PLANTS = ("p1_slack_wire",)
-
-
-def not_applicable(method: str, plant: str) -> str:
-    """Why ``method`` cannot run on ``plant`` ('' where it can)."""
-    if METHODS[method].needs_kinematics and plant not in KINEMATIC_PLANTS:
-        return ("Method 1 is eq. (6), the motor angle from the wire geometry r / R1 of a constant-curvature "
-                "tube; a DC motor has no kinematic model of that kind")  # fmt: skip
-    return ""
 
 
 def p1_controller(method: Method, plant: siso.SisoPlant, p1cfg: dict, hold_samples: int):

@@ -3,11 +3,44 @@ the rule scripts and the tests iterate over these."""
 
 from __future__ import annotations
 
-from papers.cross.cells import METHODS, not_applicable
-from papers.cross.siso import PLANT_BUILDERS
+from dataclasses import dataclass
 
-#: the SISO family's plants: name -> its paper
-PLANTS = {name: paper for name, (paper, _) in PLANT_BUILDERS.items()}
+#: the SISO family's plants: name -> its paper (``siso.PLANT_BUILDERS`` builds each)
+PLANTS = {"p1_slack_wire": "p1_kmpc", "p3_dc_motor": "p3_dc_motor"}
+
+
+@dataclass(frozen=True)
+class Method:
+    """A method of the SISO family: its paper, its name there (the name its runs carry) and its recipe."""
+
+    paper: str
+    own_name: str
+    recipe: str  # "sweep" (p1 eq. 29), "step" (p3 Sec. III-A) or "multisine" (p2 eq. 1)
+    needs_kinematics: bool = False  # Method 1 is eq. (6), the geometry of a constant-curvature tube
+
+
+METHODS = {
+    "p1_kmpc": Method("p1_kmpc", "kmpc", "sweep"),
+    "p1_nn": Method("p1_kmpc", "nn", "sweep"),
+    "p1_method1": Method("p1_kmpc", "method1", "sweep", needs_kinematics=True),
+    "p3_koopman_1": Method("p3_dc_motor", "Koopman_1", "step"),
+    "p3_koopman_2": Method("p3_dc_motor", "Koopman_2", "step"),
+    "p3_koopman_3": Method("p3_dc_motor", "Koopman_3", "step"),
+    "p3_tf": Method("p3_dc_motor", "TF", "step"),
+    "p2_fuzzy_pid": Method("p2_narx_fuzzy", "fuzzy_pid", "multisine"),
+}
+
+#: plants with the model a method needs, where not every plant has it
+KINEMATIC_PLANTS = ("p1_slack_wire",)
+
+
+def not_applicable(method: str, plant: str) -> str:
+    """Why ``method`` cannot run on ``plant`` ('' where it can)."""
+    if METHODS[method].needs_kinematics and plant not in KINEMATIC_PLANTS:
+        return ("Method 1 is eq. (6), the motor angle from the wire geometry r / R1 of a constant-curvature "
+                "tube; a DC motor has no kinematic model of that kind")  # fmt: skip
+    return ""
+
 
 #: every (method, plant) pair that runs, "method@plant"; the others are in NOT_APPLICABLE with the reason
 CELLS = tuple(f"{m}@{p}" for p in PLANTS for m in METHODS if not not_applicable(m, p))

@@ -8,8 +8,7 @@ import numpy as np
 from common.plotting import draw_figures, new_figure, save_figure
 from common.simulate import Trajectory
 from common.workflow import rule_logger
-from papers.cross.cells import METHODS
-from papers.cross.registry import PLANTS
+from papers.cross.registry import METHODS, PLANTS
 
 COLORS = {m: f"C{i}" for i, m in enumerate(METHODS)}
 TASKS = {"p1_slack_wire": "p1 eq. (30) cosine", "p3_dc_motor": "p3 Sec. IV, 50 RPM step"}
