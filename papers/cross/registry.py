@@ -60,8 +60,8 @@ TABLES = {
     "method_by_plant": "Each method on each SISO plant: its plant's task and the staircase, at the plant's "
     "config seed and over the seeds (mean, 95 % t interval), beside its own paper's number on its own rig",
     "claims": "What generalises: each claim at the config seeds and over the seeds (margin, 95 % interval)",
-    "variants": "Each declared variant: the cells it reruns and every claim, at the config seeds and over "
-    "the seeds, beside the default",
+    "variants": "Each declared variant at the config seeds: the cells it reruns and every claim's margin, "
+    "beside the default",
 }
 
 FIGURES = {

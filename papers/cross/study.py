@@ -99,12 +99,17 @@ def _note(failed: dict[int, str]) -> str:
     return "; ".join(f"{failure} (seed {', '.join(map(str, s))})" for failure, s in seeds_of.items())
 
 
+def config_tables(cells: dict[str, dict], config_seeds: dict[str, int]) -> dict:
+    """The values the claims read at the config seeds (each cell at its plant's paper's seed)."""
+    return {"method_by_plant": {name: c["seeds"][str(config_seeds[name.split("@")[1]])]["metrics"]
+                                for name, c in cells.items()}}  # fmt: skip
+
+
 def claim_rows(
     cells: dict[str, dict], claims: list[dict], config_seeds: dict[str, int], seeds: list[int]
 ) -> list[dict]:
     """Each claim at the config seeds (each cell at its plant's) and its margin over the seeds."""
-    at_config = {"method_by_plant": {name: c["seeds"][str(config_seeds[name.split("@")[1]])]["metrics"]
-                                     for name, c in cells.items()}}  # fmt: skip
+    at_config = config_tables(cells, config_seeds)
     rows = []
     for claim in claims:
         margins = [claim_margin(claim, seed_tables(cells, s)) for s in seeds]
@@ -128,43 +133,28 @@ VARIANT_METRICS = (
 )
 
 
-def variant_rows(cells: dict, variants: dict[str, dict], claims: list[dict], config_seeds: dict,
-                 seeds: list[int]) -> list[dict]:  # fmt: skip
-    """Per variant: each cell it reruns, its headline metrics at the config seed and over the seeds beside
-    the default's; then each claim with the variant's cells in place of the default's."""
-    rows = []
+def variant_rows(
+    cells: dict, variants: dict[str, dict], claims: list[dict], config_seeds: dict
+) -> list[dict]:
+    """Per variant, at the config seeds (as the papers' assumption variants run at their config seed): each
+    cell it reruns, its headline metrics beside the default's; then each claim's margin with the variant's
+    cells in place of the default's."""
+    nan, rows = math.nan, []
+    at_default = config_tables(cells, config_seeds)
     for variant, changed in variants.items():
         for name, c in changed.items():
-            plant = name.split("@")[1]
-            seed = str(config_seeds[plant])
-            failed = {int(s): v["failure"] for s, v in c["seeds"].items() if v["failure"]}
-            tabled = len(rows)
-            for metric in VARIANT_METRICS:
-                if (
-                    metric not in c["seeds"][seed]["metrics"]
-                    and metric not in cells[name]["seeds"][seed]["metrics"]
-                ):
-                    continue
-                default = [s["metrics"].get(metric, math.nan) for s in cells[name]["seeds"].values()]
-                under = [s["metrics"].get(metric, math.nan) for s in c["seeds"].values()]
-                mean, lo, hi = mean_interval(under)
+            seed = str(config_seeds[name.split("@")[1]])
+            under, default = c["seeds"][seed], cells[name]["seeds"][seed]
+            metrics = [m for m in VARIANT_METRICS if m in under["metrics"] or m in default["metrics"]]
+            for metric in metrics or ["(none)"]:  # "(none)": neither has a number here; the note says why
                 rows.append({"variant": variant, "row": name, "quantity": metric,
-                             "default": cells[name]["seeds"][seed]["metrics"].get(metric, math.nan),
-                             "value": c["seeds"][seed]["metrics"].get(metric, math.nan),
-                             "default_seed_mean": mean_interval(default)[0], "seed_mean": mean,
-                             "ci95_low": lo, "ci95_high": hi, "note": _note(failed)})  # fmt: skip
-            if len(rows) == tabled:  # neither the default nor the variant has a number here: say why
-                nan = math.nan
-                rows.append({"variant": variant, "row": name, "quantity": "(none)", "default": nan,
-                             "value": nan, "default_seed_mean": nan, "seed_mean": nan, "ci95_low": nan,
-                             "ci95_high": nan, "note": _note(failed)})  # fmt: skip
-        for claim in claim_rows({**cells, **changed}, claims, config_seeds, seeds):
-            default = next(r for r in claim_rows(cells, [c for c in claims if c["id"] == claim["id"]],
-                                                 config_seeds, seeds))  # fmt: skip
+                             "default": default["metrics"].get(metric, nan),
+                             "value": under["metrics"].get(metric, nan),
+                             "note": under["failure"]})  # fmt: skip
+        at_variant = config_tables({**cells, **changed}, config_seeds)
+        for claim in claims:
+            holds, by_default = claim_holds(claim, at_variant), claim_holds(claim, at_default)
             rows.append({"variant": variant, "row": f"claim {claim['id']}", "quantity": "margin",
-                         "default": default["margin"], "value": claim["margin"],
-                         "default_seed_mean": default["margin_mean"], "seed_mean": claim["margin_mean"],
-                         "ci95_low": claim["margin_ci95_low"], "ci95_high": claim["margin_ci95_high"],
-                         "note": f"over seeds: {claim['over_seeds']} "
-                                 f"(default: {default['over_seeds']})"})  # fmt: skip
+                         "default": claim_margin(claim, at_default), "value": claim_margin(claim, at_variant),
+                         "note": f"holds: {holds} (default: {by_default})"})  # fmt: skip
     return rows

@@ -31,6 +31,7 @@ rule cross_cell:
     params:
         paper_cfgs=lambda wc: cell_configs(wc.method, wc.plant, CFG),
         cross=CROSS_CFG,
+        seeds=CROSS_CFG["seeds"],
     log:
         f"{CR}/logs/cell_{{method}}@{{plant}}.log",
     benchmark:
@@ -53,6 +54,7 @@ rule cross_variant_cell:
     params:
         paper_cfgs=lambda wc: variant_cell_configs(CROSS_VARIANTS[wc.variant], wc.method, wc.plant, CFG, CROSS_CFG)[0],
         cross=lambda wc: variant_cell_configs(CROSS_VARIANTS[wc.variant], wc.method, wc.plant, CFG, CROSS_CFG)[1],
+        seeds=lambda wc: [CFG[cross.PLANTS[wc.plant]]["seed"]],  # the config seed, as the papers' variants
     log:
         f"{CR}/logs/variant_{{variant}}_{{method}}@{{plant}}.log",
     benchmark:

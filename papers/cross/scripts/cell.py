@@ -1,7 +1,7 @@
-"""Rules cross_cell and cross_variant_cell: one method on one SISO plant at every seed of the study
-(``papers.cross.cells``), under the configs as they are (the runs at the plant's config seed saved and
-recorded) or under one declared variant (``variants`` in config.yaml: its changes are merged into the
-configs the rule passes)."""
+"""Rules cross_cell and cross_variant_cell: one method on one SISO plant (``papers.cross.cells``) at the
+seeds the rule passes: every seed of the study under the configs as they are (the runs at the plant's
+config seed saved and recorded), or the plant's config seed under one declared variant (``variants`` in
+config.yaml: its changes are merged into the configs the rule passes)."""
 
 import json
 import math
@@ -46,19 +46,17 @@ def main(smk):
     log = rule_logger(smk)
     method, plant = smk.wildcards.method, smk.wildcards.plant
     cfgs, cross = smk.params.paper_cfgs, smk.params.cross
-    config_seed = cfgs[PLANTS[plant]]["seed"]
-    if config_seed not in cross["seeds"]:
-        raise ValueError(
-            f"{PLANTS[plant]}'s config seed {config_seed} is not among cross.seeds {cross['seeds']}"
-        )
+    config_seed, runs_at = cfgs[PLANTS[plant]]["seed"], smk.params.seeds
+    if config_seed not in runs_at:
+        raise ValueError(f"{PLANTS[plant]}'s config seed {config_seed} is not among the seeds {runs_at}")
     seeds, progress = {}, Progress(log, f"{method} on {plant}")
-    with stage(log, f"{method} on {plant}, {len(cross['seeds'])} seeds"):
-        for i, seed in enumerate(cross["seeds"]):
+    with stage(log, f"{method} on {plant}, {len(runs_at)} seeds"):
+        for i, seed in enumerate(runs_at):
             cell = run_cell(method, plant, cfgs, cross, seed)
             seeds[str(seed)] = {"metrics": cell["metrics"], "failure": cell["failure"]}
             if seed == config_seed and "rrd" in smk.output.keys():
                 save_runs(smk, cell)
-            progress(i + 1, len(cross["seeds"]))
+            progress(i + 1, len(runs_at))
     for seed, s in seeds.items():
         log.info("seed %s: %s %s", seed, s["failure"], {k: round(v, 5) for k, v in s["metrics"].items()})
     nan_free = {s: {**v, "metrics": {k: (x if math.isfinite(x) else None) for k, x in v["metrics"].items()}}

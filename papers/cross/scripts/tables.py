@@ -34,7 +34,7 @@ def main(smk):
         variant, cell = name.split("/")
         data = json.loads(Path(path).read_text())
         variants.setdefault(variant, {})[cell] = study.read_cell(data, like=cells[cell])
-    rows = study.variant_rows(cells, variants, claims, config_seeds, smk.params.seeds)
+    rows = study.variant_rows(cells, variants, claims, config_seeds)
     write_table(rows, Path(smk.output.variants).with_suffix(""), title=TABLES["variants"])
 
 
