@@ -36,6 +36,7 @@ rule cross_cell:
         f"{CR}/logs/cell_{{method}}@{{plant}}.log",
     benchmark:
         f"{CR}/benchmarks/cell_{{method}}@{{plant}}.tsv"
+    priority: 5  # ten seeds a job, the motor cells 25-45 s: started early, they do not end the run alone
     conda:
         "../../environment.yml"
     script:
