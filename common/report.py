@@ -35,6 +35,15 @@ def sweep_status(results_dir: Path, today: str, refresh: str) -> str:
             f"run `{refresh}`.")  # fmt: skip
 
 
+def figure_links(results_dir: Path, figures: list[str]) -> list[str]:
+    """A section's line linking its figures (PNG paths), relative to results/, and a blank line; none
+    without figures."""
+    if not figures:
+        return []
+    links = [f"[{Path(f).stem}]({Path(f).relative_to(results_dir.parent)})" for f in figures]
+    return ["Figures: " + ", ".join(links), ""]
+
+
 def paper_section(name: str, title: str, results_dir: Path, readme: str, figures: list[str],
                   sweep_hash: str, sweep_refresh: str) -> str:  # fmt: skip
     rows = read_table(results_dir / "comparison.csv")
@@ -83,9 +92,7 @@ def paper_section(name: str, title: str, results_dir: Path, readme: str, figures
     n_settings = len(rows) - len(judged)
     lines += [f"The {n_settings} settings the paper states and we use as given are listed in "
               f"[{name}/comparison.md]({name}/comparison.md).", ""]  # fmt: skip
-    if figures:
-        links = [f"[{Path(f).stem}]({Path(f).relative_to(results_dir.parent)})" for f in figures]
-        lines += ["Figures: " + ", ".join(links), ""]
+    lines += figure_links(results_dir, figures)
     return "\n".join(lines)
 
 
@@ -125,9 +132,7 @@ def cross_section(results_dir: Path, readme: str, figures: list[str]) -> str:
         "Every metric: [cross/method_by_plant.md](cross/method_by_plant.md).",
         "",
     ]
-    if figures:
-        links = [f"[{Path(f).stem}]({Path(f).relative_to(results_dir.parent)})" for f in figures]
-        lines += ["Figures: " + ", ".join(links), ""]
+    lines += figure_links(results_dir, figures)
     return "\n".join(lines)
 
 

@@ -19,12 +19,11 @@ from __future__ import annotations
 import numpy as np
 
 from common.relay import relay_experiment
-from common.simulate import run_open_loop
 from common.workflow import rng_for
 from papers.cross import siso
-from papers.p2_narx_fuzzy.experiments import damped_pinv, gain_ranges, multisine
+from papers.p2_narx_fuzzy.experiments import damped_pinv, gain_ranges, multisine, open_loop_record, train
 from papers.p2_narx_fuzzy.fuzzy import TaskSpacePID
-from papers.p2_narx_fuzzy.narx import fit_narx, regressors, static_gain
+from papers.p2_narx_fuzzy.narx import static_gain
 
 
 def excitation_cfg(plant: siso.SisoPlant, p2cfg: dict, scaling: dict) -> dict:
@@ -40,35 +39,31 @@ def excitation_cfg(plant: siso.SisoPlant, p2cfg: dict, scaling: dict) -> dict:
     return {**e, "centre_deg": (lo + hi) / 2, "amplitude_deg": (hi - lo) / 2, **band}
 
 
-def collect(plant: siso.SisoPlant, p2cfg: dict, scaling: dict, record: str) -> tuple[np.ndarray, np.ndarray]:
+def collect(plant: siso.SisoPlant, p2cfg: dict, scaling: dict, record: str) -> dict[str, np.ndarray]:
     """Eq. (1)'s multi-sine on the plant's input (``record``: 'training' or 'validation', independent
-    draws, as p2 collects them): the inputs q(k) and the outputs x(k) measured after each, (n, 1) each."""
+    draws, as p2 collects them), played as p2 plays it (``open_loop_record``: q and the outputs x)."""
     cfg = {"excitation": excitation_cfg(plant, p2cfg, scaling), "plant": {"sample_time_s": plant.dt}}
     q, _, _ = multisine(cfg, rng_for(plant.cfg["seed"], f"excitation_{record}"), inputs=1)
-    traj = run_open_loop(plant.make(), q[1:], rng_for(plant.cfg["seed"], f"camera_{record}"))
-    return q, traj.y
+    return open_loop_record(plant.make(), q, rng_for(plant.cfg["seed"], f"camera_{record}"))
 
 
 def fit(plant: siso.SisoPlant, p2cfg: dict, scaling: dict):
     """Table II's NARX network in its SISO form (2 delays of one input and one output: 4 inputs, 10 hidden,
-    one output), trained as p2 trains it (``narx`` block: cascade, trainlm, the validation stop on the
-    separate record)."""
-    c = p2cfg["narx"]
-    q, x = collect(plant, p2cfg, scaling, "training")
-    separate = None
-    if c["division"] == "separate_record":
-        separate = regressors(*collect(plant, p2cfg, scaling, "validation"), delays=c["delays"],
-                              current_input=c["current_input"])  # fmt: skip
-    return fit_narx(q, x, c["hidden"], rng_for(plant.cfg["seed"], "narx"), c["current_input"],
-                    max_epochs=c["max_epochs"], val_fraction=c["val_fraction"],
-                    test_fraction=c["test_fraction"], cascade=c["network"] == "cascade",
-                    validation=separate)  # fmt: skip
+    one output), trained by p2's own ``train`` (``narx`` block: cascade, trainlm, the validation stop on the
+    separate record); ``p2cfg`` carries the plant's seed."""
+    records = (collect(plant, p2cfg, scaling, r) for r in ("training", "validation"))
+    return train(p2cfg, *records)
+
+
+def home_input(plant: siso.SisoPlant) -> np.ndarray:
+    """The operating point's input: the middle of the input range (p2's home: the servos' range's)."""
+    return np.array([sum(plant.u_range) / 2])
 
 
 def home(plant: siso.SisoPlant, settle: int = 40):
     """The operating point: the input at the middle of its range, held ``settle`` samples (p2 settles its
     arm at the servos' home goals for 40 samples); (that input, the plant standing there, its output)."""
-    q_home = np.array([sum(plant.u_range) / 2])
+    q_home = home_input(plant)
     p = plant.make()
     p.reset(rng_for(plant.cfg["seed"], "home"))
     for _ in range(settle):
@@ -113,7 +108,7 @@ def controller(plant: siso.SisoPlant, p2cfg: dict, scaling: dict):
         )
     kp, kd = gain_ranges(ku, tu)
     e_range = net.y_map.hi - net.y_map.lo
-    q_home = np.array([sum(plant.u_range) / 2])
+    q_home = home_input(plant)
     jacobian = lambda q, x: static_gain(net, q, x)  # noqa: E731
     (u_lo, u_hi) = plant.u_range
     ctl = TaskSpacePID(plant.dt, kp, kd, e_range, e_range / tu, jacobian, q_home, u_lo, u_hi,
