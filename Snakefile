@@ -73,7 +73,7 @@ rule report:
         expand("results/{paper}/comparison.csv", paper=PAPERS),
         expand("results/{paper}/claims.csv", paper=PAPERS),
         [png for pngs in FIGURES.values() for png in pngs],
-        rules.cross_tables.output,
+        rules.cross_tables.output,  # the study's sweep (claims, seed summary) is read, as the papers' are
         expand("results/cross/figures/{fig}.png", fig=cross.FIGURES),
         # the committed sweeps (robustness_claims.csv, readings.csv) are read, not inputs: else `all` would
         # run every sweep; the report says of each whether it was computed from today's inputs
@@ -93,10 +93,12 @@ rule report:
             }
             for p, t in PAPERS.items()
         ],
-        cross={
+        cross=lambda wildcards: {
             "results_dir": "results/cross",
             "readme": "../papers/cross/README.md",
             "figures": [f"results/cross/figures/{f}.png" for f in cross.FIGURES],
+            "sweep_hash": cross_sweep_hash(),
+            "sweep_refresh": cross_sweep.REFRESH_COMMAND,
         },
     log:
         "results/logs/report.log",
@@ -109,8 +111,9 @@ rule report:
 
 
 rule robustness:
-    input:  # each paper's seed tables, robustness tables and chart, and readings matrix
+    input:  # each paper's seed tables, robustness tables and chart, and readings matrix; the study's seed sweep
         [f for p in ROBUSTNESS for f in _sweep_outputs(p)],
+        rules.cross_sweep.input,
 
 
 rule rebuilt_sweeps:

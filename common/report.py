@@ -21,18 +21,16 @@ def _over_seeds(robustness: dict | None) -> list[str]:
     return [robustness["over_seeds"], f"{mean:.3g} [{lo:.3g}, {hi:.3g}]", robustness["robustness"]]
 
 
-def sweep_status(results_dir: Path, today: str, refresh: str) -> str:
-    """Whether the committed sweep (seed, robustness and readings tables) was computed from today's inputs:
-    the hash its robustness table carries against ``today``'s (``robustness_registry.sweep_hash``)."""
-    md = results_dir / "robustness_claims.md"
+def sweep_status(md: Path, today: str, refresh: str, sweep: str = "Seed, robustness and readings sweep",
+                 columns: str = "the over-seeds, robustness and readings columns") -> str:  # fmt: skip
+    """Whether a committed sweep was computed from today's inputs: the hash its Markdown table ``md``
+    carries against ``today``'s (``robustness_registry.sweep_hash``, ``papers.cross.sweep.sweep_hash``)."""
     committed = committed_hash(md.read_text()) if md.exists() else None
     if committed == today:
-        return (f"Seed, robustness and readings sweep: computed from today's code, config and seeds "
-                f"(inputs hash `{today[:12]}`).")  # fmt: skip
+        return f"{sweep}: computed from today's code, config and seeds (inputs hash `{today[:12]}`)."
     was = f"from inputs `{committed[:12]}`" if committed else "not yet"
-    return (f"Seed, robustness and readings sweep: **stale**, computed {was}, today's are `{today[:12]}`; "
-            f"the over-seeds, robustness and readings columns below are not today's: "
-            f"run `{refresh}`.")  # fmt: skip
+    return (f"{sweep}: **stale**, computed {was}, today's are `{today[:12]}`; {columns} below are not "
+            f"today's: run `{refresh}`.")  # fmt: skip
 
 
 def figure_links(results_dir: Path, figures: list[str]) -> list[str]:
@@ -55,7 +53,7 @@ def paper_section(name: str, title: str, results_dir: Path, readme: str, figures
         f"{counts['same order']} same order, {counts['deviates']} deviate. "
         f"Why each row that is not reproduced differs: [{readme}]({readme})."
     )
-    lines += ["", sweep_status(results_dir, sweep_hash, sweep_refresh), ""]
+    lines += ["", sweep_status(results_dir / "robustness_claims.md", sweep_hash, sweep_refresh), ""]
     claims_path = results_dir / "claims.csv"
     readings = _read_if(results_dir / "readings.csv")
     if claims_path.exists():
@@ -100,17 +98,23 @@ def paper_section(name: str, title: str, results_dir: Path, readme: str, figures
 CROSS_HEADLINES = {"p1_slack_wire": "mean_abs_error_rad", "p3_dc_motor": "rmse_rpm"}
 
 
-def cross_section(results_dir: Path, readme: str, figures: list[str]) -> str:
-    """The method-by-plant study: each claim over the seeds, stated with its margin, then each cell's
-    headline number on its plant's own task and on the staircase."""
+def cross_section(results_dir: Path, readme: str, figures: list[str], sweep_hash: str,
+                  sweep_refresh: str) -> str:  # fmt: skip
+    """The method-by-plant study: each claim over the seeds, stated with its margin (the committed seed
+    sweep, with whether it is today's), then each cell's headline number on its plant's own task and on
+    the staircase, at the config seed and over the seeds."""
     claims = read_table(results_dir / "claims.csv")
     rows = read_table(results_dir / "method_by_plant.csv")
+    over = {(r["plant"], r["method"], r["metric"]): r for r in _read_if(results_dir / "seed_summary.csv")}
+    status = sweep_status(results_dir / "claims.md", sweep_hash, sweep_refresh, "Seed sweep",
+                          "the claims' verdicts and the over-seeds column")  # fmt: skip
     lines = ["## Method by plant: each SISO method on each SISO plant", "",
              "Each method identified on the other plant of its family by its own paper's recipe (scaled to "
              "that plant's input range) and run on that plant's own task and on a staircase over its output "
              f"range, over the study's seeds. How a method is wired to a plant, the assumptions and the "
-             f"findings: [{readme}]({readme}). What generalises, with each claim's margin over the seeds "
-             "(mean, 95 % interval; positive where it holds):", ""]  # fmt: skip
+             f"findings: [{readme}]({readme}).", "", status, "",
+             "What generalises, with each claim's margin over the seeds (mean, 95 % interval; positive where "
+             "it holds):", ""]  # fmt: skip
     for c in claims:
         lines.append(f"- **{c['over_seeds']}** ({c['held_at_seeds']} seeds; margin {c['margin_mean']} "
                      f"[{c['margin_ci95_low']}, {c['margin_ci95_high']}]): {c['text']}")  # fmt: skip
@@ -123,13 +127,16 @@ def cross_section(results_dir: Path, readme: str, figures: list[str]) -> str:
     cells = []
     for r in rows:
         if r["metric"] in (CROSS_HEADLINES.get(r["plant"]), "stairs_mean_abs_error_pct", "(not applicable)"):
-            over = f"{r['seed_mean']} [{r['ci95_low']}, {r['ci95_high']}]" if r["seeds"] != "0" else ""
+            s = over.get((r["plant"], r["method"], r["metric"]))
+            seeds = f"{s['seed_mean']} [{s['ci95_low']}, {s['ci95_high']}]" if s else ""
             own = "" if r["own_paper_on_own_rig"] == "nan" else r["own_paper_on_own_rig"]
-            cells.append([r["plant"], r["method"], r["metric"], r["value"], over, own, r["note"]])
+            note = s["note"] if s else r["note"]  # the sweep's names each failure's seeds
+            cells.append([r["plant"], r["method"], r["metric"], r["value"], seeds, own, note])
     header = ["plant", "method", "metric", "config seed", "over seeds", "own paper, own rig", "note"]
     lines += [
         markdown_table(header, cells),
-        "Every metric: [cross/method_by_plant.md](cross/method_by_plant.md).",
+        "Every metric: [cross/method_by_plant.md](cross/method_by_plant.md) (config seed), "
+        "[cross/seed_summary.md](cross/seed_summary.md) (over the seeds).",
         "",
     ]
     lines += figure_links(results_dir, figures)
@@ -139,7 +146,8 @@ def cross_section(results_dir: Path, readme: str, figures: list[str]) -> str:
 def write_report(papers: list[dict], out: str | Path, cross: dict | None = None) -> None:
     """``papers``: dicts with name, title, results_dir, readme (relative to results/), figures (PNG paths),
     sweep_hash (today's inputs hash of its sweep) and sweep_refresh (the command that rebuilds it);
-    ``cross``: the method-by-plant study's results_dir, readme and figures, for its section."""
+    ``cross``: the method-by-plant study's results_dir, readme, figures, sweep_hash and sweep_refresh, for
+    its section."""
     parts = [
         "# Replication report",
         "",
@@ -163,5 +171,6 @@ def write_report(papers: list[dict], out: str | Path, cross: dict | None = None)
         parts.append(paper_section(p["name"], p["title"], Path(p["results_dir"]), p["readme"], p["figures"],
                                    p["sweep_hash"], p["sweep_refresh"]))  # fmt: skip
     if cross is not None:
-        parts.append(cross_section(Path(cross["results_dir"]), cross["readme"], cross["figures"]))
+        parts.append(cross_section(Path(cross["results_dir"]), cross["readme"], cross["figures"],
+                                   cross["sweep_hash"], cross["sweep_refresh"]))  # fmt: skip
     Path(out).write_text("\n".join(parts))

@@ -7,10 +7,11 @@ import pytest
 from rerun.chunk import RrdReader
 
 from common.config import ConfigError, load_paper_config
+from common.robustness import committed_hash
 from common.tables import read_table
-from papers.cross import siso
+from papers.cross import siso, sweep
 from papers.cross.cells import METHODS
-from papers.cross.configs import checked, configs_under
+from papers.cross.configs import SECTIONS, checked, configs_under
 from papers.cross.registry import CELLS, NOT_APPLICABLE, OWN_RIG, PLANTS
 
 
@@ -91,14 +92,32 @@ def test_a_method_on_its_own_papers_plant_runs_that_papers_own_run(repo, cross_r
         assert rows[(method, plant, metric)]["value"] == theirs, (method, plant, metric)
 
 
-def test_every_cell_is_tabled_with_ten_seeds_and_the_inapplicable_one_with_its_reason(cross_results):
-    rows = read_table(cross_results / "method_by_plant.csv")
+def test_every_cell_is_tabled_and_swept_over_ten_seeds_and_the_inapplicable_one_has_its_reason(
+    cross_results,
+):
+    rows, summary = (read_table(cross_results / f"{t}.csv") for t in ("method_by_plant", "seed_summary"))
     for cell in CELLS:
         method, plant = cell.split("@")
-        mine = [r for r in rows if (r["method"], r["plant"]) == (method, plant)]
-        assert mine and all(r["seeds"] == "10" for r in mine), cell
+        assert [r for r in rows if (r["method"], r["plant"]) == (method, plant)], cell
+        swept = [r for r in summary if (r["method"], r["plant"]) == (method, plant)]
+        assert swept and all(r["seeds"] == "10" for r in swept), cell
     (na,) = [r for r in rows if r["metric"] == "(not applicable)"]
     assert na["note"] == NOT_APPLICABLE[f"{na['method']}@{na['plant']}"]
+
+
+def test_the_committed_seed_sweep_at_each_config_seed_is_what_all_computes_today(cross_results):
+    """The seed sweep is committed and checked by its inputs' hash; `all` reruns every cell at its plant's
+    config seed, and that row of the sweep must be the same numbers, metric for metric."""
+
+    def key(r):
+        return r["plant"], r["method"], r["metric"]
+
+    today = {key(r): r for r in read_table(cross_results / "method_by_plant.csv")}
+    swept = read_table(cross_results / "seed_sweep.csv")
+    at_config = [r for r in swept if r["seed"] == today[key(r)]["config_seed"]]
+    assert {key(r) for r in at_config} == {k for k in today if k[2] != "(not applicable)"}
+    for r in at_config:
+        assert (r["value"], r["failure"]) == (today[key(r)]["value"], today[key(r)]["note"]), r
 
 
 def test_a_claim_holds_exactly_where_its_margin_is_positive(cross_results):
@@ -129,3 +148,27 @@ def test_the_report_states_every_claim_with_its_verdict_and_links_the_figure(rep
     for c in read_table(cross_results / "claims.csv"):
         assert f"**{c['over_seeds']}** ({c['held_at_seeds']} seeds" in section, c["id"]
     assert "[siso_responses](cross/figures/siso_responses.png)" in section
+
+
+def test_the_study_sweeps_hash_moves_with_what_a_cell_reads_and_only_with_it(repo, monkeypatch):
+    monkeypatch.chdir(repo)
+    papers = {p: load_paper_config(f"papers/{p}") for p in SECTIONS}
+    cross = load_paper_config("papers/cross")
+    today = sweep.sweep_hash(papers, cross)
+    motor = papers["p3_dc_motor"]
+    moved = {**motor, "plant": {**motor["plant"], "resistance_ohm": motor["plant"]["resistance_ohm"] * 1.01}}
+    assert sweep.sweep_hash({**papers, "p3_dc_motor": moved}, cross) != today
+    assert sweep.sweep_hash(papers, {**cross, "seeds": cross["seeds"][:-1]}) != today
+    unread = {**motor, "validation": {"x": 1}}  # p3's validation section: no cell reads it
+    assert "validation" not in SECTIONS["p3_dc_motor"]
+    assert sweep.sweep_hash({**papers, "p3_dc_motor": unread}, cross) == today
+    assert sweep.sweep_hash(papers, {**cross, "variants": {}}) != today  # the sweep runs the variants
+
+
+def test_the_committed_seed_sweep_carries_todays_inputs_hash(repo, monkeypatch):
+    monkeypatch.chdir(repo)
+    today = sweep.sweep_hash({p: load_paper_config(f"papers/{p}") for p in SECTIONS},
+                             load_paper_config("papers/cross"))  # fmt: skip
+    for md in [f for f in sweep.sweep_outputs() if f.endswith(".md")]:
+        stale = f"{md} is stale: run `{sweep.REFRESH_COMMAND}`"
+        assert committed_hash((repo / md).read_text()) == today, stale

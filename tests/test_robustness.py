@@ -152,7 +152,9 @@ def test_the_staleness_check_fails_naming_the_refresh_command(repo, monkeypatch,
     assert script.main(["kept"]) == 0
     kept = capsys.readouterr().out.split()
     assert all(any(f"results/{p}/robustness_claims.md" == k for k in kept) for p in SWEPT)
+    assert "results/cross/claims.md" in kept  # the method-by-plant study's seed sweep
     assert script.main(["rebuilt"]) == 0
     rebuilt = capsys.readouterr().out.split()
     assert set(rebuilt) < set(kept)
+    # the study's sweep (results/cross) is checked by its hash only
     assert {k.split("/")[1] for k in rebuilt} == {p for p in SWEPT if SWEPT[p]["rebuilt_by_test"]}

@@ -109,8 +109,8 @@ def test_changing_p1s_horizon_reruns_exactly_what_reads_the_mpc(repo):
     only_all = dry_run(repo, "--config", "p1_kmpc={mpc: {horizon: 21}}")  # `all` builds no sweep
     main_rules = {"p1_run", "p1_analysis", "p1_ablation", "p1_tables", "p1_figures", "p1_compare", "report"}
     # the method-by-plant study reads p1's mpc section in every cell with p1's plant (its input range) or
-    # one of p1's methods, and in no other
-    cross_rules = {"cross_cell", "cross_variant_cell", "cross_tables", "cross_figures"}
+    # one of p1's methods, and in no other (its seed sweep and variants, `cross_sweep`, are not in `all`)
+    cross_rules = {"cross_cell", "cross_tables", "cross_figures"}
     assert {j["rule"] for j in only_all} == main_rules | cross_rules | {"all"}
     cross_cells = {j["wildcards"] for j in only_all if j["rule"] == "cross_cell"}
     reading_p1 = [c.split("@") for c in cross.CELLS if c.startswith("p1_") or c.endswith("@p1_slack_wire")]
@@ -147,7 +147,7 @@ def test_editing_a_library_module_reruns_exactly_the_rules_that_import_it(repo):
     assert not any(r.startswith(("p2_", "p4_")) for r in importers)
     assert {"p1_kmpc_variant_row", "p3_dc_motor_variant_row", "p1_kmpc_reading_row"} <= importers
     with edited(repo / "common" / "koopman.py"):
-        jobs = dry_run(repo, "p1_kmpc_sweep", "p3_dc_motor_sweep")
+        jobs = dry_run(repo, "p1_kmpc_sweep", "p3_dc_motor_sweep", "cross_sweep")
     rules = {j["rule"] for j in jobs}
     assert importers <= rules
     assert {j["wildcards"] for j in jobs if j["rule"] == "p1_run"} == {f"experiment={e}" for e in p1.RUNS}

@@ -13,10 +13,11 @@
 # %% [markdown]
 # # Method by plant: each SISO method on every SISO plant
 #
-# This notebook walks through what `snakemake cross_all` produced: p1's K-MPC, NN inverse and Method 1
-# and p3's Koopman_1-3 and TF MPCs, each identified on p1's slack-wire manipulator and on p3's DC motor by
-# its own paper's recipe, then run on the plant's own task and on the staircase both plants share. It
-# reads `results/` only; run the workflow first (`bash run.sh reproduce cross_all`).
+# This notebook walks through what `snakemake cross_all` produced: p1's K-MPC, NN inverse and Method 1,
+# p3's Koopman_1-3 and TF MPCs and p2's NARX + fuzzy PID, each identified on p1's slack-wire manipulator
+# and on p3's DC motor by its own paper's recipe, then run on the plant's own task and on the staircase both
+# plants share. It reads `results/` only; run the workflow first (`bash run.sh reproduce cross_all`); the
+# seed sweep's tables (over the ten seeds) are committed, built by `bash run.sh sweep cross`.
 
 # %%
 import json
@@ -50,11 +51,13 @@ show_figure(RES, "siso_responses")
 
 # %% [markdown]
 # ## Each plant's headline number, per method
-# At the plant's own config seed, and the mean over the ten seeds. On its own paper's plant, a method's
-# value is that paper's own result (the tests check it); the paper's published number is beside it.
+# At the plant's own config seed, and the mean over the ten seeds (the seed sweep). On its own paper's
+# plant, a method's value is that paper's own result (the tests check it); the paper's published number
+# is beside it.
 
 # %%
 rows = read_table(RES / "method_by_plant.csv")
+over = {(r["plant"], r["method"], r["metric"]): r["seed_mean"] for r in read_table(RES / "seed_summary.csv")}
 headline = {"p1_slack_wire": "mean_abs_error_rad", "p3_dc_motor": "rmse_rpm"}
 for r in rows:
     if r["metric"] == headline[r["plant"]]:
@@ -63,12 +66,13 @@ for r in rows:
         )
         print(
             f"{r['plant']:14s} {r['method']:13s} {r['metric']:20s} {r['value']:>8s}",
-            f" seeds: {r['seed_mean']}{own}",
+            f" seeds: {over[(r['plant'], r['method'], r['metric'])]}{own}",
         )
 
 # %% [markdown]
 # ## What generalises
-# Each claim at the config seeds and over the seeds, with its margin (positive where it holds):
+# Each claim at the config seeds and over the seeds, with its margin (positive where it holds), from the
+# committed seed sweep:
 
 # %%
 show_table(RES, "claims")

@@ -57,11 +57,13 @@ OWN_RIG = {
 }  # fmt: skip
 
 TABLES = {
-    "method_by_plant": "Each method on each SISO plant: its plant's task and the staircase, at the plant's "
-    "config seed and over the seeds (mean, 95 % t interval), beside its own paper's number on its own rig",
-    "claims": "What generalises: each claim at the config seeds and over the seeds (margin, 95 % interval)",
+    "method_by_plant": "Each method on each SISO plant: its plant's task and the staircase at the plant's "
+    "config seed, beside its own paper's number on its own rig",
     "variants": "Each declared variant at the config seeds: the cells it reruns and every claim's margin, "
     "beside the default",
+    "seed_sweep": "The seed sweep: each cell's metrics at each of the study's seeds",
+    "seed_summary": "Each cell's metrics over the study's seeds: mean, 95 % t interval, failures",
+    "claims": "What generalises: each claim at the config seeds and over the seeds (margin, 95 % interval)",
 }
 
 FIGURES = {

@@ -1,11 +1,13 @@
 """The method-by-plant tables from the cells' results: per cell and metric, the value at the plant's config
-seed, the mean and 95 % t interval over the seeds, and the plant's paper's own number where the cell is
-that paper's method on its own rig; and the study's claims judged at the config seeds and over the seeds
-(``common.seeds``: margin, interval, verdict)."""
+seed beside the plant's paper's own number where the cell is that paper's method on its own rig; the seed
+sweep's values per seed and their mean and 95 % t interval; and the study's claims judged at the config
+seeds and over the seeds (``common.seeds``: margin, interval, verdict)."""
 
 from __future__ import annotations
 
+import json
 import math
+from pathlib import Path
 
 from common.seeds import claim_holds, claim_margin, margin_verdict, mean_interval
 from papers.cross.registry import NOT_APPLICABLE, OWN_RIG, PLANTS
@@ -39,38 +41,80 @@ def read_cell(data: dict, like: dict | None = None) -> dict:
     return {**data, "seeds": seeds}
 
 
+def read_cells(paths) -> dict[str, dict]:
+    """The cells' JSON files (``scripts/cell.py``) by cell name, each read by ``read_cell``."""
+    cells = {}
+    for path in paths:
+        data = read_cell(json.loads(Path(path).read_text()))
+        cells[cell_name(data["method"], data["plant"])] = data
+    return cells
+
+
 def seed_tables(cells: dict[str, dict], seed: int) -> dict:
     """The values the claims read at ``seed``: {"method_by_plant": {cell: {metric: value}}}."""
     return {"method_by_plant": {name: c["seeds"][str(seed)]["metrics"] for name, c in cells.items()}}
 
 
+def _metrics(c: dict) -> list[str]:
+    """The metrics a cell reports at any of its seeds, in table order."""
+    return sorted({k for s in c["seeds"].values() for k in s["metrics"]}, key=_metric_order)
+
+
 def metric_rows(cells: dict[str, dict], published: dict, config_seeds: dict[str, int]) -> list[dict]:
-    """One row per cell and metric: config-seed value, seed mean and 95 % interval, own-rig number."""
-    rows = []
+    """One row per cell and metric at the plant's config seed, beside the own-rig number where it exists;
+    then each cell that does not apply, with its reason."""
+    rows, nan = [], math.nan
     for name, c in cells.items():
         method, plant = name.split("@")
         at_config = c["seeds"][str(config_seeds[plant])]
-        metrics = sorted({k for s in c["seeds"].values() for k in s["metrics"]}, key=_metric_order)
-        failed = {int(s): v["failure"] for s, v in c["seeds"].items() if v["failure"]}
-        for metric in metrics or ["(none)"]:
-            values = [s["metrics"].get(metric, math.nan) for s in c["seeds"].values()]
-            mean, lo, hi = mean_interval(values)
+        for metric in _metrics(c) or ["(none)"]:
             own = OWN_RIG.get((method, plant, metric))
             rows.append({
-                "plant": plant, "method": method, "metric": metric,
-                "config_seed": config_seeds[plant], "value": at_config["metrics"].get(metric, math.nan),
-                "seed_mean": mean, "ci95_low": lo, "ci95_high": hi,
-                "seeds_finite": sum(math.isfinite(v) for v in values), "seeds": len(values),
-                "own_paper_on_own_rig": published_value(published, *own) if own else math.nan,
-                "note": _note(failed),
+                "plant": plant, "method": method, "metric": metric, "config_seed": config_seeds[plant],
+                "value": at_config["metrics"].get(metric, nan),
+                "own_paper_on_own_rig": published_value(published, *own) if own else nan,
+                "note": at_config["failure"],
             })  # fmt: skip
     for name, reason in NOT_APPLICABLE.items():
         method, plant = name.split("@")
-        nan = math.nan
         rows.append({"plant": plant, "method": method, "metric": "(not applicable)",
-                     "config_seed": config_seeds[plant], "value": nan, "seed_mean": nan, "ci95_low": nan,
-                     "ci95_high": nan, "seeds_finite": 0, "seeds": 0, "own_paper_on_own_rig": nan,
+                     "config_seed": config_seeds[plant], "value": nan, "own_paper_on_own_rig": nan,
                      "note": reason})  # fmt: skip
+    return _by_plant(rows)
+
+
+def seed_rows(cells: dict[str, dict]) -> list[dict]:
+    """The seed sweep: one row per cell, seed and metric (NaN where the cell failed at that seed)."""
+    rows = []
+    for name, c in cells.items():
+        method, plant = name.split("@")
+        for seed, s in sorted(c["seeds"].items(), key=lambda kv: int(kv[0])):
+            for metric in _metrics(c) or ["(none)"]:
+                value = s["metrics"].get(metric, math.nan)
+                rows.append({"plant": plant, "method": method, "seed": int(seed), "metric": metric,
+                             "value": value, "failure": s["failure"]})  # fmt: skip
+    return _by_plant(rows)
+
+
+def summary_rows(cells: dict[str, dict]) -> list[dict]:
+    """One row per cell and metric over the seeds: mean and 95 % t interval of the finite values, how many
+    seeds gave one, and each failure with the seeds it happened at."""
+    rows = []
+    for name, c in cells.items():
+        method, plant = name.split("@")
+        failed = {int(s): v["failure"] for s, v in c["seeds"].items() if v["failure"]}
+        for metric in _metrics(c) or ["(none)"]:
+            values = [s["metrics"].get(metric, math.nan) for s in c["seeds"].values()]
+            mean, lo, hi = mean_interval(values)
+            finite = sum(math.isfinite(v) for v in values)
+            rows.append({"plant": plant, "method": method, "metric": metric, "seed_mean": mean,
+                         "ci95_low": lo, "ci95_high": hi, "seeds_finite": finite, "seeds": len(values),
+                         "note": _note(failed)})  # fmt: skip
+    return _by_plant(rows)
+
+
+def _by_plant(rows: list[dict]) -> list[dict]:
+    """``rows`` in the registry's order of plants (stable within a plant)."""
     order = list(PLANTS)
     return sorted(rows, key=lambda r: order.index(r["plant"]))
 

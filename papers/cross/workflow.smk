@@ -1,18 +1,25 @@
 # The method-by-plant study (papers/cross/README.md): each SISO method identified on each SISO plant by its
-# own paper's recipe, run on the plant's own task and on the staircase, over the study's seeds.
+# own paper's recipe, run on the plant's own task and on the staircase. `all` runs each cell at its plant's
+# config seed; the seed sweep (every cell at the study's ten seeds, its tables and claims) is built by
+# `cross_sweep` with the declared variants, as the papers' sweeps hold their variants and readings,
+# committed with the hash of its inputs (papers/cross/sweep.py) and read by the report.
+import functools as _functools
+
 import papers.cross.registry as cross
+import papers.cross.sweep as cross_sweep
 from papers.cross.configs import cell_configs, checked as _checked_variants, variant_cell_configs
 
 CR = "results/cross"
 CROSS_CFG = load_paper_config("papers/cross", typed(config.get("cross")))
 CROSS_VARIANTS = _checked_variants(CROSS_CFG["variants"], CFG, CROSS_CFG)
 CROSS_VARIANT_CELLS = [f"{v}/{c}" for v, spec in CROSS_VARIANTS.items() for c in spec["cells"]]
+CROSS_CONFIG_SEEDS = {plant: CFG[paper]["seed"] for plant, paper in cross.PLANTS.items()}
+cross_sweep_hash = _functools.cache(lambda: cross_sweep.sweep_hash(CFG, CROSS_CFG))  # asked for when needed
 
 
 rule cross_all:
     input:
         f"{CR}/method_by_plant.csv",
-        f"{CR}/claims.csv",
         expand(f"{CR}/figures/{{fig}}.{{ext}}", fig=cross.FIGURES, ext=["png", "pdf"]),
         expand(f"{CR}/recordings/{{cell}}.rrd", cell=cross.CELLS),
 
@@ -31,16 +38,68 @@ rule cross_cell:
     params:
         paper_cfgs=lambda wc: cell_configs(wc.method, wc.plant, CFG),
         cross=CROSS_CFG,
-        seeds=CROSS_CFG["seeds"],
+        seeds=lambda wc: [CROSS_CONFIG_SEEDS[wc.plant]],  # the tables' seed (the sweep runs all ten)
     log:
         f"{CR}/logs/cell_{{method}}@{{plant}}.log",
     benchmark:
         f"{CR}/benchmarks/cell_{{method}}@{{plant}}.tsv"
-    priority: 5  # ten seeds a job, the motor cells 25-45 s: started early, they do not end the run alone
     conda:
         "../../environment.yml"
     script:
         "scripts/cell.py"
+
+
+rule cross_seed_cell:
+    input:
+        code=rule_code("papers/cross/scripts/cell.py"),
+    output:
+        cell=f"{CR}/seeds/{{method}}@{{plant}}.json",
+    wildcard_constraints:
+        method="|".join(cross.METHODS),
+        plant="|".join(cross.PLANTS),
+    params:
+        paper_cfgs=lambda wc: cell_configs(wc.method, wc.plant, CFG),
+        cross=CROSS_CFG,
+        seeds=CROSS_CFG["seeds"],
+    log:
+        f"{CR}/logs/seeds_{{method}}@{{plant}}.log",
+    benchmark:
+        f"{CR}/benchmarks/seeds_{{method}}@{{plant}}.tsv"
+    priority: 5  # ten seeds a job, the motor cells 25-45 s: started early, they do not end the sweep alone
+    conda:
+        "../../environment.yml"
+    script:
+        "scripts/cell.py"
+
+
+rule cross_seed_tables:
+    input:
+        cells=expand(f"{CR}/seeds/{{cell}}.json", cell=cross.CELLS),
+        variant_cells=expand(f"{CR}/variants/{{vc}}.json", vc=CROSS_VARIANT_CELLS),
+        claims="papers/cross/published.yaml",
+        code=rule_code("papers/cross/scripts/seed_tables.py"),
+    output:
+        **{t: f"{CR}/{t}.csv" for t in cross_sweep.SEED_TABLES},
+        **{f"{t}_md": f"{CR}/{t}.md" for t in cross_sweep.SEED_TABLES},
+    params:
+        config_seeds=CROSS_CONFIG_SEEDS,
+        seeds=CROSS_CFG["seeds"],
+        variant_cells=CROSS_VARIANT_CELLS,
+        inputs_hash=lambda wildcards: cross_sweep_hash(),
+        refresh=cross_sweep.REFRESH_COMMAND,
+    log:
+        f"{CR}/logs/seed_tables.log",
+    benchmark:
+        f"{CR}/benchmarks/seed_tables.tsv"
+    conda:
+        "../../environment.yml"
+    script:
+        "scripts/seed_tables.py"
+
+
+rule cross_sweep:
+    input:
+        rules.cross_seed_tables.output,
 
 
 rule cross_variant_cell:
@@ -55,7 +114,7 @@ rule cross_variant_cell:
     params:
         paper_cfgs=lambda wc: variant_cell_configs(CROSS_VARIANTS[wc.variant], wc.method, wc.plant, CFG, CROSS_CFG)[0],
         cross=lambda wc: variant_cell_configs(CROSS_VARIANTS[wc.variant], wc.method, wc.plant, CFG, CROSS_CFG)[1],
-        seeds=lambda wc: [CFG[cross.PLANTS[wc.plant]]["seed"]],  # the config seed, as the papers' variants
+        seeds=lambda wc: [CROSS_CONFIG_SEEDS[wc.plant]],  # the config seed, as the papers' variants
     log:
         f"{CR}/logs/variant_{{variant}}_{{method}}@{{plant}}.log",
     benchmark:
@@ -69,22 +128,15 @@ rule cross_variant_cell:
 rule cross_tables:
     input:
         cells=expand(f"{CR}/cells/{{cell}}.json", cell=cross.CELLS),
-        variant_cells=expand(f"{CR}/variants/{{vc}}.json", vc=CROSS_VARIANT_CELLS),
         published=[f"papers/{p}/published.yaml" for p in sorted(set(cross.PLANTS.values()))],
         claims="papers/cross/published.yaml",
         code=rule_code("papers/cross/scripts/tables.py"),
     output:
         table=f"{CR}/method_by_plant.csv",
         table_md=f"{CR}/method_by_plant.md",
-        claims=f"{CR}/claims.csv",
-        claims_md=f"{CR}/claims.md",
-        variants=f"{CR}/variants.csv",
-        variants_md=f"{CR}/variants.md",
     params:
         papers=sorted(set(cross.PLANTS.values())),
-        config_seeds={plant: CFG[paper]["seed"] for plant, paper in cross.PLANTS.items()},
-        seeds=CROSS_CFG["seeds"],
-        variant_cells=CROSS_VARIANT_CELLS,
+        config_seeds=CROSS_CONFIG_SEEDS,
     log:
         f"{CR}/logs/tables.log",
     benchmark:

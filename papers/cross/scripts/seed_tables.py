@@ -1,0 +1,45 @@
+"""Rule cross_seed_tables: the study's sweep (``papers.cross.sweep``): every cell's metrics per seed, their
+mean and 95 % t interval, the claims over the seeds, and each declared variant's cells and claims beside
+the default at the config seeds; each Markdown table ends with the hash of the sweep's inputs, which the
+staleness check reads back."""
+
+import json
+from pathlib import Path
+
+import yaml
+
+from common.robustness import HASH_LINE
+from common.tables import write_table
+from common.workflow import rule_logger
+from papers.cross import study
+from papers.cross.registry import TABLES
+
+
+def main(smk):
+    log = rule_logger(smk)
+    cells = study.read_cells(smk.input.cells)
+    claims = yaml.safe_load(Path(smk.input.claims).read_text())["claims"]
+    config_seeds = smk.params.config_seeds
+    variants = {}
+    for name, path in zip(smk.params.variant_cells, smk.input.variant_cells, strict=True):
+        variant, cell = name.split("/")
+        variants.setdefault(variant, {})[cell] = study.read_cell(json.loads(Path(path).read_text()),
+                                                                 like=cells[cell])  # fmt: skip
+    tables = {
+        "seed_sweep": study.seed_rows(cells),
+        "seed_summary": study.summary_rows(cells),
+        "claims": study.claim_rows(cells, claims, config_seeds, smk.params.seeds),
+        "variants": study.variant_rows(cells, variants, claims, config_seeds),
+    }
+    stamp = HASH_LINE.format(digest=smk.params.inputs_hash, command=smk.params.refresh)
+    for name, rows in tables.items():
+        stem = Path(smk.output[name]).with_suffix("")
+        write_table(rows, stem, title=TABLES[name])
+        md = stem.with_suffix(".md")
+        md.write_text(md.read_text() + "\n" + stamp + "\n")
+    for c in tables["claims"]:
+        log.info("%s: holds %s, over seeds %s", c["id"], c["holds"], c["over_seeds"])
+
+
+if "snakemake" in globals():
+    main(snakemake)  # noqa: F821
