@@ -94,8 +94,14 @@ def paper_section(name: str, title: str, results_dir: Path, readme: str, figures
     return "\n".join(lines)
 
 
-#: the metric a cross-study table shows first for each plant: its own paper's headline number
-CROSS_HEADLINES = {"p1_slack_wire": "mean_abs_error_rad", "p3_dc_motor": "rmse_rpm"}
+#: the metrics the report's cross-study table shows for each plant: its own paper's headline number and the
+#: staircase's mean error
+CROSS_HEADLINES = {
+    "p1_slack_wire": ("mean_abs_error_rad", "stairs_mean_abs_error_pct"),
+    "p3_dc_motor": ("rmse_rpm", "stairs_mean_abs_error_pct"),
+    "p2_tendon_arm": ("settling_iterations", "stairs_tip_error_mean_mm"),
+    "p4_trunk": ("tip_error_mean_mm", "stairs_tip_error_mean_mm"),
+}
 
 
 def cross_section(results_dir: Path, readme: str, figures: list[str], sweep_hash: str,
@@ -108,11 +114,12 @@ def cross_section(results_dir: Path, readme: str, figures: list[str], sweep_hash
     over = {(r["plant"], r["method"], r["metric"]): r for r in _read_if(results_dir / "seed_summary.csv")}
     status = sweep_status(results_dir / "claims.md", sweep_hash, sweep_refresh, "Seed sweep",
                           "the claims' verdicts and the over-seeds column")  # fmt: skip
-    lines = ["## Method by plant: each SISO method on each SISO plant", "",
-             "Each method identified on the other plant of its family by its own paper's recipe (scaled to "
-             "that plant's input range) and run on that plant's own task and on a staircase over its output "
-             f"range, over the study's seeds. How a method is wired to a plant, the assumptions and the "
-             f"findings: [{readme}]({readme}).", "", status, "",
+    lines = ["## Method by plant: each method on each plant of its family", "",
+             "Each method identified on the other plant of its family (SISO: p1's slack wire and p3's motor; "
+             "task space: p2's arm and p4's trunk) by its own paper's recipe (scaled to that plant's input "
+             "range) and run on that plant's own task and on the family's staircase, over the study's seeds. "
+             f"How a method is wired to a plant, the assumptions and the findings: [{readme}]({readme}).", "",
+             status, "",
              "What generalises, with each claim's margin over the seeds (mean, 95 % interval; positive where "
              "it holds):", ""]  # fmt: skip
     for c in claims:
@@ -126,7 +133,7 @@ def cross_section(results_dir: Path, readme: str, figures: list[str], sweep_hash
     ]
     cells = []
     for r in rows:
-        if r["metric"] in (CROSS_HEADLINES.get(r["plant"]), "stairs_mean_abs_error_pct", "(not applicable)"):
+        if r["metric"] in (*CROSS_HEADLINES.get(r["plant"], ()), "(not applicable)", "(not run)"):
             s = over.get((r["plant"], r["method"], r["metric"]))
             seeds = f"{s['seed_mean']} [{s['ci95_low']}, {s['ci95_high']}]" if s else ""
             own = "" if r["own_paper_on_own_rig"] == "nan" else r["own_paper_on_own_rig"]

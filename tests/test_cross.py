@@ -8,11 +8,15 @@ from rerun.chunk import RrdReader
 
 from common.config import ConfigError, load_paper_config
 from common.robustness import committed_hash
-from common.tables import read_table
-from papers.cross import siso, sweep
-from papers.cross.cells import METHODS
+from common.tables import format_value, read_table
+from papers.cross import siso, sweep, task_cells, task_space
 from papers.cross.configs import SECTIONS, checked, configs_under
-from papers.cross.registry import CELLS, NOT_APPLICABLE, OWN_RIG, PLANTS
+from papers.cross.registry import CELLS, FAMILIES, NOT_APPLICABLE, NOT_RUN, OWN_RIG, OWN_RUN, PAIRS, PLANTS
+
+
+@pytest.fixture(scope="module")
+def cfgs4():
+    return load_paper_config("papers/p4_bcm_hybrid")
 
 
 @pytest.fixture(scope="module")
@@ -28,14 +32,19 @@ def cross_results(repo):
     return path
 
 
-def test_the_registrys_plants_are_the_ones_siso_builds_each_from_its_paper():
-    assert PLANTS == {name: paper for name, (paper, _) in siso.PLANT_BUILDERS.items()}
+def test_the_registrys_plants_are_the_ones_each_family_builds_from_its_paper():
+    builders = {**siso.PLANT_BUILDERS, **task_space.PLANT_BUILDERS}
+    assert PLANTS == {name: paper for name, (paper, _) in builders.items()}
+    assert set(FAMILIES["siso"]["plants"]) == set(siso.PLANT_BUILDERS)
+    assert set(FAMILIES["task_space"]["plants"]) == set(task_space.PLANT_BUILDERS)
 
 
-def test_every_method_runs_on_every_plant_except_where_it_needs_a_model_the_plant_lacks():
-    assert len(CELLS) + len(NOT_APPLICABLE) == len(METHODS) * len(PLANTS)
+def test_every_method_runs_on_every_plant_of_its_family_or_says_why_not():
+    assert len(PAIRS) == sum(len(f["plants"]) * len(f["methods"]) for f in FAMILIES.values())
+    assert sorted([*CELLS, *NOT_APPLICABLE, *NOT_RUN]) == sorted(PAIRS)
     assert list(NOT_APPLICABLE) == ["p1_method1@p3_dc_motor"]
     assert "kinematic model" in NOT_APPLICABLE["p1_method1@p3_dc_motor"]
+    assert list(NOT_RUN) == ["p4_hybrid_pi@p2_tendon_arm"]
 
 
 def test_p1s_sweep_on_the_motor_spans_its_input_range_and_holds_each_command(cfgs):
@@ -86,8 +95,8 @@ def test_a_method_on_its_own_papers_plant_runs_that_papers_own_run(repo, cross_r
     rows = {
         (r["method"], r["plant"], r["metric"]): r for r in read_table(cross_results / "method_by_plant.csv")
     }
-    assert OWN_RIG
-    for (method, plant, metric), (paper, table, row, column) in OWN_RIG.items():
+    assert OWN_RIG and OWN_RUN
+    for (method, plant, metric), (paper, table, row, column) in {**OWN_RIG, **OWN_RUN}.items():
         theirs = {r[next(iter(r))]: r for r in read_table(repo / "results" / paper / table)}[row][column]
         assert rows[(method, plant, metric)]["value"] == theirs, (method, plant, metric)
 
@@ -103,6 +112,8 @@ def test_every_cell_is_tabled_and_swept_over_ten_seeds_and_the_inapplicable_one_
         assert swept and all(r["seeds"] == "10" for r in swept), cell
     (na,) = [r for r in rows if r["metric"] == "(not applicable)"]
     assert na["note"] == NOT_APPLICABLE[f"{na['method']}@{na['plant']}"]
+    (nr,) = [r for r in rows if r["metric"] == "(not run)"]
+    assert nr["note"] == NOT_RUN[f"{nr['method']}@{nr['plant']}"]
 
 
 def test_the_committed_seed_sweep_at_each_config_seed_is_what_all_computes_today(cross_results):
@@ -115,7 +126,7 @@ def test_the_committed_seed_sweep_at_each_config_seed_is_what_all_computes_today
     today = {key(r): r for r in read_table(cross_results / "method_by_plant.csv")}
     swept = read_table(cross_results / "seed_sweep.csv")
     at_config = [r for r in swept if r["seed"] == today[key(r)]["config_seed"]]
-    assert {key(r) for r in at_config} == {k for k in today if k[2] != "(not applicable)"}
+    assert {key(r) for r in at_config} == {k for k in today if k[2] not in ("(not applicable)", "(not run)")}
     for r in at_config:
         assert (r["value"], r["failure"]) == (today[key(r)]["value"], today[key(r)]["note"]), r
 
@@ -148,6 +159,7 @@ def test_the_report_states_every_claim_with_its_verdict_and_links_the_figure(rep
     for c in read_table(cross_results / "claims.csv"):
         assert f"**{c['over_seeds']}** ({c['held_at_seeds']} seeds" in section, c["id"]
     assert "[siso_responses](cross/figures/siso_responses.png)" in section
+    assert "[task_space_responses](cross/figures/task_space_responses.png)" in section
 
 
 def test_the_study_sweeps_hash_moves_with_what_a_cell_reads_and_only_with_it(repo, monkeypatch):
@@ -172,3 +184,46 @@ def test_the_committed_seed_sweep_carries_todays_inputs_hash(repo, monkeypatch):
     for md in [f for f in sweep.sweep_outputs() if f.endswith(".md")]:
         stale = f"{md} is stale: run `{sweep.REFRESH_COMMAND}`"
         assert committed_hash((repo / md).read_text()) == today, stale
+
+
+def test_the_circles_metrics_of_a_tip_tracker_are_p4s_own_on_p4s_run(repo, cfgs4):
+    """p2's PID on the trunk is judged on p4's circle by ``task_cells.circle_metrics``: on p4's own closed
+    loop at 0.33 Hz it gives p4's path-error row, column for column (p4's ``path_error_rows``)."""
+    with np.load(repo / "results" / "p4_bcm_hybrid" / "runs" / "circle_closed_0.33.npz") as run:
+        mine = task_cells.circle_metrics(cfgs4, run["tips"])
+    table = read_table(repo / "results" / "p4_bcm_hybrid" / "tables" / "path_errors.csv")
+    (row,) = [r for r in table if r["row"] == "circle_circle_closed_0.33"]
+    assert set(mine) <= set(row)
+    for k, v in mine.items():
+        assert format_value(v, 4) == row[k], k
+
+
+def test_the_task_staircase_holds_each_target_after_the_untimed_first_and_measures_each_holds_end():
+    targets = np.array([[1.0, 2.0, 3.0], [4.0, 5.0, 6.0]])
+    reference, hold, pre = task_cells.staircase_schedule(targets, {"hold_samples": 3, "preposition_holds": 2})
+    assert (hold, pre) == (3, 2) and reference.shape == (3 * 4 + 1, 3)
+    np.testing.assert_array_equal(reference[:9], np.repeat(targets[[0, 0, 0]], 3, axis=0))
+    np.testing.assert_array_equal(reference[9:12], np.repeat(targets[[1]], 3, axis=0))
+    assert np.isnan(reference[-1]).all()
+    y = np.arange(13 * 3, dtype=float).reshape(13, 3)  # the sample after each hold's last command
+    traj = type("T", (), {"y": y})()
+    np.testing.assert_array_equal(task_cells.timed_tips(traj, hold, pre, 2), y[[9, 12]])
+    assert task_space.staircase_metrics(targets + [[3.0, 4.0, 0.0], [0.0, 0.0, 0.0]], targets) == {
+        "stairs_tip_error_mean_mm": 2.5,
+        "stairs_tip_error_max_mm": 5.0,
+    }
+
+
+def test_the_staircases_targets_are_tips_the_plant_reaches(cfgs4):
+    """Every target is the tip the trunk settles at under its inputs: held there again from rest, with
+    another noise stream, the trunk's true tip ends within a millimetre of it."""
+    stairs = load_paper_config("papers/cross")["task_staircase"]
+    plant = task_space.build_plant("p4_trunk", {"p4_bcm_hybrid": cfgs4}, cfgs4["seed"])
+    targets = task_space.staircase_targets(plant, stairs)
+    assert targets.shape == (len(stairs["inputs"]), 3)
+    for fractions, target in zip(stairs["inputs"], targets, strict=True):
+        trunk = plant.make()
+        trunk.reset(np.random.default_rng(0))
+        for _ in range(stairs["hold_samples"]):
+            trunk.step(plant.scaled(fractions))
+        assert np.linalg.norm(trunk.true_state["tip_mm"] - target) < 1.0

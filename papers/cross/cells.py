@@ -15,8 +15,8 @@ import numpy as np
 
 from common.mpc import SolverFailure
 from common.simulate import Trajectory
-from papers.cross import p2_siso, siso
-from papers.cross.registry import METHODS, Method, not_applicable
+from papers.cross import p2_siso, siso, task_cells
+from papers.cross.registry import METHODS, Method, family_of, not_applicable
 from papers.p1_kmpc import experiments as p1
 from papers.p1_kmpc.methods import NNInverse, NoStableRidge
 from papers.p3_dc_motor import experiments as p3
@@ -78,10 +78,14 @@ def controller_on(method_name: str, plant: siso.SisoPlant, paper_cfgs: dict, cro
     return p3_controller(method, plant, cfg)
 
 
-def run_cell(method_name: str, plant_name: str, paper_cfgs: dict, cross: dict, seed: int) -> dict:
+def run_cell(method_name: str, plant_name: str, paper_cfgs: dict, cross: dict, seed: int,
+             models=None) -> dict:  # fmt: skip
     """The cell at ``seed``: {"metrics": {...}, "runs": {task: Trajectory}, "failure": ''}. ``failure`` says
     why a method could not be identified on the plant (no runs then) or why its MPC found no input in a
-    task (that task has no run and no metrics); a metric a cell lacks at a seed is NaN in the tables."""
+    task (that task has no run and no metrics); a metric a cell lacks at a seed is NaN in the tables. A
+    task-space plant's cell is ``task_cells.run_cell``'s (``models``: p4's own networks, there)."""
+    if family_of(plant_name) == "task_space":
+        return task_cells.run_cell(method_name, plant_name, paper_cfgs, cross, seed, models)
     plant = siso.build_plant(plant_name, paper_cfgs, seed)
     reason = not_applicable(method_name, plant_name)
     if reason:

@@ -2,7 +2,7 @@ $schema: https://json-schema.org/draft/2020-12/schema
 title: cross (method-by-plant) config
 type: object
 additionalProperties: false
-required: [seeds, recipes, p2, staircase, variants]
+required: [seeds, recipes, p2, staircase, task_staircase, variants]
 properties:
   seeds:
     type: array
@@ -33,6 +33,21 @@ properties:
         minItems: 1
         items: {type: number, minimum: 0, maximum: 1}
       hold_samples: {type: integer, minimum: 1}
+  task_staircase:
+    type: object
+    additionalProperties: false
+    required: [inputs, hold_samples, preposition_holds]
+    properties:
+      inputs:
+        type: array
+        minItems: 1
+        items:
+          type: array
+          minItems: 6
+          maxItems: 6
+          items: {type: number, minimum: 0, maximum: 1}
+      hold_samples: {type: integer, minimum: 11}
+      preposition_holds: {type: integer, minimum: 0}
   variants:
     type: object
     additionalProperties:
@@ -49,6 +64,7 @@ properties:
             p1_kmpc: {type: object}
             p2_narx_fuzzy: {type: object}
             p3_dc_motor: {type: object}
+            p4_bcm_hybrid: {type: object}
         cells:
           type: array
           minItems: 1

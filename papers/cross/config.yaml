@@ -20,7 +20,19 @@ staircase:                # the task both SISO plants run, in each plant's own u
   levels: [0.25, 0.75, 0.5]  # fractions of the plant's output range (p1 +-pi/6 rad, p3 0..260 RPM)
   hold_samples: 30        # samples each level is held (p1: 30 commands; p3: 3 s, six times its settling)
 
-variants:                 # one factor each, run through the cells it touches at every seed (results/cross/variants.md)
+task_staircase:           # the task both task-space plants run (assumption): tip targets each plant reaches
+  inputs:                 # per target, the six actuators' inputs as fractions of their range (p2: 0-100 deg,
+    - [0.65, 0.35, 0.35, 0.65, 0.35, 0.35]  # p4: 0-2 bar), held from rest: the target is the tip [mm]
+    - [0.35, 0.65, 0.35, 0.35, 0.65, 0.35]  # the plant settles at under them; 15 % of the range about its
+    - [0.35, 0.35, 0.65, 0.5, 0.5, 0.5]     # middle puts the arm's targets some 80 mm off its axis, about
+                                            # where p2's near target is (0 .. 0.5: the middle .. the ends)
+  hold_samples: 300       # samples each target is held, 15 s at 0.05 s: p2's control.iterations, the run p2 gives
+                          # one target (its PID takes some 230 of them on the arm); for p4 one update step of
+                          # 15 s, slower than its own 0.2-0.5 Hz (its PI runs on within a step); also how long
+                          # the targets are held to be measured (100: p4's 0.2 Hz step, which p2's loop cannot settle in)
+  preposition_holds: 2    # untimed holds of the first target before the timed ones (p4's paths.preposition_steps)
+
+variants:                 # one factor each, run through the cells it names at their config seeds (variants.md)
   sweep_hold_1:           # the low end of recipes.sweep_hold_samples: p1's sweep one command per motor sample
     changes: {cross: {recipes: {sweep_hold_samples: 1}}}
     cells: [p1_kmpc@p3_dc_motor, p1_nn@p3_dc_motor]
@@ -37,3 +49,16 @@ variants:                 # one factor each, run through the cells it touches at
     changes: {p3_dc_motor: {mpc: {paper_controller: eq4_lifted}}}  # last one-step error), not MATLAB's defaults
     cells: [p3_koopman_1@p1_slack_wire, p3_koopman_2@p1_slack_wire, p3_koopman_3@p1_slack_wire, p3_tf@p1_slack_wire,
             p3_koopman_1@p3_dc_motor, p3_koopman_2@p3_dc_motor, p3_koopman_3@p3_dc_motor, p3_tf@p3_dc_motor]
+  p2_relay_20mm:          # p2's relay at four times its +-5 mm (its 1 mm hysteresis kept) on the trunk, where the
+    changes: {p2_narx_fuzzy: {control: {relay_amplitude_mm: 20.0}}}  # mm of p2's arm are used as they are
+    cells: [p2_fuzzy_pid@p4_trunk]
+  task_staircase_hold_100:  # the shared task at p4's 0.2 Hz update step, 5 s a target, not p2's 300 iterations
+    changes: {cross: {task_staircase: {hold_samples: 100}}}
+    cells: [p2_fuzzy_pid@p2_tendon_arm, p4_hybrid_pi@p4_trunk]
+  task_staircase_near_home:  # the low end of task_staircase_spread: 0.45 / 0.55 of each range, targets a few
+    changes:                 # tens of mm from home (a list is replaced whole)
+      cross:
+        task_staircase:
+          inputs: [[0.55, 0.45, 0.45, 0.55, 0.45, 0.45], [0.45, 0.55, 0.45, 0.45, 0.55, 0.45],
+                   [0.45, 0.45, 0.55, 0.5, 0.5, 0.5]]
+    cells: [p2_fuzzy_pid@p2_tendon_arm, p4_hybrid_pi@p4_trunk]

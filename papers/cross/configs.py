@@ -15,6 +15,7 @@ SECTIONS = {
     "p1_kmpc": ("seed", "plant", "method1", "identification", "nn", "mpc", "verification", "cosine"),
     "p2_narx_fuzzy": ("seed", "plant", "excitation", "narx", "control"),
     "p3_dc_motor": ("seed", "plant", "collect", "predictors", "mpc", "stepinfo"),
+    "p4_bcm_hybrid": ("seed", "plant", "data", "networks", "controller", "paths"),
 }
 
 

@@ -28,18 +28,21 @@ from common.notebook import results_dir, show_figure, show_table
 from common.recording import read_scalars
 from common.simulate import Trajectory
 from common.tables import read_table
-from papers.cross.registry import CELLS, NOT_APPLICABLE
+from papers.cross.registry import CELLS, NOT_APPLICABLE, NOT_RUN
 
 RES = results_dir("cross")
 
 # %% [markdown]
 # ## The cells
-# Every method runs on every plant except where it needs a model the plant does not have:
+# Every method runs on every plant of its family, except where it needs a model the plant does not have
+# or where its wiring to that plant is not built yet:
 
 # %%
 print(len(CELLS), "cells:", ", ".join(CELLS))
 for cell, reason in NOT_APPLICABLE.items():
     print(f"not applicable: {cell}: {reason}")
+for cell, reason in NOT_RUN.items():
+    print(f"not run: {cell}: {reason}")
 
 # %% [markdown]
 # ## Every method's response (config seeds)
@@ -50,6 +53,13 @@ for cell, reason in NOT_APPLICABLE.items():
 show_figure(RES, "siso_responses")
 
 # %% [markdown]
+# The task-space family. Top: p2's arm, the tip's x on p2's near target, and the tip's distance from the
+# staircase's targets. Bottom: p4's trunk, the tip on p4's 0.33 Hz circle, and the same distance.
+
+# %%
+show_figure(RES, "task_space_responses")
+
+# %% [markdown]
 # ## Each plant's headline number, per method
 # At the plant's own config seed, and the mean over the ten seeds (the seed sweep). On its own paper's
 # plant, a method's value is that paper's own result (the tests check it); the paper's published number
@@ -58,7 +68,12 @@ show_figure(RES, "siso_responses")
 # %%
 rows = read_table(RES / "method_by_plant.csv")
 over = {(r["plant"], r["method"], r["metric"]): r["seed_mean"] for r in read_table(RES / "seed_summary.csv")}
-headline = {"p1_slack_wire": "mean_abs_error_rad", "p3_dc_motor": "rmse_rpm"}
+headline = {
+    "p1_slack_wire": "mean_abs_error_rad",
+    "p3_dc_motor": "rmse_rpm",
+    "p2_tendon_arm": "settling_iterations",
+    "p4_trunk": "tip_error_mean_mm",
+}
 for r in rows:
     if r["metric"] == headline[r["plant"]]:
         own = (
@@ -66,7 +81,7 @@ for r in rows:
         )
         print(
             f"{r['plant']:14s} {r['method']:13s} {r['metric']:20s} {r['value']:>8s}",
-            f" seeds: {over[(r['plant'], r['method'], r['metric'])]}{own}",
+            f" seeds: {over.get((r['plant'], r['method'], r['metric']), 'nan')}{own}",
         )
 
 # %% [markdown]

@@ -26,6 +26,21 @@ assumptions:
       encoder step are both about 0.2-0.5 % of their ranges"
     high_reason: "half of the relay's amplitude: larger and the describing function's sqrt(a^2 - eps^2) is
       dominated by the hysteresis"
+  - id: task_staircase_hold
+    key: task_staircase.hold_samples
+    value: 300
+    range: [100, 600]
+    low_reason: "5 s a target: one of p4's 0.2 Hz update steps, the slowest rate p4 runs its paths at; a step
+      settles in about 2 s on either plant in open loop"
+    high_reason: "30 s, twice p2's 300 iterations for one target: p2's PID takes some 230 of them to settle at
+      its near target on the arm, so longer only weights the steady state"
+  - id: task_staircase_spread
+    key: task_staircase.inputs
+    value: "0.35 / 0.65 of each input range (15 % about its middle)"
+    range: ["0.45 / 0.55", "0.25 / 0.75"]
+    low_reason: "targets a few tens of mm from home, where both methods' identification data are densest"
+    high_reason: "half the range about the middle: the arm's targets some 150 mm off its axis, near the edge
+      of its multi-sine workspace, where p2 places only its far target"
   - id: staircase_hold
     key: staircase.hold_samples
     value: 30
@@ -81,3 +96,22 @@ claims:
       tf: {table: method_by_plant, row: p3_tf@p1_slack_wire, column: mean_abs_error_rad}
     holds_if: "abs(tf - koopman_3) <= 0.25 * koopman_3"
     margin: "0.25 * koopman_3 - abs(tf - koopman_3)"
+  - id: p2_fuzzy_pid_settles_the_trunk
+    text: "Does a fuzzy-scheduled PID settle a pneumatic trunk? p2's NARX model and fuzzy PID, tuned by its relay test on the trunk, against p4's hybrid IK and cascaded PI on p4's 0.33 Hz circle (mean tip error)"
+    uses:
+      fuzzy_pid: {table: method_by_plant, row: p2_fuzzy_pid@p4_trunk, column: tip_error_mean_mm}
+      hybrid: {table: method_by_plant, row: p4_hybrid_pi@p4_trunk, column: tip_error_mean_mm}
+    holds_if: "fuzzy_pid < hybrid"
+    margin: "hybrid - fuzzy_pid"
+  - id: p2_fuzzy_pid_reaches_the_staircase_on_its_arm
+    text: "Does p2's fuzzy PID, tuned at its arm's home, reach other targets of its arm? The staircase's tips within p2's settle band (2 mm) at the end of each hold, on average"
+    uses:
+      stairs: {table: method_by_plant, row: p2_fuzzy_pid@p2_tendon_arm, column: stairs_tip_error_mean_mm}
+    holds_if: "stairs <= 2.0"
+    margin: "2.0 - stairs"
+  - id: p4_hybrid_pi_reaches_the_staircase_on_its_trunk
+    text: "Does p4's method reach tip targets other than its paths' on its trunk? The staircase's tips within p4's Table 2 IK accuracy (3.2 mm, 'IK - 3.2 mm' for the present work) at the end of each hold, on average"
+    uses:
+      stairs: {table: method_by_plant, row: p4_hybrid_pi@p4_trunk, column: stairs_tip_error_mean_mm}
+    holds_if: "stairs <= 3.2"
+    margin: "3.2 - stairs"

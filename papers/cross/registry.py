@@ -5,17 +5,18 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-#: the SISO family's plants: name -> its paper (``siso.PLANT_BUILDERS`` builds each)
-PLANTS = {"p1_slack_wire": "p1_kmpc", "p3_dc_motor": "p3_dc_motor"}
+#: every plant: name -> its paper (``siso.PLANT_BUILDERS``, ``task_space.PLANT_BUILDERS`` build them)
+PLANTS = {"p1_slack_wire": "p1_kmpc", "p3_dc_motor": "p3_dc_motor",
+          "p2_tendon_arm": "p2_narx_fuzzy", "p4_trunk": "p4_bcm_hybrid"}  # fmt: skip
 
 
 @dataclass(frozen=True)
 class Method:
-    """A method of the SISO family: its paper, its name there (the name its runs carry) and its recipe."""
+    """A method of the study: its paper, its name there (the name its runs carry) and its recipe."""
 
     paper: str
     own_name: str
-    recipe: str  # "sweep" (p1 eq. 29), "step" (p3 Sec. III-A) or "multisine" (p2 eq. 1)
+    recipe: str  # "sweep" (p1 eq. 29), "step" (p3 III-A), "multisine" (p2 eq. 1), "factorial" (p4 Sec. V)
     needs_kinematics: bool = False  # Method 1 is eq. (6), the geometry of a constant-curvature tube
 
 
@@ -28,7 +29,22 @@ METHODS = {
     "p3_koopman_3": Method("p3_dc_motor", "Koopman_3", "step"),
     "p3_tf": Method("p3_dc_motor", "TF", "step"),
     "p2_fuzzy_pid": Method("p2_narx_fuzzy", "fuzzy_pid", "multisine"),
+    "p4_hybrid_pi": Method("p4_bcm_hybrid", "hybrid_pi", "factorial"),
 }
+
+#: the two families: their plants and the methods that run on them (a method may be in both)
+FAMILIES = {
+    "siso": {"plants": ("p1_slack_wire", "p3_dc_motor"),
+             "methods": ("p1_kmpc", "p1_nn", "p1_method1", "p3_koopman_1", "p3_koopman_2", "p3_koopman_3",
+                         "p3_tf", "p2_fuzzy_pid")},
+    "task_space": {"plants": ("p2_tendon_arm", "p4_trunk"), "methods": ("p2_fuzzy_pid", "p4_hybrid_pi")},
+}  # fmt: skip
+
+
+def family_of(plant: str) -> str:
+    """The family ``plant`` belongs to."""
+    return next(f for f, spec in FAMILIES.items() if plant in spec["plants"])
+
 
 #: plants with the model a method needs, where not every plant has it
 KINEMATIC_PLANTS = ("p1_slack_wire",)
@@ -42,9 +58,27 @@ def not_applicable(method: str, plant: str) -> str:
     return ""
 
 
-#: every (method, plant) pair that runs, "method@plant"; the others are in NOT_APPLICABLE with the reason
-CELLS = tuple(f"{m}@{p}" for p in PLANTS for m in METHODS if not not_applicable(m, p))
-NOT_APPLICABLE = {f"{m}@{p}": not_applicable(m, p) for p in PLANTS for m in METHODS if not_applicable(m, p)}
+def not_run(method: str, plant: str) -> str:
+    """Why ``method``, which applies to ``plant``, has no run there yet ('' where it has)."""
+    if (method, plant) == ("p4_hybrid_pi", "p2_tendon_arm"):
+        return ("not built: p4's IK would need the arm's tendon geometry in place of eq. (2)'s bellows, NN_1 "
+                "a hub marker the arm's camera lacks, and the cascaded PI a measured actuator length the "
+                "servos do not report beside their goals")  # fmt: skip
+    return ""
+
+
+#: each family's (method, plant) pairs, "method@plant"
+PAIRS = tuple(f"{m}@{p}" for spec in FAMILIES.values() for p in spec["plants"] for m in spec["methods"])
+#: every pair that runs; the others are in NOT_APPLICABLE or NOT_RUN with the reason
+CELLS = tuple(c for c in PAIRS if not not_applicable(*c.split("@")) and not not_run(*c.split("@")))
+NOT_APPLICABLE = {c: not_applicable(*c.split("@")) for c in PAIRS if not_applicable(*c.split("@"))}
+NOT_RUN = {c: not_run(*c.split("@")) for c in PAIRS if not_run(*c.split("@"))}
+#: each family's cells
+FAMILY_CELLS = {f: tuple(c for c in CELLS if c.split("@")[1] in spec["plants"])
+                for f, spec in FAMILIES.items()}  # fmt: skip
+
+#: p4's own task's row of its path-error table (the circle, closed loop, 0.33 Hz)
+P4_CIRCLE = "circle_circle_closed_0.33"
 
 #: each plant's own paper's published number of a method on its own rig: (method, plant, metric) ->
 #: the ``reproduced`` cell of that paper's check row whose published value it is
@@ -54,11 +88,24 @@ OWN_RIG = {
     **{(f"p3_{m.lower()}", "p3_dc_motor", col): ("p3_dc_motor", "tables/table2_closed_loop.csv", m, col)
        for m in ("Koopman_1", "Koopman_2", "Koopman_3", "TF")
        for col in ("rise_time_s", "settling_time_s", "overshoot_pct", "rmse_rpm")},
+    **{("p4_hybrid_pi", "p4_trunk", col): ("p4_bcm_hybrid", "tables/path_errors.csv", P4_CIRCLE, col)
+       for col in ("e_min", "e_max", "e_mean")},
+}  # fmt: skip
+
+#: each cell on its own paper's plant whose metric is a cell of that paper's own result table, where the
+#: paper publishes no number of it (p2's are of the loop on the identified model, not on the arm):
+#: (method, plant, metric) -> (paper, table, row, column); the tests check the two are equal
+OWN_RUN = {
+    **{("p2_fuzzy_pid", "p2_tendon_arm", col): ("p2_narx_fuzzy", "tables/control_response.csv",
+                                                "arm_near_fuzzy", col)
+       for col in ("settling_iterations", "x_overshoot_pct", "final_error_x_mm", "final_error_mm")},
+    **{("p4_hybrid_pi", "p4_trunk", col): ("p4_bcm_hybrid", "tables/path_errors.csv", P4_CIRCLE, col)
+       for col in ("e_range", "abs_e_mean", "tip_error_mean_mm")},
 }  # fmt: skip
 
 TABLES = {
-    "method_by_plant": "Each method on each SISO plant: its plant's task and the staircase at the plant's "
-    "config seed, beside its own paper's number on its own rig",
+    "method_by_plant": "Each method on each plant of its family: the plant's task and the staircase at the "
+    "plant's config seed, beside its own paper's number on its own rig",
     "variants": "Each declared variant at the config seeds: the cells it reruns and every claim's margin, "
     "beside the default",
     "seed_sweep": "The seed sweep: each cell's metrics at each of the study's seeds",
@@ -69,4 +116,10 @@ TABLES = {
 FIGURES = {
     "siso_responses": "Every SISO method on each SISO plant: the plant's own task (p1 Fig. 10's cosine, "
     "p3 Fig. 10's 50 RPM step) and the staircase, at the plant's config seed.",
+    "task_space_responses": "Every task-space method on each task-space plant: the plant's own task (p2 "
+    "Fig. 13's near target, p4 Fig. 13's 0.33 Hz circle) and the staircase of tip targets, at the plant's "
+    "config seed.",
 }
+
+#: the family each figure draws
+FIGURE_FAMILY = {"siso_responses": "siso", "task_space_responses": "task_space"}

@@ -10,7 +10,7 @@ import math
 from pathlib import Path
 
 from common.seeds import claim_holds, claim_margin, margin_verdict, mean_interval
-from papers.cross.registry import NOT_APPLICABLE, OWN_RIG, PLANTS
+from papers.cross.registry import NOT_APPLICABLE, NOT_RUN, OWN_RIG, PLANTS
 
 
 def cell_name(method: str, plant: str) -> str:
@@ -50,9 +50,25 @@ def read_cells(paths) -> dict[str, dict]:
     return cells
 
 
+class UnidentifiedMetrics(dict):
+    """A cell's metrics at a seed where its method could not be identified on the plant: a task metric it
+    has none of is NaN (the claims reading it then fail there), not an error."""
+
+    def __missing__(self, metric: str) -> float:
+        return math.nan
+
+
+def _claimable(at_seed: dict) -> dict:
+    """What a claim reads of a cell at one seed: its metrics, NaN for any task metric where it has no run
+    because its identification failed (any other missing name is an error of the claim)."""
+    if at_seed["failure"].startswith("identification"):
+        return UnidentifiedMetrics(at_seed["metrics"])
+    return at_seed["metrics"]
+
+
 def seed_tables(cells: dict[str, dict], seed: int) -> dict:
     """The values the claims read at ``seed``: {"method_by_plant": {cell: {metric: value}}}."""
-    return {"method_by_plant": {name: c["seeds"][str(seed)]["metrics"] for name, c in cells.items()}}
+    return {"method_by_plant": {name: _claimable(c["seeds"][str(seed)]) for name, c in cells.items()}}
 
 
 def _metrics(c: dict) -> list[str]:
@@ -75,11 +91,12 @@ def metric_rows(cells: dict[str, dict], published: dict, config_seeds: dict[str,
                 "own_paper_on_own_rig": published_value(published, *own) if own else nan,
                 "note": at_config["failure"],
             })  # fmt: skip
-    for name, reason in NOT_APPLICABLE.items():
-        method, plant = name.split("@")
-        rows.append({"plant": plant, "method": method, "metric": "(not applicable)",
-                     "config_seed": config_seeds[plant], "value": nan, "own_paper_on_own_rig": nan,
-                     "note": reason})  # fmt: skip
+    for label, pairs in (("(not applicable)", NOT_APPLICABLE), ("(not run)", NOT_RUN)):
+        for name, reason in pairs.items():
+            method, plant = name.split("@")
+            rows.append({"plant": plant, "method": method, "metric": label,
+                         "config_seed": config_seeds[plant], "value": nan, "own_paper_on_own_rig": nan,
+                         "note": reason})  # fmt: skip
     return _by_plant(rows)
 
 
@@ -127,6 +144,10 @@ DIAGNOSTICS = (
     "ultimate_period_s",
     "relay_cycles",
     "relay_output_amplitude_pct",
+    "relay_axes_with_cycle",
+    "relay_amplitude_x_mm",
+    "relay_amplitude_y_mm",
+    "relay_amplitude_z_mm",
 )
 
 
@@ -145,7 +166,7 @@ def _note(failed: dict[int, str]) -> str:
 
 def config_tables(cells: dict[str, dict], config_seeds: dict[str, int]) -> dict:
     """The values the claims read at the config seeds (each cell at its plant's paper's seed)."""
-    return {"method_by_plant": {name: c["seeds"][str(config_seeds[name.split("@")[1]])]["metrics"]
+    return {"method_by_plant": {name: _claimable(c["seeds"][str(config_seeds[name.split("@")[1]])])
                                 for name, c in cells.items()}}  # fmt: skip
 
 
@@ -170,9 +191,13 @@ def claim_rows(
 #: the metrics the variants table shows per cell: the plant's own headline number and the staircase's
 VARIANT_METRICS = (
     "relay_output_amplitude_pct",
+    "relay_axes_with_cycle",
     "mean_abs_error_rad",
     "rmse_rpm",
+    "settling_iterations",
+    "tip_error_mean_mm",
     "stairs_mean_abs_error_pct",
+    "stairs_tip_error_mean_mm",
     "command_per_measured_output",
 )
 

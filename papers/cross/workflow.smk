@@ -14,7 +14,14 @@ CROSS_CFG = load_paper_config("papers/cross", typed(config.get("cross")))
 CROSS_VARIANTS = _checked_variants(CROSS_CFG["variants"], CFG, CROSS_CFG)
 CROSS_VARIANT_CELLS = [f"{v}/{c}" for v, spec in CROSS_VARIANTS.items() for c in spec["cells"]]
 CROSS_CONFIG_SEEDS = {plant: CFG[paper]["seed"] for plant, paper in cross.PLANTS.items()}
+# what a cell reads of the study's config: all but the variants (adding one reruns only its own cells)
+CROSS_CELL_CFG = {k: v for k, v in CROSS_CFG.items() if k != "variants"}
 cross_sweep_hash = _functools.cache(lambda: cross_sweep.sweep_hash(CFG, CROSS_CFG))  # asked for when needed
+
+
+def cross_figure_cells(fig):
+    """The cells a figure of the study draws: those of its family."""
+    return cross.FAMILY_CELLS[cross.FIGURE_FAMILY[fig]]
 
 
 rule cross_all:
@@ -24,9 +31,14 @@ rule cross_all:
         expand(f"{CR}/recordings/{{cell}}.rrd", cell=cross.CELLS),
 
 
+#: p4's own networks, which p4's method on its trunk reads at p4's config seed instead of training them again
+CROSS_OWN_MODELS = {"p4_hybrid_pi@p4_trunk": P4_MODELS}
+
+
 rule cross_cell:
     input:
         code=rule_code("papers/cross/scripts/cell.py"),
+        models=lambda wc: CROSS_OWN_MODELS.get(f"{wc.method}@{wc.plant}", []),
     output:
         cell=f"{CR}/cells/{{method}}@{{plant}}.json",
         own=f"{CR}/runs/{{method}}@{{plant}}/own_task.npz",
@@ -37,7 +49,7 @@ rule cross_cell:
         plant="|".join(cross.PLANTS),
     params:
         paper_cfgs=lambda wc: cell_configs(wc.method, wc.plant, CFG),
-        cross=CROSS_CFG,
+        cross=CROSS_CELL_CFG,
         seeds=lambda wc: [CROSS_CONFIG_SEEDS[wc.plant]],  # the tables' seed (the sweep runs all ten)
     log:
         f"{CR}/logs/cell_{{method}}@{{plant}}.log",
@@ -59,7 +71,7 @@ rule cross_seed_cell:
         plant="|".join(cross.PLANTS),
     params:
         paper_cfgs=lambda wc: cell_configs(wc.method, wc.plant, CFG),
-        cross=CROSS_CFG,
+        cross=CROSS_CELL_CFG,
         seeds=CROSS_CFG["seeds"],
     log:
         f"{CR}/logs/seeds_{{method}}@{{plant}}.log",
@@ -113,7 +125,7 @@ rule cross_variant_cell:
         plant="|".join(cross.PLANTS),
     params:
         paper_cfgs=lambda wc: variant_cell_configs(CROSS_VARIANTS[wc.variant], wc.method, wc.plant, CFG, CROSS_CFG)[0],
-        cross=lambda wc: variant_cell_configs(CROSS_VARIANTS[wc.variant], wc.method, wc.plant, CFG, CROSS_CFG)[1],
+        cross=lambda wc: variant_cell_configs(CROSS_VARIANTS[wc.variant], wc.method, wc.plant, CFG, CROSS_CELL_CFG)[1],
         seeds=lambda wc: [CROSS_CONFIG_SEEDS[wc.plant]],  # the config seed, as the papers' variants
     log:
         f"{CR}/logs/variant_{{variant}}_{{method}}@{{plant}}.log",
@@ -149,8 +161,8 @@ rule cross_tables:
 
 rule cross_figures:
     input:
-        own=expand(f"{CR}/runs/{{cell}}/own_task.npz", cell=cross.CELLS),
-        stairs=expand(f"{CR}/runs/{{cell}}/staircase.npz", cell=cross.CELLS),
+        own=lambda wc: expand(f"{CR}/runs/{{cell}}/own_task.npz", cell=cross_figure_cells(wc.fig)),
+        stairs=lambda wc: expand(f"{CR}/runs/{{cell}}/staircase.npz", cell=cross_figure_cells(wc.fig)),
         code=rule_code("papers/cross/scripts/figures.py"),
     output:
         png=f"{CR}/figures/{{fig}}.png",
@@ -158,7 +170,7 @@ rule cross_figures:
     wildcard_constraints:
         fig="|".join(cross.FIGURES),
     params:
-        cells=cross.CELLS,
+        cells=lambda wc: cross_figure_cells(wc.fig),
         caption=lambda wc: cross.FIGURES[wc.fig],
     log:
         f"{CR}/logs/figure_{{fig}}.log",

@@ -1,10 +1,11 @@
-"""Rules cross_cell and cross_variant_cell: one method on one SISO plant (``papers.cross.cells``) at the
-seeds the rule passes: every seed of the study under the configs as they are (the runs at the plant's
-config seed saved and recorded), or the plant's config seed under one declared variant (``variants`` in
-config.yaml: its changes are merged into the configs the rule passes)."""
+"""Rules cross_cell, cross_seed_cell and cross_variant_cell: one method on one plant (``papers.cross.cells``)
+at the seeds the rule passes: the plant's config seed (its runs saved and recorded), every seed of the
+study, or the config seed under one declared variant (``variants`` in config.yaml: its changes are merged
+into the configs the rule passes)."""
 
 import json
 import math
+from pathlib import Path
 
 import numpy as np
 import rerun as rr
@@ -49,10 +50,12 @@ def main(smk):
     config_seed, runs_at = cfgs[PLANTS[plant]]["seed"], smk.params.seeds
     if config_seed not in runs_at:
         raise ValueError(f"{PLANTS[plant]}'s config seed {config_seed} is not among the seeds {runs_at}")
+    # p4's own trained networks, for p4's method on its trunk at p4's config seed (rule cross_cell)
+    models = Path(smk.input.models[0]).parent if smk.input.get("models") else None
     seeds, progress = {}, Progress(log, f"{method} on {plant}")
     with stage(log, f"{method} on {plant}, {len(runs_at)} seeds"):
         for i, seed in enumerate(runs_at):
-            cell = run_cell(method, plant, cfgs, cross, seed)
+            cell = run_cell(method, plant, cfgs, cross, seed, models if seed == config_seed else None)
             seeds[str(seed)] = {"metrics": cell["metrics"], "failure": cell["failure"]}
             if seed == config_seed and "rrd" in smk.output.keys():
                 save_runs(smk, cell)

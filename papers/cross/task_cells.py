@@ -1,0 +1,112 @@
+"""One cell of the task-space family: a method identified on p2's arm or p4's trunk by its own paper's recipe,
+run on that plant's own task (p2's near target on the arm, p4's 0.33 Hz circle on the trunk) and on the
+family's staircase of reachable tip targets, with each task's metrics.
+
+As in the SISO family (``papers.cross.cells``), a method takes from the plant only what its paper's method
+takes from its own rig: the identification data its recipe collects (scaled to the plant's input range)
+and the measurement and reference each step; everything else is its own paper's config."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from common.simulate import Trajectory
+from common.workflow import rng_for
+from papers.cross import p2_task, p4_task, siso, task_space
+from papers.cross.registry import METHODS, not_run
+from papers.p2_narx_fuzzy import experiments as p2
+from papers.p4_bcm_hybrid import experiments as p4
+
+
+def circle_reference(p4cfg: dict) -> tuple[np.ndarray, int, int]:
+    """p4's own task for a controller that tracks tip targets: Sec. VI-A's circle, each point one update
+    step at 0.33 Hz (as p4's ``run_path`` counts it) after p4's untimed steps at the first point; (the
+    reference, samples per step, untimed steps)."""
+    targets = p4.circle_path(p4cfg)["targets"]
+    n = int(1.0 / p4_task.OWN_RUN[1] / p4cfg["plant"]["sample_time_s"] + 1e-9)
+    pre = p4cfg["paths"]["preposition_steps"]
+    return task_space.staircase_reference(np.vstack([np.repeat(targets[:1], pre, 0), targets]), n), n, pre
+
+
+def circle_metrics(p4cfg: dict, tips: np.ndarray) -> dict[str, float]:
+    """p4's metrics of its circle (``path_tables.path_error_rows``' columns): e_n = (r_d - r_a) / r_d of
+    the tip at the end of each update step (Sec. VI-A), its least, greatest, range, mean and mean |e_n|,
+    and the tip's mean and largest distance from its targets [mm]."""
+    c = p4cfg["paths"]["circle"]
+    e = p4.circle_error(tips, (0.0, 0.0), c["radius_mm"])
+    err = np.linalg.norm(tips - p4.circle_path(p4cfg)["targets"], axis=1)
+    return {"e_min": float(e.min()), "e_max": float(e.max()), "e_range": float(e.max() - e.min()),
+            "e_mean": float(e.mean()), "abs_e_mean": float(np.abs(e).mean()),
+            "tip_error_mean_mm": float(err.mean()), "tip_error_max_mm": float(err.max())}  # fmt: skip
+
+
+def staircase_schedule(targets: np.ndarray, stairs: dict) -> tuple[np.ndarray, int, int]:
+    """The shared task's reference: each target held ``hold_samples``, after ``preposition_holds`` holds of
+    the first (untimed, as p4 pre-positions its paths); (the reference, the hold, the untimed holds)."""
+    hold, pre = int(stairs["hold_samples"]), int(stairs["preposition_holds"])
+    schedule = np.vstack([np.repeat(targets[:1], pre, 0), targets])
+    return task_space.staircase_reference(schedule, hold), hold, pre
+
+
+def timed_tips(traj: Trajectory, step: int, pre: int, count: int) -> np.ndarray:
+    """The measured tip at the end of each timed step (after its last command), the untimed ones skipped."""
+    return traj.y[step::step, :3][pre : pre + count]
+
+
+def p2_runs(plant: task_space.TaskPlant, p2cfg: dict, targets: np.ndarray, stairs: dict):
+    """p2's NARX + fuzzy PID on ``plant``: (what the identification measured, {task: (run, metrics)})."""
+    cfg, net, ku_tu, measured = p2_task.identified(plant, p2cfg)
+    own_name = METHODS["p2_fuzzy_pid"].own_name
+    if plant.task == "near":  # p2's own closed loop on its own arm (rule p2_control's run)
+        traj = p2.run_control(cfg, net, "arm", "near", "fuzzy", ku_tu)
+        own = (traj, p2.response_metrics(traj, cfg["control"]["settle_band_mm"]))
+    else:
+        reference, n, pre = circle_reference(plant.cfg)
+        ctl = p2_task.controller(plant, cfg, net, ku_tu)
+        traj = task_space.run_task(p2_task.at_home(plant, cfg), ctl, reference,
+                                   rng_for(plant.cfg["seed"], f"circle_{own_name}"))  # fmt: skip
+        points = len(p4.circle_path(plant.cfg)["targets"])
+        own = (traj, circle_metrics(plant.cfg, timed_tips(traj, n, pre, points)))
+    reference, hold, pre = staircase_schedule(targets, stairs)
+    ctl = p2_task.controller(plant, cfg, net, ku_tu)
+    traj = task_space.run_task(p2_task.at_home(plant, cfg), ctl, reference,
+                               rng_for(plant.cfg["seed"], f"staircase_{own_name}"))  # fmt: skip
+    stairs_run = (traj, task_space.staircase_metrics(timed_tips(traj, hold, pre, len(targets)), targets))
+    return measured, {plant.task: own, "staircase": stairs_run}
+
+
+def p4_runs(plant: task_space.TaskPlant, targets: np.ndarray, stairs: dict, models=None):
+    """p4's hybrid IK and cascaded PI on its trunk: ({}, {task: (run, metrics)}); ``models``: p4's own
+    trained networks (at p4's config seed), else trained by p4's recipe."""
+    nets = p4_task.networks(plant.cfg, models)
+    metrics, traj = p4_task.circle(plant, nets)
+    hold, pre = int(stairs["hold_samples"]), int(stairs["preposition_holds"])
+    tips, stairs_traj = p4_task.staircase(plant, nets, targets, hold, pre)
+    return {}, {plant.task: (traj, metrics),
+                "staircase": (stairs_traj, task_space.staircase_metrics(tips, targets))}  # fmt: skip
+
+
+def run_cell(method_name: str, plant_name: str, paper_cfgs: dict, cross: dict, seed: int,
+             models=None) -> dict:  # fmt: skip
+    """The cell at ``seed``: {"metrics": {...}, "runs": {task: Trajectory}, "failure": ''} (as
+    ``cells.run_cell``); ``models``: the directory of p4's own networks, for p4's method on its trunk at
+    p4's config seed."""
+    reason = not_run(method_name, plant_name)
+    if reason:
+        raise ValueError(f"{method_name} has no run on {plant_name}: {reason}")
+    plant = task_space.build_plant(plant_name, paper_cfgs, seed)
+    stairs = cross["task_staircase"]
+    targets = task_space.staircase_targets(plant, stairs)
+    method = METHODS[method_name]
+    try:
+        if method.paper == "p2_narx_fuzzy":
+            cfg = {**paper_cfgs[method.paper], "seed": plant.cfg["seed"]}
+            measured, runs = p2_runs(plant, cfg, targets, stairs)
+        else:
+            measured, runs = p4_runs(plant, targets, stairs, models)
+    except siso.IdentificationFailure as e:
+        return {"metrics": e.measured, "runs": {}, "failure": f"identification: {e}"}
+    metrics = dict(measured)
+    for _, m in runs.values():
+        metrics |= m
+    return {"metrics": metrics, "runs": {task: traj for task, (traj, _) in runs.items()}, "failure": ""}
