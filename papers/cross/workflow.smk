@@ -35,10 +35,18 @@ rule cross_all:
 CROSS_OWN_MODELS = {"p4_hybrid_pi@p4_trunk": P4_MODELS}
 
 
+def cross_own_models(wc):
+    """The paper's own trained models a cell reads at its config seed: only where a variant (if any) leaves
+    that paper's config as it is."""
+    if "p4_bcm_hybrid" in CROSS_VARIANTS.get(getattr(wc, "variant", None), {}).get("changes", {}):
+        return []
+    return CROSS_OWN_MODELS.get(f"{wc.method}@{wc.plant}", [])
+
+
 rule cross_cell:
     input:
         code=rule_code("papers/cross/scripts/cell.py"),
-        models=lambda wc: CROSS_OWN_MODELS.get(f"{wc.method}@{wc.plant}", []),
+        models=cross_own_models,
     output:
         cell=f"{CR}/cells/{{method}}@{{plant}}.json",
         own=f"{CR}/runs/{{method}}@{{plant}}/own_task.npz",
@@ -117,6 +125,7 @@ rule cross_sweep:
 rule cross_variant_cell:
     input:
         code=rule_code("papers/cross/scripts/cell.py"),
+        models=cross_own_models,
     output:
         cell=f"{CR}/variants/{{variant}}/{{method}}@{{plant}}.json",
     wildcard_constraints:
