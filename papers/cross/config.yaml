@@ -1,9 +1,9 @@
-# The method-by-plant study, SISO family: each method identified on each plant by its own paper's recipe,
-# scaled to that plant's input range, then run on the plant's own task and on the family's staircase.
-# The plants and the methods keep their own papers' configs (papers/p1_kmpc, papers/p3_dc_motor: weights,
+# The method-by-plant study, SISO and task-space families: each method identified on each plant of its family
+# by its own paper's recipe, scaled to that plant's input range, then run on the plant's own task and on the
+# family's staircase. The plants and the methods keep their own papers' configs (papers/<paper>: weights,
 # horizons, lifts, networks, bounds, noise); a change there reruns the cells that read it.
 # Units are in the key names. Each cell's table value is at its plant's own paper's config seed.
-seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]  # every cell runs at each (its plant's paper's seed among them)
+seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]  # the sweep runs every cell at each (its plant's paper's seed among them)
 
 recipes:
   sweep_hold_samples: 5   # p1's eq. (29) sweep on a plant with dynamics: samples each command is held before
