@@ -31,7 +31,6 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 
 import numpy as np
-from scipy.optimize import brentq
 
 from common.kinematics import planar_arc_angle, planar_arc_tip
 
@@ -103,6 +102,8 @@ class SlackWireManipulator:
         end = lim if tau > 0 else -lim
         if (self.torque(u, end) - target) * (tau - target) > 0:
             return end  # the notches close before the torques balance
+        from scipy.optimize import brentq  # here: a rule that only tables p1's runs need not import it
+
         return brentq(lambda x: self.torque(u, x) - target, b, end, xtol=1e-12)
 
     def motor_angle_on_branch(self, phi: float, direction: int) -> float:

@@ -8,10 +8,7 @@ import math
 from pathlib import Path
 
 import numpy as np
-import rerun as rr
-import rerun.blueprint as rrb
 
-from common.recording import log_trajectory, open_recording, send_blueprint
 from common.workflow import Progress, rule_logger, stage
 from papers.cross.cells import run_cell
 from papers.cross.registry import PLANTS
@@ -19,7 +16,13 @@ from papers.cross.registry import PLANTS
 
 def save_runs(smk, cell: dict) -> None:
     """The config seed's two runs (the plant's task, the staircase) as npz, and their Rerun recording; a run
-    the method could not make is saved as the reason (``failure``)."""
+    the method could not make is saved as the reason (``failure``). Only rule cross_cell records, so rerun
+    is imported here."""
+    import rerun as rr
+    import rerun.blueprint as rrb
+
+    from common.recording import log_trajectory, open_recording, send_blueprint
+
     runs = cell["runs"]
     own = next((k for k in runs if k != "staircase"), None)
     for key, path in ((own, smk.output.own), ("staircase", smk.output.stairs)):
