@@ -51,3 +51,13 @@ def configs_under(changes: dict, paper_cfgs: dict, cross: dict) -> tuple[dict, d
 def variant_cell_configs(variant: dict, method: str, plant: str, paper_cfgs: dict, cross: dict):
     """(the papers' configs, the study's) of a cell under a declared ``variant``."""
     return configs_under(variant["changes"], cell_configs(method, plant, paper_cfgs), cross)
+
+
+def own_models(cell: str, models: dict[str, list[str]], variant: dict | None = None) -> list[str]:
+    """The files of the paper's own trained models a cell reads at its config seed (``models``: cell -> its
+    paper's model files), none where a ``variant`` changes that paper's config (its models are not the
+    variant's)."""
+    paper = METHODS[cell.split("@")[0]].paper
+    if variant is not None and paper in variant["changes"]:
+        return []
+    return models.get(cell, [])

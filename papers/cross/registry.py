@@ -123,3 +123,8 @@ FIGURES = {
 
 #: the family each figure draws
 FIGURE_FAMILY = {"siso_responses": "siso", "task_space_responses": "task_space"}
+
+
+def figure_cells(figure: str) -> tuple[str, ...]:
+    """The cells a figure of the study draws: those of its family."""
+    return FAMILY_CELLS[FIGURE_FAMILY[figure]]

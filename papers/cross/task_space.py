@@ -142,11 +142,6 @@ def staircase_metrics(tips: np.ndarray, targets: np.ndarray) -> dict[str, float]
     return {"stairs_tip_error_mean_mm": float(err.mean()), "stairs_tip_error_max_mm": float(err.max())}
 
 
-def ends_of_holds(traj: Trajectory, hold: int, levels: int) -> np.ndarray:
-    """The measured tip at the end of each level's hold (the sample after its last command)."""
-    return traj.y[hold::hold][:levels, :3]
-
-
 def run_task(plant_obj, controller, reference: np.ndarray, rng: np.random.Generator) -> Trajectory:
     """``controller`` on ``plant_obj`` tracking ``reference`` (one row per sample, the last one NaN)."""
     return run_closed_loop(plant_obj, controller, reference, len(reference) - 1, rng)

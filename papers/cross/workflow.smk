@@ -7,7 +7,7 @@ import functools as _functools
 
 import papers.cross.registry as cross
 import papers.cross.sweep as cross_sweep
-from papers.cross.configs import cell_configs, checked as _checked_variants, variant_cell_configs
+from papers.cross.configs import cell_configs, checked as _checked_variants, own_models, variant_cell_configs
 
 CR = "results/cross"
 CROSS_CFG = load_paper_config("papers/cross", typed(config.get("cross")))
@@ -17,11 +17,6 @@ CROSS_CONFIG_SEEDS = {plant: CFG[paper]["seed"] for plant, paper in cross.PLANTS
 # what a cell reads of the study's config: all but the variants (adding one reruns only its own cells)
 CROSS_CELL_CFG = {k: v for k, v in CROSS_CFG.items() if k != "variants"}
 cross_sweep_hash = _functools.cache(lambda: cross_sweep.sweep_hash(CFG, CROSS_CFG))  # asked for when needed
-
-
-def cross_figure_cells(fig):
-    """The cells a figure of the study draws: those of its family."""
-    return cross.FAMILY_CELLS[cross.FIGURE_FAMILY[fig]]
 
 
 rule cross_all:
@@ -35,18 +30,10 @@ rule cross_all:
 CROSS_OWN_MODELS = {"p4_hybrid_pi@p4_trunk": P4_MODELS}
 
 
-def cross_own_models(wc):
-    """The paper's own trained models a cell reads at its config seed: only where a variant (if any) leaves
-    that paper's config as it is."""
-    if "p4_bcm_hybrid" in CROSS_VARIANTS.get(getattr(wc, "variant", None), {}).get("changes", {}):
-        return []
-    return CROSS_OWN_MODELS.get(f"{wc.method}@{wc.plant}", [])
-
-
 rule cross_cell:
     input:
         code=rule_code("papers/cross/scripts/cell.py"),
-        models=cross_own_models,
+        models=lambda wc: own_models(f"{wc.method}@{wc.plant}", CROSS_OWN_MODELS),
     output:
         cell=f"{CR}/cells/{{method}}@{{plant}}.json",
         own=f"{CR}/runs/{{method}}@{{plant}}/own_task.npz",
@@ -125,7 +112,7 @@ rule cross_sweep:
 rule cross_variant_cell:
     input:
         code=rule_code("papers/cross/scripts/cell.py"),
-        models=cross_own_models,
+        models=lambda wc: own_models(f"{wc.method}@{wc.plant}", CROSS_OWN_MODELS, CROSS_VARIANTS[wc.variant]),
     output:
         cell=f"{CR}/variants/{{variant}}/{{method}}@{{plant}}.json",
     wildcard_constraints:
@@ -170,8 +157,8 @@ rule cross_tables:
 
 rule cross_figures:
     input:
-        own=lambda wc: expand(f"{CR}/runs/{{cell}}/own_task.npz", cell=cross_figure_cells(wc.fig)),
-        stairs=lambda wc: expand(f"{CR}/runs/{{cell}}/staircase.npz", cell=cross_figure_cells(wc.fig)),
+        own=lambda wc: expand(f"{CR}/runs/{{cell}}/own_task.npz", cell=cross.figure_cells(wc.fig)),
+        stairs=lambda wc: expand(f"{CR}/runs/{{cell}}/staircase.npz", cell=cross.figure_cells(wc.fig)),
         code=rule_code("papers/cross/scripts/figures.py"),
     output:
         png=f"{CR}/figures/{{fig}}.png",
@@ -179,7 +166,7 @@ rule cross_figures:
     wildcard_constraints:
         fig="|".join(cross.FIGURES),
     params:
-        cells=lambda wc: cross_figure_cells(wc.fig),
+        cells=lambda wc: cross.figure_cells(wc.fig),
         caption=lambda wc: cross.FIGURES[wc.fig],
     log:
         f"{CR}/logs/figure_{{fig}}.log",
