@@ -26,12 +26,12 @@ from papers.p2_narx_fuzzy.fuzzy import TaskSpacePID
 from papers.p2_narx_fuzzy.narx import static_gain
 
 
-def excitation_cfg(plant: siso.SisoPlant, p2cfg: dict, scaling: dict) -> dict:
-    """p2's ``excitation`` block on ``plant``: its sample count and sines as p2's, its centre and amplitude
-    spanning the plant's input range, its band at p2's fractions of the sample rate (``band_scaled``) or
-    in p2's hertz."""
+def excitation_cfg(plant, p2cfg: dict, band_scaled: bool) -> dict:
+    """p2's ``excitation`` block on ``plant`` (a ``siso.SisoPlant`` or a ``task_space.TaskPlant``: its
+    ``u_range`` and ``dt``): its sample count and sines as p2's, its centre and amplitude spanning the
+    plant's input range, its band at p2's fractions of the sample rate (``band_scaled``) or in p2's hertz."""
     e, lo, hi = p2cfg["excitation"], *plant.u_range
-    ratio = p2cfg["plant"]["sample_time_s"] / plant.dt if scaling["band_scaled"] else 1.0
+    ratio = p2cfg["plant"]["sample_time_s"] / plant.dt if band_scaled else 1.0
     band = {
         "min_frequency_hz": e["min_frequency_hz"] * ratio,
         "max_frequency_hz": e["max_frequency_hz"] * ratio,
@@ -42,7 +42,10 @@ def excitation_cfg(plant: siso.SisoPlant, p2cfg: dict, scaling: dict) -> dict:
 def collect(plant: siso.SisoPlant, p2cfg: dict, scaling: dict, record: str) -> dict[str, np.ndarray]:
     """Eq. (1)'s multi-sine on the plant's input (``record``: 'training' or 'validation', independent
     draws, as p2 collects them), played as p2 plays it (``open_loop_record``: q and the outputs x)."""
-    cfg = {"excitation": excitation_cfg(plant, p2cfg, scaling), "plant": {"sample_time_s": plant.dt}}
+    cfg = {
+        "excitation": excitation_cfg(plant, p2cfg, scaling["band_scaled"]),
+        "plant": {"sample_time_s": plant.dt},
+    }
     q, _, _ = multisine(cfg, rng_for(plant.cfg["seed"], f"excitation_{record}"), inputs=1)
     return open_loop_record(plant.make(), q, rng_for(plant.cfg["seed"], f"camera_{record}"))
 

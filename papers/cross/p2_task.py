@@ -19,7 +19,7 @@ import numpy as np
 
 from common.relay import relay_experiment
 from common.workflow import rng_for
-from papers.cross import siso
+from papers.cross import p2_siso, siso
 from papers.cross.task_space import AtHome, TaskPlant
 from papers.p2_narx_fuzzy import experiments as p2
 from papers.p2_narx_fuzzy.fuzzy import TaskSpacePID
@@ -32,11 +32,8 @@ def on_plant_cfg(plant: TaskPlant, p2cfg: dict) -> dict:
     sample rate."""
     if plant.paper == "p2_narx_fuzzy":
         return p2cfg
-    (lo, hi), e = plant.u_range, p2cfg["excitation"]
-    ratio = p2cfg["plant"]["sample_time_s"] / plant.dt
-    excitation = {**e, "centre_deg": (lo + hi) / 2, "amplitude_deg": (hi - lo) / 2,
-                  "min_frequency_hz": e["min_frequency_hz"] * ratio,
-                  "max_frequency_hz": e["max_frequency_hz"] * ratio}  # fmt: skip
+    lo, hi = plant.u_range
+    excitation = p2_siso.excitation_cfg(plant, p2cfg, band_scaled=True)
     return {**p2cfg, "excitation": excitation, "plant": {"sample_time_s": plant.dt},
             "control": {**p2cfg["control"], "servo_min_deg": lo, "servo_max_deg": hi}}  # fmt: skip
 

@@ -25,7 +25,7 @@ def circle_reference(p4cfg: dict) -> tuple[np.ndarray, int, int]:
     targets = p4.circle_path(p4cfg)["targets"]
     n = int(1.0 / p4_task.OWN_RUN[1] / p4cfg["plant"]["sample_time_s"] + 1e-9)
     pre = p4cfg["paths"]["preposition_steps"]
-    return task_space.staircase_reference(np.vstack([np.repeat(targets[:1], pre, 0), targets]), n), n, pre
+    return task_space.staircase_reference(targets, n, pre), n, pre
 
 
 def circle_metrics(p4cfg: dict, tips: np.ndarray) -> dict[str, float]:
@@ -44,8 +44,7 @@ def staircase_schedule(targets: np.ndarray, stairs: dict) -> tuple[np.ndarray, i
     """The shared task's reference: each target held ``hold_samples``, after ``preposition_holds`` holds of
     the first (untimed, as p4 pre-positions its paths); (the reference, the hold, the untimed holds)."""
     hold, pre = int(stairs["hold_samples"]), int(stairs["preposition_holds"])
-    schedule = np.vstack([np.repeat(targets[:1], pre, 0), targets])
-    return task_space.staircase_reference(schedule, hold), hold, pre
+    return task_space.staircase_reference(targets, hold, pre), hold, pre
 
 
 def timed_tips(traj: Trajectory, step: int, pre: int, count: int) -> np.ndarray:

@@ -131,9 +131,11 @@ def staircase_targets(plant: TaskPlant, stairs: dict) -> np.ndarray:
     return np.array(targets)
 
 
-def staircase_reference(targets: np.ndarray, hold: int) -> np.ndarray:
-    """Each target held ``hold`` samples, padded with one NaN row (no command follows the last sample)."""
-    return np.vstack([np.repeat(targets, int(hold), axis=0), np.full((1, targets.shape[1]), np.nan)])
+def staircase_reference(targets: np.ndarray, hold: int, pre: int) -> np.ndarray:
+    """Each target held ``hold`` samples, after ``pre`` untimed holds of the first (as p4 pre-positions its
+    paths), padded with one NaN row (no command follows the last sample)."""
+    schedule = np.vstack([np.repeat(targets[:1], int(pre), axis=0), targets])
+    return np.vstack([np.repeat(schedule, int(hold), axis=0), np.full((1, targets.shape[1]), np.nan)])
 
 
 def staircase_metrics(tips: np.ndarray, targets: np.ndarray) -> dict[str, float]:
