@@ -11,7 +11,7 @@ from common.robustness import committed_hash
 from common.tables import format_value, read_table
 from papers.cross import siso, sweep, task_cells, task_space
 from papers.cross.configs import SECTIONS, checked, configs_under
-from papers.cross.registry import CELLS, FAMILIES, NOT_APPLICABLE, NOT_RUN, OWN_RIG, OWN_RUN, PAIRS, PLANTS
+from papers.cross.registry import CELLS, FAMILIES, NOT_APPLICABLE, OWN_RIG, OWN_RUN, PAIRS, PLANTS
 
 
 @pytest.fixture(scope="module")
@@ -41,10 +41,9 @@ def test_the_registrys_plants_are_the_ones_each_family_builds_from_its_paper():
 
 def test_every_method_runs_on_every_plant_of_its_family_or_says_why_not():
     assert len(PAIRS) == sum(len(f["plants"]) * len(f["methods"]) for f in FAMILIES.values())
-    assert sorted([*CELLS, *NOT_APPLICABLE, *NOT_RUN]) == sorted(PAIRS)
+    assert sorted([*CELLS, *NOT_APPLICABLE]) == sorted(PAIRS)
     assert list(NOT_APPLICABLE) == ["p1_method1@p3_dc_motor"]
     assert "kinematic model" in NOT_APPLICABLE["p1_method1@p3_dc_motor"]
-    assert list(NOT_RUN) == ["p4_hybrid_pi@p2_tendon_arm"]
 
 
 def test_p1s_sweep_on_the_motor_spans_its_input_range_and_holds_each_command(cfgs):
@@ -112,8 +111,6 @@ def test_every_cell_is_tabled_and_swept_over_ten_seeds_and_the_inapplicable_one_
         assert swept and all(r["seeds"] == "10" for r in swept), cell
     (na,) = [r for r in rows if r["metric"] == "(not applicable)"]
     assert na["note"] == NOT_APPLICABLE[f"{na['method']}@{na['plant']}"]
-    (nr,) = [r for r in rows if r["metric"] == "(not run)"]
-    assert nr["note"] == NOT_RUN[f"{nr['method']}@{nr['plant']}"]
 
 
 def test_the_committed_seed_sweep_at_each_config_seed_is_what_all_computes_today(cross_results):

@@ -2,7 +2,7 @@ $schema: https://json-schema.org/draft/2020-12/schema
 title: cross (method-by-plant) config
 type: object
 additionalProperties: false
-required: [seeds, recipes, p2, staircase, task_staircase, variants]
+required: [seeds, recipes, p2, staircase, task_staircase, p4_on_arm, variants]
 properties:
   seeds:
     type: array
@@ -48,6 +48,12 @@ properties:
           items: {type: number, minimum: 0, maximum: 1}
       hold_samples: {type: integer, minimum: 11}
       preposition_holds: {type: integer, minimum: 0}
+  p4_on_arm:
+    type: object
+    additionalProperties: false
+    required: [near_update_hz]
+    properties:
+      near_update_hz: {type: number, exclusiveMinimum: 0}
   variants:
     type: object
     additionalProperties:

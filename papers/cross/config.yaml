@@ -32,6 +32,10 @@ task_staircase:           # the task both task-space plants run (assumption): ti
                           # the targets are held to be measured (100: p4's 0.2 Hz step, which p2's loop cannot settle in)
   preposition_holds: 2    # untimed holds of the first target before the timed ones (p4's paths.preposition_steps)
 
+p4_on_arm:                # p4's method on p2's arm, fitted with p4's sensors (p4's noise and marker triangles)
+  near_update_hz: 0.33    # update rate on p2's near target: p4's own circle's (Sec. VI-A), a new IK and P0 and
+                          # the gains adjusted every 3 s (60 samples) of p2's 300 iterations (assumption, 0.2-0.5)
+
 variants:                 # one factor each, run through the cells it names at their config seeds (variants.md)
   sweep_hold_1:           # the low end of recipes.sweep_hold_samples: p1's sweep one command per motor sample
     changes: {cross: {recipes: {sweep_hold_samples: 1}}}

@@ -28,21 +28,18 @@ from common.notebook import results_dir, show_figure, show_table
 from common.recording import read_scalars
 from common.simulate import Trajectory
 from common.tables import read_table
-from papers.cross.registry import CELLS, NOT_APPLICABLE, NOT_RUN
+from papers.cross.registry import CELLS, NOT_APPLICABLE
 
 RES = results_dir("cross")
 
 # %% [markdown]
 # ## The cells
-# Every method runs on every plant of its family, except where it needs a model the plant does not have
-# or where its wiring to that plant is not built yet:
+# Every method runs on every plant of its family, except where it needs a model the plant does not have:
 
 # %%
 print(len(CELLS), "cells:", ", ".join(CELLS))
 for cell, reason in NOT_APPLICABLE.items():
     print(f"not applicable: {cell}: {reason}")
-for cell, reason in NOT_RUN.items():
-    print(f"not run: {cell}: {reason}")
 
 # %% [markdown]
 # ## Every method's response (config seeds)

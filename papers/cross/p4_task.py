@@ -4,10 +4,7 @@ pressure network's nominal P0 of least variation (Sec. IV-B) and the Jacobian-tu
 measured lengths (eqs. 22-23), run as p4's ``PathTracker`` runs a path: one target per update step.
 
 It is built on p4's trunk, from p4's own recipe (``experiments.factorial_data``, Table 1's separate-learning
-size sweep and final networks, the two LM networks). p2's arm has no cell of p4's method yet: its
-constant-curvature sections are tendon-driven (eq. (2)'s bellows geometry would be the arm's tendon
-geometry instead), NN_1 is trained on a hub marker the arm's camera does not have, and the cascaded PI
-closes its loop on measured actuator lengths, which the arm's servos do not report beside their goals.
+size sweep and final networks, the two LM networks); on p2's arm the same method is ``p4_arm``'s.
 """
 
 from __future__ import annotations

@@ -48,6 +48,13 @@ assumptions:
     low_reason: "1 s on the motor, twice its settling: the level is reached before the next"
     high_reason: "6 s on the motor; on p1, 60 commands at one angle: longer holds only weight the steady
       state more"
+  - id: p4_on_arm_near_update
+    key: p4_on_arm.near_update_hz
+    value: 0.33
+    range: [0.2, 0.5]
+    low_reason: "p4's slowest update rate (Sec. VI-A: 0.2 Hz), 5 s a step: three steps in p2's 300 iterations"
+    high_reason: "p4's fastest (0.5 Hz), 2 s a step: the arm's 2.5 Hz mode rings for about 1.6 s after a step
+      of the goals (damping 0.08), so a faster rate adjusts the gains on an arm still swinging"
 
 claims:
   - id: p2_fuzzy_pid_beats_tf_on_motor
@@ -115,3 +122,10 @@ claims:
       stairs: {table: method_by_plant, row: p4_hybrid_pi@p4_trunk, column: stairs_tip_error_mean_mm}
     holds_if: "stairs <= 3.2"
     margin: "3.2 - stairs"
+  - id: p4_hybrid_pi_beats_p2_on_its_arm
+    text: "Does p4's method, with p4's sensors fitted, reach the arm's targets better than the arm's own method? p4's hybrid IK and cascaded PI against p2's NARX and fuzzy PID on the arm's staircase (mean tip error at the end of each hold)"
+    uses:
+      hybrid: {table: method_by_plant, row: p4_hybrid_pi@p2_tendon_arm, column: stairs_tip_error_mean_mm}
+      fuzzy_pid: {table: method_by_plant, row: p2_fuzzy_pid@p2_tendon_arm, column: stairs_tip_error_mean_mm}
+    holds_if: "hybrid < fuzzy_pid"
+    margin: "fuzzy_pid - hybrid"

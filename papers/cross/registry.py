@@ -58,21 +58,11 @@ def not_applicable(method: str, plant: str) -> str:
     return ""
 
 
-def not_run(method: str, plant: str) -> str:
-    """Why ``method``, which applies to ``plant``, has no run there yet ('' where it has)."""
-    if (method, plant) == ("p4_hybrid_pi", "p2_tendon_arm"):
-        return ("not built: p4's IK would need the arm's tendon geometry in place of eq. (2)'s bellows, NN_1 "
-                "a hub marker the arm's camera lacks, and the cascaded PI a measured actuator length the "
-                "servos do not report beside their goals")  # fmt: skip
-    return ""
-
-
 #: each family's (method, plant) pairs, "method@plant"
 PAIRS = tuple(f"{m}@{p}" for spec in FAMILIES.values() for p in spec["plants"] for m in spec["methods"])
-#: every pair that runs; the others are in NOT_APPLICABLE or NOT_RUN with the reason
-CELLS = tuple(c for c in PAIRS if not not_applicable(*c.split("@")) and not not_run(*c.split("@")))
+#: every pair that runs; the others are in NOT_APPLICABLE with the reason
+CELLS = tuple(c for c in PAIRS if not not_applicable(*c.split("@")))
 NOT_APPLICABLE = {c: not_applicable(*c.split("@")) for c in PAIRS if not_applicable(*c.split("@"))}
-NOT_RUN = {c: not_run(*c.split("@")) for c in PAIRS if not_run(*c.split("@"))}
 #: each family's cells
 FAMILY_CELLS = {f: tuple(c for c in CELLS if c.split("@")[1] in spec["plants"])
                 for f, spec in FAMILIES.items()}  # fmt: skip

@@ -10,7 +10,7 @@ import math
 from pathlib import Path
 
 from common.seeds import claim_holds, claim_margin, margin_verdict, mean_interval
-from papers.cross.registry import NOT_APPLICABLE, NOT_RUN, OWN_RIG, PLANTS
+from papers.cross.registry import NOT_APPLICABLE, OWN_RIG, PLANTS
 
 
 def cell_name(method: str, plant: str) -> str:
@@ -91,12 +91,11 @@ def metric_rows(cells: dict[str, dict], published: dict, config_seeds: dict[str,
                 "own_paper_on_own_rig": published_value(published, *own) if own else nan,
                 "note": at_config["failure"],
             })  # fmt: skip
-    for label, pairs in (("(not applicable)", NOT_APPLICABLE), ("(not run)", NOT_RUN)):
-        for name, reason in pairs.items():
-            method, plant = name.split("@")
-            rows.append({"plant": plant, "method": method, "metric": label,
-                         "config_seed": config_seeds[plant], "value": nan, "own_paper_on_own_rig": nan,
-                         "note": reason})  # fmt: skip
+    for name, reason in NOT_APPLICABLE.items():
+        method, plant = name.split("@")
+        rows.append({"plant": plant, "method": method, "metric": "(not applicable)",
+                     "config_seed": config_seeds[plant], "value": nan, "own_paper_on_own_rig": nan,
+                     "note": reason})  # fmt: skip
     return _by_plant(rows)
 
 

@@ -12,8 +12,8 @@ import numpy as np
 
 from common.simulate import Trajectory
 from common.workflow import rng_for
-from papers.cross import p2_task, p4_task, siso, task_space
-from papers.cross.registry import METHODS, not_run
+from papers.cross import p2_task, p4_arm, p4_task, siso, task_space
+from papers.cross.registry import METHODS
 from papers.p2_narx_fuzzy import experiments as p2
 from papers.p4_bcm_hybrid import experiments as p4
 
@@ -49,7 +49,7 @@ def staircase_schedule(targets: np.ndarray, stairs: dict) -> tuple[np.ndarray, i
 
 def timed_tips(traj: Trajectory, step: int, pre: int, count: int) -> np.ndarray:
     """The measured tip at the end of each timed step (after its last command), the untimed ones skipped."""
-    return traj.y[step::step, :3][pre : pre + count]
+    return traj.y[step::step, -3:][pre : pre + count]
 
 
 def p2_runs(plant: task_space.TaskPlant, p2cfg: dict, targets: np.ndarray, stairs: dict):
@@ -74,15 +74,24 @@ def p2_runs(plant: task_space.TaskPlant, p2cfg: dict, targets: np.ndarray, stair
     return measured, {plant.task: own, "staircase": stairs_run}
 
 
-def p4_runs(plant: task_space.TaskPlant, targets: np.ndarray, stairs: dict, models=None):
-    """p4's hybrid IK and cascaded PI on its trunk: ({}, {task: (run, metrics)}); ``models``: p4's own
-    trained networks (at p4's config seed), else trained by p4's recipe."""
-    nets = p4_task.networks(plant.cfg, models)
-    metrics, traj = p4_task.circle(plant, nets)
+def p4_runs(plant: task_space.TaskPlant, p4cfg: dict, cross: dict, targets: np.ndarray, models=None):
+    """p4's hybrid IK and cascaded PI on ``plant``: (what the identification measured, {task: (run,
+    metrics)}). On its trunk p4's own networks (``models``, at p4's config seed) or trained by p4's recipe;
+    on p2's arm with p4's sensors, trained by p4's recipe on the arm (``p4_arm``)."""
+    stairs = cross["task_staircase"]
     hold, pre = int(stairs["hold_samples"]), int(stairs["preposition_holds"])
-    tips, stairs_traj = p4_task.staircase(plant, nets, targets, hold, pre)
-    return {}, {plant.task: (traj, metrics),
-                "staircase": (stairs_traj, task_space.staircase_metrics(tips, targets))}  # fmt: skip
+    if plant.paper == "p4_bcm_hybrid":
+        nets = p4_task.networks(plant.cfg, models)
+        metrics, traj = p4_task.circle(plant, nets)
+        tips, stairs_traj = p4_task.staircase(plant, nets, targets, hold, pre)
+        measured = {}
+    else:
+        nets, measured = p4_arm.networks(plant, p4cfg)
+        n = int(1.0 / cross["p4_on_arm"]["near_update_hz"] / plant.dt + 1e-9)  # as p4's run_path counts it
+        metrics, traj = p4_arm.near(plant, p4cfg, nets, n)
+        tips, stairs_traj = p4_arm.staircase(plant, p4cfg, nets, targets, hold, pre)
+    return measured, {plant.task: (traj, metrics),
+                      "staircase": (stairs_traj, task_space.staircase_metrics(tips, targets))}  # fmt: skip
 
 
 def run_cell(method_name: str, plant_name: str, paper_cfgs: dict, cross: dict, seed: int,
@@ -90,19 +99,16 @@ def run_cell(method_name: str, plant_name: str, paper_cfgs: dict, cross: dict, s
     """The cell at ``seed``: {"metrics": {...}, "runs": {task: Trajectory}, "failure": ''} (as
     ``cells.run_cell``); ``models``: the directory of p4's own networks, for p4's method on its trunk at
     p4's config seed."""
-    reason = not_run(method_name, plant_name)
-    if reason:
-        raise ValueError(f"{method_name} has no run on {plant_name}: {reason}")
     plant = task_space.build_plant(plant_name, paper_cfgs, seed)
     stairs = cross["task_staircase"]
     targets = task_space.staircase_targets(plant, stairs)
     method = METHODS[method_name]
+    cfg = {**paper_cfgs[method.paper], "seed": plant.cfg["seed"]}  # the method's config at the plant's seed
     try:
         if method.paper == "p2_narx_fuzzy":
-            cfg = {**paper_cfgs[method.paper], "seed": plant.cfg["seed"]}
             measured, runs = p2_runs(plant, cfg, targets, stairs)
         else:
-            measured, runs = p4_runs(plant, targets, stairs, models)
+            measured, runs = p4_runs(plant, cfg, cross, targets, models)
     except siso.IdentificationFailure as e:
         return {"metrics": e.measured, "runs": {}, "failure": f"identification: {e}"}
     metrics = dict(measured)
