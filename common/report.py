@@ -133,7 +133,7 @@ def cross_section(results_dir: Path, readme: str, figures: list[str], sweep_hash
     ]
     cells = []
     for r in rows:
-        if r["metric"] in (*CROSS_HEADLINES.get(r["plant"], ()), "(not applicable)", "(not run)"):
+        if r["metric"] in (*CROSS_HEADLINES.get(r["plant"], ()), "(not applicable)"):
             s = over.get((r["plant"], r["method"], r["metric"]))
             seeds = f"{s['seed_mean']} [{s['ci95_low']}, {s['ci95_high']}]" if s else ""
             own = "" if r["own_paper_on_own_rig"] == "nan" else r["own_paper_on_own_rig"]

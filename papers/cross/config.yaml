@@ -66,3 +66,6 @@ variants:                 # one factor each, run through the cells it names at t
           inputs: [[0.55, 0.45, 0.45, 0.55, 0.45, 0.45], [0.45, 0.55, 0.45, 0.45, 0.55, 0.45],
                    [0.45, 0.45, 0.55, 0.5, 0.5, 0.5]]
     cells: [p2_fuzzy_pid@p2_tendon_arm, p4_hybrid_pi@p4_trunk]
+  p2_arm_mode_damped:     # p2's arm with its first bending mode damped four times as much (0.08 -> 0.32): does the
+    changes: {p2_narx_fuzzy: {plant: {mode_damping: 0.32}}}  # arm's ringing make p4's method overshoot the near target?
+    cells: [p4_hybrid_pi@p2_tendon_arm]

@@ -267,7 +267,9 @@ def near(plant: TaskPlant, p4cfg: dict, nets: dict, n: int):
     (p2's home goals, all equal, leave it as straight), a new update step every ``n`` samples; p2's metrics
     of the measured tip (``experiments.response_metrics``), and the tip error split in two: the arm's tip
     at the last step's desired lengths (its constant-curvature model, ``tendon_arcs``) from the target,
-    the IK's share, and the largest gap between the true and the desired lengths at the end, the PI's."""
+    the IK's share, and the largest gap between the true and the desired lengths at the end, the PI's;
+    and the update steps whose P0 of least variation found no goals in range (``NominalPressures.feasible``:
+    the step then starts from the previous goals, for eq. 11 to bring into range)."""
     c = plant.cfg["control"]
     target = p2.target_of(plant.cfg, "near")
     ctl = tracker(plant, p4cfg, nets, n)
@@ -277,7 +279,8 @@ def near(plant: TaskPlant, p4cfg: dict, nets: dict, n: int):
     arc1, arc2 = tendon_arcs(desired, ctl.tracker.ik.d)
     ik_tip = arm_tips(arc1[None], arc2[None])[0] + ctl.base
     split = {"ik_tip_error_mm": float(np.linalg.norm(ik_tip - target)),
-             "length_error_max_mm": float(np.abs(traj.extras["lengths_mm"][-1] - desired).max())}  # fmt: skip
+             "length_error_max_mm": float(np.abs(traj.extras["lengths_mm"][-1] - desired).max()),
+             "p0_out_of_range_steps": int(np.sum(~np.array(ctl.tracker.p0_feasible)))}  # fmt: skip
     return p2.response_metrics(replace(traj, y=traj.y[:, -3:]), c["settle_band_mm"]) | split, traj
 
 

@@ -187,13 +187,16 @@ def claim_rows(
     return rows
 
 
-#: the metrics the variants table shows per cell: the plant's own headline number and the staircase's
+#: the metrics the variants table shows per cell: the plant's own headline number and the staircase's, and
+#: what a variant isolates (the relay's swing, the near target's overshoot, the IK's share of the error)
 VARIANT_METRICS = (
     "relay_output_amplitude_pct",
     "relay_axes_with_cycle",
     "mean_abs_error_rad",
     "rmse_rpm",
     "settling_iterations",
+    "x_overshoot_pct",
+    "ik_tip_error_mm",
     "tip_error_mean_mm",
     "stairs_mean_abs_error_pct",
     "stairs_tip_error_mean_mm",
