@@ -153,6 +153,18 @@ def test_pulling_a_proximal_tendon_bends_the_arm_towards_it(cfg):
     assert arm.tip()[2] < straight[2]
 
 
+def test_holding_a_goal_moves_the_arm_as_stepping_it_does(cfg):
+    stepped, held = make_plant(cfg["plant"]), make_plant(cfg["plant"])
+    for arm in (stepped, held):
+        arm.reset(np.random.default_rng(0))
+    for goal in ([90.0, 0.0, 30.0, 0.0, 60.0, 0.0], [10.0, 70.0, 0.0, 40.0, 0.0, 90.0]):
+        for _ in range(60):
+            stepped.step(goal)
+        held.hold(goal, 60)
+        np.testing.assert_array_equal(held.mode, stepped.mode)  # bit for bit: the same arithmetic
+        np.testing.assert_array_equal(held.q, stepped.q)
+
+
 def test_narx_regressors_have_18_inputs():
     q, x = np.arange(60.0).reshape(10, 6), np.arange(30.0).reshape(10, 3)
     phi, target = regressors(q, x)  # the text's: current and previous input

@@ -11,12 +11,14 @@
 # ---
 
 # %% [markdown]
-# # Method by plant: each SISO method on every SISO plant
+# # Method by plant: each method on every plant of its family
 #
-# This notebook walks through what `snakemake cross_all` produced: p1's K-MPC, NN inverse and Method 1,
-# p3's Koopman_1-3 and TF MPCs and p2's NARX + fuzzy PID, each identified on p1's slack-wire manipulator
-# and on p3's DC motor by its own paper's recipe, then run on the plant's own task and on the staircase both
-# plants share. It reads `results/` only; run the workflow first (`bash run.sh reproduce cross_all`); the
+# This notebook walks through what `snakemake cross_all` produced. The SISO family: p1's K-MPC, NN inverse
+# and Method 1, p3's Koopman_1-3 and TF MPCs and p2's NARX + fuzzy PID, each identified on p1's slack-wire
+# manipulator and on p3's DC motor by its own paper's recipe, then run on the plant's own task and on the
+# staircase both plants share. The task-space family: p2's NARX + fuzzy PID and p4's hybrid IK + cascaded
+# PI on p2's tendon arm and p4's trunk, on each plant's own task and a staircase of tip targets. It reads
+# `results/` only; run the workflow first (`bash run.sh reproduce cross_all`); the
 # seed sweep's tables (over the ten seeds) are committed, built by `bash run.sh sweep cross`.
 
 # %%
@@ -110,3 +112,19 @@ scalars = read_scalars(RES / "recordings" / "p3_koopman_3@p1_slack_wire.rrd")
 print("recorded series:", sorted(scalars))
 cell = json.loads((RES / "cells" / "p3_koopman_3@p1_slack_wire.json").read_text())
 print("seeds run:", sorted(cell["seeds"], key=int))
+
+# %% [markdown]
+# ## A method on a rig fitted with its paper's sensors: p4's method on p2's arm
+# p4's cascaded PI closes its loop on the actuators' lengths and NN_1 learns postures from marker
+# triangles, so the arm is fitted with p4's tendon potentiometers and markers. On p2's near target the
+# tip's error at the end splits into the IK's share (the arm's tip at the desired lengths) and the PI's
+# (the lengths it leaves unreached):
+
+# %%
+cell_file = RES / "cells" / "p4_hybrid_pi@p2_tendon_arm.json"
+seed, at_seed = next(iter(json.loads(cell_file.read_text())["seeds"].items()))
+m = at_seed["metrics"]
+run = Trajectory.load(RES / "runs" / "p4_hybrid_pi@p2_tendon_arm" / "own_task.npz")
+end_error = np.linalg.norm(run.y[-1, -3:] - run.r[-1, :3])
+print(f"seed {seed}: the measured tip ends {end_error:.2f} mm from the target; the IK's share")
+print(f"  {m['ik_tip_error_mm']:.2f} mm, the lengths within {m['length_error_max_mm']:.3f} mm of the desired")

@@ -140,9 +140,7 @@ class InstrumentedArm:
 
     def hold(self, goals, samples: int) -> np.ndarray:
         """``goals`` held for ``samples`` samples; the sensors read at the end."""
-        goals = saturate(np.asarray(goals, float), self.goal_max)[0]
-        for _ in range(int(samples)):
-            self.arm.step(goals)
+        self.arm.hold(saturate(np.asarray(goals, float), self.goal_max)[0], samples)
         return self._measure()
 
     def lengths(self) -> np.ndarray:

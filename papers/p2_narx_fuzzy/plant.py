@@ -125,6 +125,7 @@ class TendonArm:
         self.q = np.zeros(6)  # servo positions [deg]
         self.mode = np.zeros(8)
         self.mode[:4] = self.equilibrium_bend(self.q)
+        self._settled_q, self._settled_bend = None, None
         return self._measure()
 
     def equilibrium_bend(self, q: np.ndarray) -> np.ndarray:
@@ -166,10 +167,23 @@ class TendonArm:
         return self.tip() + self.rng.normal(0.0, self.p.camera_noise_mm, 3)
 
     def step(self, goal) -> np.ndarray:
-        self._servo_move(goal)
-        target = self.equilibrium_bend(self.q)
-        self.mode = self._Ad @ self.mode + self._Bd @ target
+        self._advance(goal)
         return self._measure()
+
+    def hold(self, goal, samples: int) -> np.ndarray:
+        """``goal`` held for ``samples`` samples and the cameras read once, at the end: the arm moves as
+        under ``samples`` calls of ``step``, whose cameras' noise draws it skips."""
+        for _ in range(int(samples)):
+            self._advance(goal)
+        return self._measure()
+
+    def _advance(self, goal) -> None:
+        """One sample: the servos move towards ``goal``, the mode towards the equilibrium of their positions
+        (solved again only where they moved: the same positions give the same bend)."""
+        self._servo_move(goal)
+        if self._settled_q is None or not np.array_equal(self.q, self._settled_q):
+            self._settled_q, self._settled_bend = self.q.copy(), self.equilibrium_bend(self.q)
+        self.mode = self._Ad @ self.mode + self._Bd @ self._settled_bend
 
     @property
     def true_state(self) -> dict[str, np.ndarray]:
