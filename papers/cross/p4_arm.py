@@ -4,10 +4,10 @@ measured actuator lengths (eqs. 12-15, 22-23), identified on the arm by p4's rec
 
 p4's method reads two sensors its rig has: wire potentiometers along the actuators (the lengths, every
 sample) and the OptiTrack's three rigid bodies on the base, the hub and the tip (the postures NN_1 learns,
-and the tip). p2's arm has a camera on the tip only; the study fits it with p4's sensors, at p4's noise
-(each an assumption of the study, ``published.yaml``): a potentiometer along each tendon's route, and p4's
-marker triangles on the base, the middle spacer and the tip. Both are read from the arm's own state (its
-bends), through its own constant-curvature geometry.
+and the tip). p2's arm has a camera on the tip only; the study fits it with p4's sensors at p4's own values
+(its config's ``length_noise_mm``, ``marker_radius_mm``, ``marker_error_mm``): a potentiometer along each
+tendon's route, and p4's marker triangles on the base, the middle spacer and the tip. Both are read from
+the arm's own state (its bends), through its own constant-curvature geometry.
 
 The arm's constant-curvature model is p4's with the tendon routing of p2's Sec. 2: a tendon at angle psi
 and radius d is shortened by d theta cos(beta - psi) over every section it runs through, which for one
@@ -135,13 +135,17 @@ class InstrumentedArm:
         return self._measure()
 
     def step(self, goals) -> np.ndarray:
-        self.arm.step(saturate(np.asarray(goals, float), self.goal_max)[0])
+        self.arm.step(self._in_range(goals))
         return self._measure()
 
     def hold(self, goals, samples: int) -> np.ndarray:
         """``goals`` held for ``samples`` samples; the sensors read at the end."""
-        self.arm.hold(saturate(np.asarray(goals, float), self.goal_max)[0], samples)
+        self.arm.hold(self._in_range(goals), samples)
         return self._measure()
+
+    def _in_range(self, goals) -> np.ndarray:
+        """The goals eq. (11) brings into [0, goal_max]."""
+        return saturate(np.asarray(goals, float), self.goal_max)[0]
 
     def lengths(self) -> np.ndarray:
         return tendon_lengths(*arcs_of_bends(self.arm.mode[:4], self.L), self.d)

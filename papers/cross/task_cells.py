@@ -18,12 +18,17 @@ from papers.p2_narx_fuzzy import experiments as p2
 from papers.p4_bcm_hybrid import experiments as p4
 
 
+def samples_per_step(update_hz: float, dt: float) -> int:
+    """Samples per update step at ``update_hz``, as p4's ``run_path`` counts them (3 s at "0.33 Hz")."""
+    return int(1.0 / update_hz / dt + 1e-9)
+
+
 def circle_reference(p4cfg: dict) -> tuple[np.ndarray, int, int]:
     """p4's own task for a controller that tracks tip targets: Sec. VI-A's circle, each point one update
     step at 0.33 Hz (as p4's ``run_path`` counts it) after p4's untimed steps at the first point; (the
     reference, samples per step, untimed steps)."""
     targets = p4.circle_path(p4cfg)["targets"]
-    n = int(1.0 / p4_task.OWN_RUN[1] / p4cfg["plant"]["sample_time_s"] + 1e-9)
+    n = samples_per_step(p4_task.OWN_RUN[1], p4cfg["plant"]["sample_time_s"])
     pre = p4cfg["paths"]["preposition_steps"]
     return task_space.staircase_reference(targets, n, pre), n, pre
 
@@ -87,7 +92,7 @@ def p4_runs(plant: task_space.TaskPlant, p4cfg: dict, cross: dict, targets: np.n
         measured = {}
     else:
         nets, measured = p4_arm.networks(plant, p4cfg)
-        n = int(1.0 / cross["p4_on_arm"]["near_update_hz"] / plant.dt + 1e-9)  # as p4's run_path counts it
+        n = samples_per_step(cross["p4_on_arm"]["near_update_hz"], plant.dt)
         metrics, traj = p4_arm.near(plant, p4cfg, nets, n)
         tips, stairs_traj = p4_arm.staircase(plant, p4cfg, nets, targets, hold, pre)
     return measured, {plant.task: (traj, metrics),

@@ -124,8 +124,8 @@ class TendonArm:
         self.rng = rng
         self.q = np.zeros(6)  # servo positions [deg]
         self.mode = np.zeros(8)
-        self.mode[:4] = self.equilibrium_bend(self.q)
-        self._settled_q, self._settled_bend = None, None
+        self._settled_q, self._settled_bend = self.q.copy(), self.equilibrium_bend(self.q)
+        self.mode[:4] = self._settled_bend
         return self._measure()
 
     def equilibrium_bend(self, q: np.ndarray) -> np.ndarray:
@@ -181,7 +181,7 @@ class TendonArm:
         """One sample: the servos move towards ``goal``, the mode towards the equilibrium of their positions
         (solved again only where they moved: the same positions give the same bend)."""
         self._servo_move(goal)
-        if self._settled_q is None or not np.array_equal(self.q, self._settled_q):
+        if not np.array_equal(self.q, self._settled_q):
             self._settled_q, self._settled_bend = self.q.copy(), self.equilibrium_bend(self.q)
         self.mode = self._Ad @ self.mode + self._Bd @ self._settled_bend
 
