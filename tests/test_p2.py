@@ -157,12 +157,18 @@ def test_holding_a_goal_moves_the_arm_as_stepping_it_does(cfg):
     stepped, held = make_plant(cfg["plant"]), make_plant(cfg["plant"])
     for arm in (stepped, held):
         arm.reset(np.random.default_rng(0))
-    for goal in ([90.0, 0.0, 30.0, 0.0, 60.0, 0.0], [10.0, 70.0, 0.0, 40.0, 0.0, 90.0]):
-        for _ in range(60):
+    goals = (
+        [90.0, 0.0, 30.0, 0.0, 60.0, 0.0],
+        [10.0, 70.0, 0.0, 40.0, 0.0, 90.0],
+        [50.0, 0.0, 0.0, 0.0, 0.0, 5.0],
+    )
+    for goal, samples in zip(goals, (60, 5, 400), strict=True):  # moving, barely moved, long settled
+        for _ in range(samples):
             stepped.step(goal)
-        held.hold(goal, 60)
+        held.hold(goal, samples)
         np.testing.assert_array_equal(held.mode, stepped.mode)  # bit for bit: the same arithmetic
         np.testing.assert_array_equal(held.q, stepped.q)
+    np.testing.assert_allclose(held.q, goals[-1], atol=1.0)  # the long hold's servos did settle
 
 
 def test_narx_regressors_have_18_inputs():

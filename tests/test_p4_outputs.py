@@ -73,3 +73,28 @@ def test_the_double_circles_first_circle_lies_inside_the_sampled_workspace(resul
     assert ex.inside_workspace(shrunk, tips, c["workspace_band_mm"], c["workspace_sector_deg"]).all()
     outside = ~ex.inside_workspace(second, tips, c["workspace_band_mm"], c["workspace_sector_deg"])
     assert outside[1:-1].all()  # all but its two ends at the touching point
+
+
+def test_the_sway_ablation_measures_the_same_run_with_the_other_sway(results, repo):
+    """ablation base_motion takes the sway out of the main run (``ablations.with_sway``) instead of running
+    the loop again: the sway must not enter the loop. A short Lissajous run with the sway stiffened, drawing
+    the same noise, must then be the main-configuration run with its tips moved by the two sways' difference."""
+    from common.config import load_paper_config
+    from papers.p4_bcm_hybrid import ablations
+    from papers.p4_bcm_hybrid import experiments as ex
+
+    cfg = load_paper_config(repo / "papers" / "p4_bcm_hybrid", None)
+    nets = ex.load_networks(results / "models")
+    path = ex.lissajous_path(cfg, np.load(results / "data" / "factorial.npz")["tip"])
+    path = {k: v[:6] for k, v in path.items()}  # the first six points, where the base accelerates
+    stiff = {**cfg, "plant": {**cfg["plant"], **ablations.SWAY_SETTINGS["no_sway"]}}
+    runs = {}
+    for name, c in (("configured", cfg), ("no_sway", stiff)):
+        run, traj = ex.run_path(c, nets, path, 0.5, True, "same_noise")
+        runs[name] = {**run, "sway_mm": traj.extras["sway_mm"]}
+    np.testing.assert_allclose(runs["no_sway"]["lengths"], runs["configured"]["lengths"], rtol=0, atol=1e-9)
+    swapped = ablations.with_sway(runs["configured"], stiff["plant"])
+    moved = np.abs(runs["configured"]["tips"] - runs["no_sway"]["tips"]).max()
+    assert moved > 1e-3  # the sway does move the measured tip
+    np.testing.assert_allclose(swapped["tips"], runs["no_sway"]["tips"], rtol=0, atol=1e-9)
+    np.testing.assert_allclose(swapped["sway_mm"], runs["no_sway"]["sway_mm"], rtol=0, atol=1e-12)

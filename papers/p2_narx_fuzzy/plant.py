@@ -172,9 +172,19 @@ class TendonArm:
 
     def hold(self, goal, samples: int) -> np.ndarray:
         """``goal`` held for ``samples`` samples and the cameras read once, at the end: the arm moves as
-        under ``samples`` calls of ``step``, whose cameras' noise draws it skips."""
-        for _ in range(int(samples)):
+        under ``samples`` calls of ``step``, whose cameras' noise draws it skips. Once a sample leaves the
+        servos where they were, every later one does too (the same goal and positions give the same
+        move), so from there only the mode moves, towards the same bend: the same arithmetic."""
+        left = int(samples)
+        while left > 0:
+            before = self.q
             self._advance(goal)
+            left -= 1
+            if np.array_equal(self.q, before):
+                break
+        pull = self._Bd @ self._settled_bend  # what _advance adds every sample with the servos still
+        for _ in range(left):
+            self.mode = self._Ad @ self.mode + pull
         return self._measure()
 
     def _advance(self, goal) -> None:

@@ -9,7 +9,7 @@ import numpy as np
 
 from papers.p4_bcm_hybrid import experiments as ex
 from papers.p4_bcm_hybrid.control import GAIN_RULES, POSTURE_SELECTIONS
-from papers.p4_bcm_hybrid.plant import make_plant
+from papers.p4_bcm_hybrid.plant import base_and_sway_model, make_plant
 from papers.p4_bcm_hybrid.registry import NETWORKS, RUNS
 
 CIRCLE_HZ = 0.33
@@ -140,24 +140,60 @@ def error_measures(cfg: dict, nets: dict, validation: dict, table2_run: dict, pa
 SWAY_SETTINGS = {"configured": {}, "no_sway": {"sway_frequency_hz": 50.0}}
 
 
-def base_motion(cfg: dict, nets: dict, main: dict) -> list[dict]:
+def steps_per_update(run: dict, dt: float) -> int:
+    """The control periods of one update step of a path run sampled every ``dt``."""
+    return int(round(float(run["step_s"]) / dt))
+
+
+def base_commands(run: dict, dt: float) -> np.ndarray:
+    """The base's (x, y) command of every control period of a path run (``run_path``: each point, the
+    first repeated over the untimed preposition steps, held for one update step)."""
+    n = steps_per_update(run, dt)
+    base = np.asarray(run["base"], float)
+    return np.repeat(np.vstack([np.repeat(base[:1], int(run["preposition_steps"]), axis=0), base]), n, axis=0)
+
+
+def sway_under(plant_cfg: dict, commands: np.ndarray) -> np.ndarray:
+    """The tip's sway (x, y) [mm] after each control period (the state before the first included) of the
+    base and sway model (``plant.base_and_sway_model``: x+ = Ad x + Bd c, from rest) under ``commands``."""
+    trunk = make_plant(plant_cfg)
+    Ad, Bd = base_and_sway_model(trunk.p, trunk.dt)
+    state, sway = np.zeros((4, 2)), [np.zeros(2)]
+    for c in commands:
+        state = Ad @ state + np.outer(Bd, c)
+        sway.append(state[2].copy())
+    return np.array(sway)
+
+
+def with_sway(run: dict, plant_cfg: dict) -> dict:
+    """The path run ``run`` with the tip's sway of the ``plant_cfg`` model in place of its own: the sway
+    does not enter the loop (the PI closes on the bellows' lengths and the IK on the target; the OptiTrack
+    only measures the tip, whose rigid body the sway displaces in x, y), so the same run, the same sensor
+    noise included, measures the tips moved by the difference of the two sways at each update step's end
+    (tested against a run of the loop)."""
+    n = steps_per_update(run, plant_cfg["sample_time_s"])
+    sway = sway_under(plant_cfg, base_commands(run, plant_cfg["sample_time_s"]))
+    ends = n * (int(run["preposition_steps"]) + np.arange(1, len(run["tips"]) + 1))
+    tips = np.array(run["tips"], float)
+    tips[:, :2] += sway[ends] - np.asarray(run["sway_mm"])[ends]
+    return {**run, "tips": tips, "sway_mm": sway}
+
+
+def base_motion(cfg: dict, main: dict) -> list[dict]:
     """Item 6: the Lissajous, whose base moves most (Sec. VI-C blames its errors on the base's
     acceleration), closed loop at both update rates, with the tip's sway mode (the main runs, whose
-    ``sway_mm`` rule p4_path keeps) and without it."""
+    ``sway_mm`` rule p4_path keeps) and without it: the same runs, the sway of the stiffened mode in place
+    of the configured one's (``with_sway``), so that the sway is the only thing that changes."""
     rows = []
     for name, change in SWAY_SETTINGS.items():
         c = {**cfg, "plant": {**cfg["plant"], **change}}
-        path = ex.lissajous_path(c)
         for hz in (0.5, CIRCLE_HZ):
+            run = main[main_run_name("lissajous", True, hz)]
             if change:
-                run, traj = ex.run_path(c, nets, path, hz, True, f"sway_{name}_{hz}")
-                sway_mm = traj.extras["sway_mm"]
-            else:
-                run = main[main_run_name("lissajous", True, hz)]
-                sway_mm = run["sway_mm"]
+                run = with_sway(run, c["plant"])
             e = ex.path_errors(c, "lissajous", run)["lissajous"]
-            sway = np.linalg.norm(sway_mm, axis=1)
-            n = int(round(float(run["step_s"]) / c["plant"]["sample_time_s"]))
+            sway = np.linalg.norm(run["sway_mm"], axis=1)
+            n = steps_per_update(run, c["plant"]["sample_time_s"])
             rows.append({"row": f"{name}_{hz}", "update_hz": hz, "abs_e_mean": float(e.mean()),
                          "abs_e_max": float(e.max()), "sway_max_mm": float(sway.max()),
                          "sway_at_step_ends_max_mm": float(sway[n::n].max())})  # fmt: skip

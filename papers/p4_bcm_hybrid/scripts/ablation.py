@@ -22,7 +22,7 @@ def rows_for(smk, name: str, cfg: dict, nets: dict) -> list[dict]:
     if name == "gains":
         return ablations.gains(cfg, nets, main)
     if name == "base_motion":
-        return ablations.base_motion(cfg, nets, main)
+        return ablations.base_motion(cfg, main)
     paths = {
         r["row"]: {k: float(v) for k, v in r.items() if k not in ("row", "path", "part", "loop")}
         for r in read_table(smk.input.path_errors)
