@@ -266,3 +266,19 @@ def test_p0_selection_returns_the_in_range_solution_of_least_pressure_variation(
     free = cp.Variable(3)
     cp.Problem(cp.Minimize(cp.sum_squares(A @ free + b - reference)), [C @ free == d]).solve()
     assert np.max(A @ free.value + b) > 2.0  # the range is what moved the answer
+
+
+def test_batched_arcs_take_the_same_values_with_or_without_a_straight_row(rng):
+    """arcs_to_points and segment_frames compute only the bent case when no row is straight: a bent row's
+    arc and frame are the same, bit for bit, in a batch that has a straight row (the general case)."""
+    from papers.p4_bcm_hybrid.kinematics import arcs_to_points, segment_frames
+
+    points = np.vstack([rng.uniform(-40, 40, (5, 3)) + [0, 0, 100], [0.0, 0.0, 107.0]])
+    arcs = arcs_to_points(points)
+    np.testing.assert_array_equal(arcs_to_points(points[:5]), arcs[:5])
+    np.testing.assert_array_equal(arcs[5], [107.0, 0.0, 0.0])
+    R, p = segment_frames(arcs)
+    R_bent, p_bent = segment_frames(arcs[:5])
+    np.testing.assert_array_equal(R_bent, R[:5])
+    np.testing.assert_array_equal(p_bent, p[:5])
+    np.testing.assert_allclose(p, points, atol=1e-9)  # eq. (3) inverts arcs_to_points

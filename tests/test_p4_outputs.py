@@ -78,7 +78,7 @@ def test_the_double_circles_first_circle_lies_inside_the_sampled_workspace(resul
 def test_the_sway_ablation_measures_the_same_run_with_the_other_sway(results, repo):
     """ablation base_motion takes the sway out of the main run (``ablations.with_sway``) instead of running
     the loop again: the sway must not enter the loop. A short Lissajous run with the sway stiffened, drawing
-    the same noise, must then be the main-configuration run with its tips moved by the two sways' difference."""
+    the same noise, must then be the configured run with its tips moved by the two sways' difference."""
     from common.config import load_paper_config
     from papers.p4_bcm_hybrid import ablations
     from papers.p4_bcm_hybrid import experiments as ex

@@ -160,7 +160,7 @@ class InstrumentedArm:
 
     def _measure(self) -> np.ndarray:
         lengths = self.lengths() + self.rng.normal(0.0, self.length_noise, 6)
-        return np.r_[lengths, self.rigid_bodies()[2].mean(axis=0)]
+        return np.concatenate([lengths, self.rigid_bodies()[2].mean(axis=0)])
 
     @property
     def true_state(self) -> dict[str, np.ndarray]:

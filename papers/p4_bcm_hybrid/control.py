@@ -7,7 +7,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from common.nn import FittedNet, input_jacobian
-from papers.p4_bcm_hybrid.kinematics import arcs_to_points, bellow_lengths, compose_arcs, triple
+from papers.p4_bcm_hybrid.kinematics import arcs_to_points, bellow_lengths, compose_arcs, last_axis, triple
 from papers.p4_bcm_hybrid.networks import SigmoidNet
 
 
@@ -20,7 +20,7 @@ def arc_to_nn(arc: np.ndarray) -> np.ndarray:
 
 def nn_to_arc(v: np.ndarray) -> np.ndarray:
     s, bx, by = triple(v)
-    return np.stack([s, np.arctan2(by, bx), np.hypot(bx, by) / s], axis=-1)
+    return last_axis(s, np.arctan2(by, bx), np.hypot(bx, by) / s)
 
 
 POSTURE_SELECTIONS = ("network", "nearest_network", "nearest_previous")
@@ -105,7 +105,7 @@ class HybridIK:
         arc1 = nn_to_arc(self.nn2.predict(postures[:, :3]))
         arc2 = nn_to_arc(self.nn3.predict(postures[:, 3:]))
         lengths = np.hstack([bellow_lengths(arc1, self.d), bellow_lengths(arc2, self.d)])
-        excess = (lengths[:, :3].mean(1) + lengths[:, 3:].mean(1) - self.total_length) / 2.0
+        excess = (lengths[:, :3].sum(1) / 3 + lengths[:, 3:].sum(1) / 3 - self.total_length) / 2.0  # means
         return lengths - excess[:, None]
 
     def lengths(self, tip, previous=None) -> tuple[np.ndarray, np.ndarray]:
@@ -170,7 +170,7 @@ def least_variation_pressures(pressure_of, reach_of, x0, reference, p_max: float
         return 2.0 * dP.T @ (P - reference)
 
     reach = {"type": "eq", "fun": lambda x: at(x)[2], "jac": lambda x: at(x)[3]}
-    in_range = {"type": "ineq", "fun": lambda x: np.r_[at(x)[0], p_max - at(x)[0]],
+    in_range = {"type": "ineq", "fun": lambda x: np.concatenate([at(x)[0], p_max - at(x)[0]]),
                 "jac": lambda x: np.vstack([at(x)[1], -at(x)[1]])}  # fmt: skip
     from scipy.optimize import minimize  # here: most rules import this module without solving
 

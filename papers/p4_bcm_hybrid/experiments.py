@@ -360,7 +360,7 @@ class MobileTrunk:
         self.k += 1
         if self.k % self.tip_every == 0:
             self.tip = self.trunk.tip()
-        return np.r_[lengths, self.tip]
+        return np.concatenate([lengths, self.tip])
 
     @property
     def true_state(self) -> dict[str, np.ndarray]:
@@ -424,7 +424,7 @@ class PathTracker:
             self.p_hat = self.pi.step(l_a, self.p_hat)
         self.k += 1
         self.epsilon = saturate(self.p_hat, self.p_max)[1]  # what the valves apply: eqs. (10)-(11)
-        return np.r_[self.p_hat, base]
+        return np.concatenate([self.p_hat, base])
 
 
 def cascaded_pi(cfg: dict, nets: dict) -> CascadedPI:

@@ -3,6 +3,8 @@ piecewise-constant-curvature forward kinematics (eqs. 3-7)."""
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
 from common.kinematics import chained_backbone
@@ -17,6 +19,15 @@ def triple(values) -> tuple:
     return tuple(a.T) if a.ndim <= 2 else tuple(np.moveaxis(a, -1, 0))
 
 
+def last_axis(*columns) -> np.ndarray:
+    """The arrays (or scalars) ``columns`` side by side along a new last axis (``np.stack(columns,
+    axis=-1)``'s values, without its per-column copies)."""
+    out = np.empty(np.shape(columns[0]) + (len(columns),))
+    for i, column in enumerate(columns):
+        out[..., i] = column
+    return out
+
+
 def arc_parameters(lengths, d: float) -> np.ndarray:
     """Eq. (2): (s, beta, kappa) of a segment from its three bellow lengths; d = bellow offset (r_s)."""
     l1, l2, l3 = triple(lengths)
@@ -24,7 +35,7 @@ def arc_parameters(lengths, d: float) -> np.ndarray:
     beta = np.arctan2(np.sqrt(3.0) * (l3 - l2), l2 + l3 - 2.0 * l1)
     root = np.sqrt(np.maximum(l1**2 + l2**2 + l3**2 - l1 * l2 - l2 * l3 - l3 * l1, 0.0))
     kappa = 2.0 * root / ((l1 + l2 + l3) * d)
-    return np.stack([s, beta, kappa], axis=-1)
+    return last_axis(s, beta, kappa)
 
 
 def bellow_lengths(arc, d: float) -> np.ndarray:
@@ -80,6 +91,11 @@ def arcs_to_points(points) -> np.ndarray:
     rho = np.hypot(x, y)
     bent = rho >= 1e-9
     arcs = np.empty((len(x), 3))
+    if bent.all():  # the values the general case below selects, without computing the straight ones
+        arcs[:, 2] = 2.0 * rho / (rho**2 + z**2)
+        arcs[:, 0] = 2.0 * np.arctan2(rho, z) / arcs[:, 2]
+        arcs[:, 1] = np.arctan2(y, x)
+        return arcs
     arcs[:, 2] = np.where(bent, 2.0 * rho / (rho**2 + z**2), 0.0)
     arcs[:, 0] = np.where(bent, 2.0 * np.arctan2(rho, z) / np.where(bent, arcs[:, 2], 1.0),
                           np.linalg.norm(points, axis=1))  # fmt: skip
@@ -93,11 +109,14 @@ def segment_frames(arcs) -> tuple[np.ndarray, np.ndarray]:
     a = kappa * s
     cb, sb, ca, sa = np.cos(beta), np.sin(beta), np.cos(a), np.sin(a)
     bent = kappa > 1e-9
-    k = np.where(bent, kappa, 1.0)
     p = np.empty((len(s), 3))
-    p[:, 0] = np.where(bent, cb * (1 - ca) / k, cb * s * a / 2)
-    p[:, 1] = np.where(bent, sb * (1 - ca) / k, sb * s * a / 2)
-    p[:, 2] = np.where(bent, sa / k, s)
+    if bent.all():  # the values the general case below selects, without computing the straight ones
+        p[:, 0], p[:, 1], p[:, 2] = cb * (1 - ca) / kappa, sb * (1 - ca) / kappa, sa / kappa
+    else:
+        k = np.where(bent, kappa, 1.0)
+        p[:, 0] = np.where(bent, cb * (1 - ca) / k, cb * s * a / 2)
+        p[:, 1] = np.where(bent, sb * (1 - ca) / k, sb * s * a / 2)
+        p[:, 2] = np.where(bent, sa / k, s)
     R = np.empty((len(s), 3, 3))
     R[:, 0, 0], R[:, 0, 1], R[:, 0, 2] = ca * cb, -sb, sa * cb
     R[:, 1, 0], R[:, 1, 1], R[:, 1, 2] = ca * sb, cb, sa * sb
@@ -124,10 +143,18 @@ def compose_postures(x1, x2p) -> np.ndarray:
 MARKER_ANGLES = np.deg2rad([0.0, 120.0, 240.0])
 
 
+@functools.cache
+def _markers_in_body(radius: float) -> np.ndarray:
+    """The three markers (3, 3) in their body's frame, at ``radius`` (read-only: one array per radius)."""
+    local = np.column_stack([radius * np.cos(MARKER_ANGLES), radius * np.sin(MARKER_ANGLES), np.zeros(3)])
+    local.flags.writeable = False
+    return local
+
+
 def marker_positions(T, radius: float) -> np.ndarray:
     """The three markers (3, 3) of a rigid body fixed to the section with frame ``T`` (4x4)."""
-    local = np.column_stack([radius * np.cos(MARKER_ANGLES), radius * np.sin(MARKER_ANGLES), np.zeros(3)])
-    return local @ np.asarray(T)[:3, :3].T + np.asarray(T)[:3, 3]
+    T = np.asarray(T)
+    return _markers_in_body(float(radius)) @ T[:3, :3].T + T[:3, 3]
 
 
 def _dot(a, b) -> np.ndarray:

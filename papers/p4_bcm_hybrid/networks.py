@@ -13,16 +13,20 @@ from common.finite import require_finite
 from common.nn import MinMax
 
 
-def _sigmoid(z):
-    return 1.0 / (1.0 + np.exp(-z))
-
-
 def _sigmoid_inplace(z: np.ndarray) -> np.ndarray:
-    """``_sigmoid`` overwriting ``z`` (a temporary): the same operations in the same order."""
+    """The logistic 1 / (1 + exp(-z)) overwriting ``z`` (a temporary)."""
     np.negative(z, out=z)
     np.exp(z, out=z)
     z += 1.0
     return np.divide(1.0, z, out=z)
+
+
+def _with_bias(A: np.ndarray) -> np.ndarray:
+    """[A 1]: the constant input appended (the values ``np.hstack`` gives, without its temporaries)."""
+    out = np.empty((len(A), A.shape[1] + 1))
+    out[:, :-1] = A
+    out[:, -1] = 1.0
+    return out
 
 
 @dataclass
@@ -37,16 +41,15 @@ class SigmoidNet:
     y_map: MinMax
 
     def hidden(self, Xn: np.ndarray) -> np.ndarray:
-        return _sigmoid(np.hstack([Xn, np.ones((len(Xn), 1))]) @ self.W1)
+        return _sigmoid_inplace(_with_bias(Xn) @ self.W1)
 
     def forward_normalised(self, Xn: np.ndarray) -> np.ndarray:
-        H = self.hidden(Xn)
-        return np.hstack([H, np.ones((len(H), 1))]) @ self.W2
+        return _with_bias(self.hidden(Xn)) @ self.W2
 
     def predict(self, X: np.ndarray) -> np.ndarray:
         X = np.atleast_2d(np.asarray(X, float))
-        Y = self.y_map.inverse(np.clip(self.forward_normalised(self.x_map.forward(X)), -1.0, 1.0))
-        return Y
+        Y = self.forward_normalised(self.x_map.forward(X))
+        return self.y_map.inverse(np.minimum(np.maximum(Y, -1.0, out=Y), 1.0, out=Y))  # bounded to [-1, 1]
 
     def save(self, path: str | Path) -> None:
         """JSON at full precision, like every model of the project (``FittedNet.save``)."""
@@ -123,12 +126,13 @@ def train_separate_learning(
     eye_x = np.eye(Xa.shape[1])
     best, best_mse, history = None, np.inf, []
     for _ in range(iterations):
-        H = _sigmoid(Xa @ W1)
-        Ha = np.hstack([H, np.ones((len(H), 1))])
+        H = _sigmoid_inplace(Xa @ W1)
+        Ha = _with_bias(H)
         W2 = sl_output_weights(Ha, Tn, lam, output_change)
         net = SigmoidNet(W1.copy(), W2, x_map, y_map)
-        v = _mse(net, Xv, Tv)
-        history.append((_mse(net, Xn, Tn), v))
+        fit = float(np.mean((Ha @ W2 - Tn) ** 2))  # _mse(net, Xn, Tn): Xa is [Xn 1], H its hidden layer
+        v = _mse(net, Xv, Tv) if has_val else fit
+        history.append((fit, v))
         if v < best_mse:
             best, best_mse = net, v
         Wh, b2 = W2[:-1], W2[-1]

@@ -31,7 +31,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.linalg import expm
 
-from papers.p4_bcm_hybrid.kinematics import arc_parameters, forward, marker_positions
+from papers.p4_bcm_hybrid.kinematics import arc_parameters, forward, marker_positions, segment_transform
 
 
 @dataclass(frozen=True)
@@ -134,7 +134,7 @@ class PneumaticTrunk:
     def _update_shape(self, effective_bar: np.ndarray) -> None:
         p = self.p
         free = p.free_length_mm + p.extension_mm_per_bar * effective_bar
-        shortening = (free[:3].mean() + free[3:].mean() - p.total_length_mm) / 2.0  # the wire's pull
+        shortening = (free[:3].sum() / 3 + free[3:].sum() / 3 - p.total_length_mm) / 2.0  # the wire's pull
         self.lengths = free - max(shortening, 0.0)
         self.arcs = self.arcs_of_lengths(self.lengths)
 
@@ -152,12 +152,12 @@ class PneumaticTrunk:
         out = []
         base = np.eye(4)
         for s, beta, kappa in arcs:
-            fk = forward([(s, beta, kappa), (1e-9, 0.0, 0.0)], base)
-            lean = (fk["x1"] - base[:3, 3])[:2] @ base[:2, :2]  # horizontal offset in the segment's frame
+            head = base @ segment_transform((s, beta, kappa))  # the segment's head frame (eq. 3)
+            lean = (head[:3, 3] - base[:3, 3])[:2] @ base[:2, :2]  # horizontal offset in the segment's frame
             bend = kappa * s * np.array([np.cos(beta), np.sin(beta)]) + self.p.sag_rad_per_m * lean / 1000.0
             theta = np.hypot(*bend)
             out.append((s, float(np.arctan2(bend[1], bend[0])), theta / s))
-            base = fk["T1"]
+            base = head
         return out
 
     def measure_lengths(self) -> np.ndarray:
@@ -171,20 +171,33 @@ class PneumaticTrunk:
     def sway_xy(self) -> np.ndarray:
         return self.base_state[2].copy()
 
+    def _frames(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The frames of the base (where it is), the hub and the tip (eqs. 4-7)."""
+        base = np.eye(4)
+        base[:2, 3] = self.base_state[0]
+        fk = forward(self.arcs, base)
+        return base, fk["T1"], fk["T2"]
+
+    def _tip_body(self, tip_frame: np.ndarray) -> np.ndarray:
+        """Rigid body 3's markers (3, 3) on the tip, displaced by the sway."""
+        body = marker_positions(tip_frame, self.p.marker_radius_mm)
+        body[:, :2] += self.base_state[2]
+        return body
+
     def rigid_bodies(self, noisy: bool = True) -> np.ndarray:
         """The OptiTrack's three rigid bodies (3 bodies, 3 markers, xyz) on the base, the hub and the
         tip, the base where it is and the tip body displaced by the sway."""
-        base = np.eye(4)
-        base[:2, 3] = self.base_xy
-        fk = forward(self.arcs, base)
-        bodies = np.array([marker_positions(T, self.p.marker_radius_mm) for T in (base, fk["T1"], fk["T2"])])
-        bodies[2, :, :2] += self.sway_xy
+        base, hub, tip = self._frames()
+        r = self.p.marker_radius_mm
+        bodies = np.array([marker_positions(base, r), marker_positions(hub, r), self._tip_body(tip)])
         if noisy:
             bodies = bodies + self.rng.normal(0.0, self.p.marker_sigma_mm, bodies.shape)
         return bodies
 
     def tip(self, noisy: bool = True) -> np.ndarray:
-        """The tip as the OptiTrack measures it: rigid body 3's centroid."""
+        """The tip as the OptiTrack measures it: rigid body 3's centroid (noise-free: only that body)."""
+        if not noisy:
+            return self._tip_body(self._frames()[2]).mean(axis=0)
         return self.rigid_bodies(noisy)[2].mean(axis=0)
 
     def move_base(self, xy) -> None:
