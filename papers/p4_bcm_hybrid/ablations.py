@@ -9,7 +9,7 @@ import numpy as np
 
 from papers.p4_bcm_hybrid import experiments as ex
 from papers.p4_bcm_hybrid.control import GAIN_RULES, POSTURE_SELECTIONS
-from papers.p4_bcm_hybrid.plant import base_and_sway_model, make_plant
+from papers.p4_bcm_hybrid.plant import make_plant
 from papers.p4_bcm_hybrid.registry import NETWORKS, RUNS
 
 CIRCLE_HZ = 0.33
@@ -155,13 +155,14 @@ def base_commands(run: dict, dt: float) -> np.ndarray:
 
 def sway_under(plant_cfg: dict, commands: np.ndarray) -> np.ndarray:
     """The tip's sway (x, y) [mm] after each control period (the state before the first included) of the
-    base and sway model (``plant.base_and_sway_model``: x+ = Ad x + Bd c, from rest) under ``commands``."""
+    ``plant_cfg`` trunk's base and sway, from rest, under ``commands``: the plant's own update of them
+    (``move_base`` and the one-period ``_advance_base`` its ``step`` makes), without its bellows."""
     trunk = make_plant(plant_cfg)
-    Ad, Bd = base_and_sway_model(trunk.p, trunk.dt)
-    state, sway = np.zeros((4, 2)), [np.zeros(2)]
+    sway = [trunk.sway_xy]
     for c in commands:
-        state = Ad @ state + np.outer(Bd, c)
-        sway.append(state[2].copy())
+        trunk.move_base(c)
+        trunk._advance_base()
+        sway.append(trunk.sway_xy)
     return np.array(sway)
 
 
