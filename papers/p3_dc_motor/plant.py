@@ -27,6 +27,12 @@ import numpy as np
 from scipy.linalg import expm
 
 RPM_PER_RAD_S = 60.0 / (2.0 * np.pi)
+TWO_PI = 2 * np.pi
+
+
+def _sign(value: float) -> float:
+    """np.sign of a Python float (1.0, -1.0 or 0.0), without numpy's per-call cost."""
+    return 1.0 if value > 0.0 else -1.0 if value < 0.0 else 0.0
 
 
 @dataclass(frozen=True)
@@ -176,35 +182,39 @@ class EncoderDCMotor:
         duty = np.clip(np.round(u * p.pwm_levels / p.full_duty_voltage_v), 0, p.pwm_levels)
         return float(duty * self.supply_v / p.pwm_levels)
 
-    def _edge_index(self, theta: float) -> int:
-        return math.floor(theta * self.p.pulses_per_motor_rev / (2 * np.pi) + self.phase)
-
-    def _substep(self, v: float) -> None:
-        i, w, _ = self.x
-        k = self._k
-        if w == 0.0 and abs(k * i) <= self.tc:
-            self.x[0] = self._a_stuck * i + (1 - self._a_stuck) * v / self.p.resistance_ohm
-            return
-        direction = np.sign(w) if w != 0.0 else np.sign(k * i)
-        drive = self._drive.get(direction)  # Bd [v, -Tc sign(w)]: one per direction within a sample
-        if drive is None:
-            drive = self._drive[direction] = self._Bd @ np.array([v, -self.tc * direction])
-        nxt = self._Ad @ self.x + drive
-        if w != 0.0 and np.sign(nxt[1]) != np.sign(w):
-            nxt[1] = 0.0  # friction stops the rotor inside the sub-step
-        self.x = nxt
-
     def step(self, u) -> np.ndarray:
-        self.voltage = self.driver_voltage(float(np.asarray(u).reshape(-1)[0]))
-        self._drive: dict = {}  # the voltage is held over the sample: its input term per friction direction
-        before = self._edge_index(self.x[2])
+        """One sample: the driver's voltage held over the sample's sub-steps, each the exact update of the
+        linear part with Coulomb friction's ZOH input for the rotor's direction, the rotor stuck while
+        |Kt i| <= Tc, stopped where friction reverses it within a sub-step; the encoder's edges counted at
+        each sub-step. The branches read Python floats; the update is the matrix product on the array."""
+        v = self.voltage = self.driver_voltage(float(np.asarray(u).reshape(-1)[0]))
+        Ad, Bd, tc, k, a_stuck = self._Ad, self._Bd, self.tc, self._k, self._a_stuck
+        stuck_input = (1 - a_stuck) * v / self.p.resistance_ohm
+        edge_scale, phase = self.p.pulses_per_motor_rev, self.phase
+        drives = {}  # Bd [v, -Tc sign(w)]: one per direction within the sample
+        x = self.x
+        i, w, theta = x.tolist()
+        before = math.floor(theta * edge_scale / TWO_PI + phase)
+        edges = self.edges
         for _ in range(self.n_sub):
-            self._substep(self.voltage)
-            after = self._edge_index(self.x[2])
-            # one channel only (c2 unconnected): an edge crossed either way is counted
-            self.edges += abs(after - before)
+            if w == 0.0 and abs(k * i) <= tc:
+                i = a_stuck * i + stuck_input
+                x[0] = i
+            else:
+                direction = _sign(w) if w != 0.0 else _sign(k * i)
+                drive = drives.get(direction)
+                if drive is None:
+                    drive = drives[direction] = Bd @ np.array([v, -tc * direction])
+                x = Ad @ x + drive
+                i, w_next, theta = x.tolist()
+                if w != 0.0 and _sign(w_next) != _sign(w):
+                    x[1] = w_next = 0.0  # friction stops the rotor inside the sub-step
+                w = w_next
+            after = math.floor(theta * edge_scale / TWO_PI + phase)
+            edges += abs(after - before)  # one channel only (c2 unconnected): an edge either way counts
             before = after
-        return np.array([self.chain.sample(self.edges)])
+        self.x, self.edges = x, edges
+        return np.array([self.chain.sample(edges)])
 
     @property
     def true_state(self) -> dict[str, float]:
