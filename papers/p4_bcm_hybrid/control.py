@@ -66,10 +66,14 @@ class HybridIK:
         weight = np.sqrt(self.penalty)
         from scipy.optimize import least_squares  # here: most rules import this module without solving
 
-        def residual(q):
-            return np.r_[self.reach_residual(q, tip), weight * (q - anchor)]
+        def residuals(Q):  # reach and penalty of a batch of postures (k, 6), a row each
+            return np.hstack([self.reach_residuals(Q, tip), weight * (Q - anchor)])
 
-        return least_squares(residual, np.clip(anchor, lo, hi), bounds=(lo, hi), xtol=1e-10).x
+        def displaced(_, postures):  # the forward differences' displaced postures evaluated in one batch
+            return list(residuals(np.array(list(postures))))
+
+        return least_squares(lambda q: residuals(q[None, :])[0], np.clip(anchor, lo, hi), bounds=(lo, hi),
+                             xtol=1e-10, workers=displaced).x  # fmt: skip
 
     def reach_residual(self, q, tip) -> np.ndarray:
         """[mm] The PCC tip of posture q = (x1, x2') minus the target (eqs. 4-7), and s1 + s2 - L."""
