@@ -9,12 +9,40 @@ like the results folder, and opens with the time panel on ``time``, paused. Open
 
 from __future__ import annotations
 
+import sys
 import uuid
 from pathlib import Path
 
 import numpy as np
+import pyarrow as pa
 import rerun as rr
 import rerun.blueprint as rrb
+
+
+class _PandasHidden:
+    """An import finder that refuses pandas (``_arrow_without_pandas``)."""
+
+    @staticmethod
+    def find_spec(name, path=None, target=None):
+        if name.partition(".")[0] == "pandas":
+            raise ImportError("pandas is not needed to convert the recordings' numpy arrays")
+
+
+def _arrow_without_pandas() -> None:
+    """pyarrow looks for pandas once, at its first array conversion, to convert pandas objects; importing
+    it costs a recording job about 0.4 s, and the recordings log numpy arrays only. So pyarrow makes that
+    one look now with pandas refused, and goes on without pandas' objects; pandas stays importable for
+    everything else. Where pandas is imported already, pyarrow uses it as it is."""
+    if "pandas" in sys.modules:
+        return
+    sys.meta_path.insert(0, _PandasHidden)
+    try:
+        pa.array(np.zeros(1))
+    finally:
+        sys.meta_path.remove(_PandasHidden)
+
+
+_arrow_without_pandas()
 
 
 def recording_name(app_id: str, path: str | Path) -> str:
