@@ -22,6 +22,15 @@ X86_V3_PINS = {
     "ATEN_CPU_CAPABILITY": "avx2",  # torch's own vectorised kernels
 }
 
+#: glibc's malloc keeps the memory numpy's large temporaries free for the next one: by default an array
+#: over 128 KiB may be a fresh mmap (or a heap top trimmed back) each time, whose pages are faulted in
+#: again (p4's 16 SL trainings of NN_1 for Table 1, alone on one core: 1.81 and 1.84 s so, 1.60 and 1.67
+#: s with these). Only where memory comes from changes, not a value.
+MALLOC_REUSE = {
+    "MALLOC_MMAP_THRESHOLD_": str(32 * 2**20),  # arrays up to 32 MiB from the heap (glibc's largest)
+    "MALLOC_TRIM_THRESHOLD_": str(128 * 2**20),  # and up to 128 MiB of freed heap kept for reuse
+}
+
 
 def _has_avx2() -> bool:
     try:
@@ -33,13 +42,16 @@ def _has_avx2() -> bool:
 
 def pin_numerics() -> None:
     """One BLAS / OpenMP thread per job (on 2 cores small problems run faster so, and Snakemake runs
-    jobs in parallel) and, on x86-64 with AVX2, the kernels of ``X86_V3_PINS``, so that tables and
-    figures are the same on every machine. Must run before numpy is imported to reach its libraries;
-    the Snakefile calls it, so every job inherits it. A variable already set is left as it is."""
+    jobs in parallel), malloc reusing freed memory (``MALLOC_REUSE``) and, on x86-64 with AVX2, the
+    kernels of ``X86_V3_PINS``, so that tables and figures are the same on every machine. Must run before
+    numpy is imported to reach its libraries (malloc's variables act on the processes started after it:
+    the jobs); the Snakefile calls it, so every job inherits it. A variable already set is left as it is."""
     import platform
 
     for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
         os.environ.setdefault(var, "1")
+    for var, value in MALLOC_REUSE.items():
+        os.environ.setdefault(var, value)
     if platform.machine() == "x86_64" and _has_avx2():
         for var, value in X86_V3_PINS.items():
             os.environ.setdefault(var, value)
