@@ -140,15 +140,10 @@ def error_measures(cfg: dict, nets: dict, validation: dict, table2_run: dict, pa
 SWAY_SETTINGS = {"configured": {}, "no_sway": {"sway_frequency_hz": 50.0}}
 
 
-def steps_per_update(run: dict, dt: float) -> int:
-    """The control periods of one update step of a path run sampled every ``dt``."""
-    return int(round(float(run["step_s"]) / dt))
-
-
 def base_commands(run: dict, dt: float) -> np.ndarray:
     """The base's (x, y) command of every control period of a path run (``run_path``: each point, the
     first repeated over the untimed preposition steps, held for one update step)."""
-    n = steps_per_update(run, dt)
+    n = ex.steps_per_update(run, dt)
     base = np.asarray(run["base"], float)
     return np.repeat(np.vstack([np.repeat(base[:1], int(run["preposition_steps"]), axis=0), base]), n, axis=0)
 
@@ -156,12 +151,12 @@ def base_commands(run: dict, dt: float) -> np.ndarray:
 def sway_under(plant_cfg: dict, commands: np.ndarray) -> np.ndarray:
     """The tip's sway (x, y) [mm] after each control period (the state before the first included) of the
     ``plant_cfg`` trunk's base and sway, from rest, under ``commands``: the plant's own update of them
-    (``move_base`` and the one-period ``_advance_base`` its ``step`` makes), without its bellows."""
+    (``move_base`` and the one-period ``advance_base`` its ``step`` makes), without its bellows."""
     trunk = make_plant(plant_cfg)
     sway = [trunk.sway_xy]
     for c in commands:
         trunk.move_base(c)
-        trunk._advance_base()
+        trunk.advance_base()
         sway.append(trunk.sway_xy)
     return np.array(sway)
 
@@ -172,9 +167,8 @@ def with_sway(run: dict, plant_cfg: dict) -> dict:
     only measures the tip, whose rigid body the sway displaces in x, y), so the same run, the same sensor
     noise included, measures the tips moved by the difference of the two sways at each update step's end
     (tested against a run of the loop)."""
-    n = steps_per_update(run, plant_cfg["sample_time_s"])
-    sway = sway_under(plant_cfg, base_commands(run, plant_cfg["sample_time_s"]))
-    ends = n * (int(run["preposition_steps"]) + np.arange(1, len(run["tips"]) + 1))
+    dt = plant_cfg["sample_time_s"]
+    sway, ends = sway_under(plant_cfg, base_commands(run, dt)), ex.update_step_ends(run, dt)
     tips = np.array(run["tips"], float)
     tips[:, :2] += sway[ends] - np.asarray(run["sway_mm"])[ends]
     return {**run, "tips": tips, "sway_mm": sway}
@@ -194,7 +188,7 @@ def base_motion(cfg: dict, main: dict) -> list[dict]:
                 run = with_sway(run, c["plant"])
             e = ex.path_errors(c, "lissajous", run)["lissajous"]
             sway = np.linalg.norm(run["sway_mm"], axis=1)
-            n = steps_per_update(run, c["plant"]["sample_time_s"])
+            n = ex.steps_per_update(run, c["plant"]["sample_time_s"])
             rows.append({"row": f"{name}_{hz}", "update_hz": hz, "abs_e_mean": float(e.mean()),
                          "abs_e_max": float(e.max()), "sway_max_mm": float(sway.max()),
                          "sway_at_step_ends_max_mm": float(sway[n::n].max())})  # fmt: skip

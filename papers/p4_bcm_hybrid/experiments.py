@@ -437,6 +437,18 @@ def cascaded_pi(cfg: dict, nets: dict) -> CascadedPI:
                       saturation=c["saturation"])  # fmt: skip
 
 
+def steps_per_update(run: dict, dt: float) -> int:
+    """The control periods of one update step of a path run (``run_path``) sampled every ``dt``."""
+    return int(round(float(run["step_s"]) / dt))
+
+
+def update_step_ends(run: dict, dt: float) -> np.ndarray:
+    """The control periods (in the whole run, the untimed preposition steps first) at which each timed
+    update step of a path run ends: where its ``tips`` were measured."""
+    n = steps_per_update(run, dt)
+    return n * (int(run["preposition_steps"]) + np.arange(1, len(run["tips"]) + 1))
+
+
 def run_path(
     cfg: dict, nets: dict, path: dict, update_hz: float, closed_loop: bool, name: str
 ) -> tuple[dict[str, np.ndarray], Trajectory]:

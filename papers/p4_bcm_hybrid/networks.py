@@ -123,7 +123,7 @@ def train_separate_learning(
         (x_map.forward(np.atleast_2d(X_val)), y_map.forward(np.atleast_2d(T_val))) if has_val else (Xn, Tn)
     )
     W1 = rng.normal(0.0, 1.0 / np.sqrt(Xa.shape[1]), size=(Xa.shape[1], n_hidden))
-    eye_x = np.eye(Xa.shape[1])
+    gram_x = Xa.T @ Xa + lam * np.eye(Xa.shape[1])  # step (3)'s normal matrix: the same every round
     best, best_mse, history = None, np.inf, []
     for _ in range(iterations):
         H = _sigmoid_inplace(Xa @ W1)
@@ -138,7 +138,7 @@ def train_separate_learning(
         Wh, b2 = W2[:-1], W2[-1]
         H_star = np.linalg.solve(Wh @ Wh.T + lam * np.eye(n_hidden), (Wh @ (Tn - b2).T + lam * H.T)).T
         H_star = np.clip(H_star, 1e-3, 1 - 1e-3)
-        W1 = np.linalg.solve(Xa.T @ Xa + lam * eye_x, Xa.T @ np.log(H_star / (1 - H_star)))
+        W1 = np.linalg.solve(gram_x, Xa.T @ np.log(H_star / (1 - H_star)))
         require_finite(np.r_[W1.ravel(), W2.ravel()], "the weights", f"SL training, round {len(history)}")
     return best, {
         "train_mse": _mse(best, Xn, Tn),

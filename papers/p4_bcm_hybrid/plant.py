@@ -201,10 +201,13 @@ class PneumaticTrunk:
         return self.rigid_bodies(noisy)[2].mean(axis=0)
 
     def move_base(self, xy) -> None:
-        """Command the base's position; the Robotino's controller moves it there (``_advance_base``)."""
+        """Command the base's position; the Robotino's controller moves it there (``advance_base``)."""
         self.base_command = np.asarray(xy, float).copy()
 
-    def _advance_base(self, samples: int = 1) -> None:
+    def advance_base(self, samples: int = 1) -> None:
+        """The base and the tip's sway mode over ``samples`` control periods under the held command:
+        x+ = Ad^samples x + sum_k<samples Ad^k Bd c (``step`` and ``hold`` make it; so does the sway
+        ablation, which moves the base without the bellows)."""
         if samples not in self._held_base:  # the command held: Ad^samples and the sum of Ad^k Bd, k < samples
             Bd = self.Bd
             if samples > 1:
@@ -219,14 +222,14 @@ class PneumaticTrunk:
         self.command, self.epsilon = saturate(p_hat, self.p.max_pressure_bar)
         self.pressure = self.command + self.a**samples * (self.pressure - self.command)
         self._update_shape(self.hyst(self.pressure))
-        self._advance_base(samples)
+        self.advance_base(samples)
         return self.measure_lengths()
 
     def step(self, p_hat) -> np.ndarray:
         self.command, self.epsilon = saturate(p_hat, self.p.max_pressure_bar)
         self.pressure = self.a * self.pressure + (1.0 - self.a) * self.command
         self._update_shape(self.hyst(self.pressure))
-        self._advance_base()
+        self.advance_base()
         return self.measure_lengths()
 
     @property

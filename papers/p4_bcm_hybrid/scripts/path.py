@@ -33,10 +33,9 @@ def main(smk):
     rec = open_recording(smk.output.rrd, "p4_bcm_hybrid")
     base = f"/{path_name}/{loop}_{smk.wildcards.hz}hz"
     paths = log_trajectory(rec, base, traj)  # every control period; the tip is measured once per step
-    n = int(round(float(run["step_s"]) / cfg["plant"]["sample_time_s"]))
-    pre = int(run["preposition_steps"])  # untimed steps at the first point come first in the recording
     # the trunk as the run starts (the recording opens paused there) and at the end of each update step
-    ends = np.concatenate([[0], n * (pre + np.arange(1, len(run["tips"]) + 1))])
+    # (the untimed preposition steps at the first point come first in the recording)
+    ends = np.concatenate([[0], ex.update_step_ends(run, cfg["plant"]["sample_time_s"])])
     base_xyz = np.column_stack([traj.extras["base_mm"][ends], np.zeros(len(ends))])
     shapes = []
     for arcs, b in zip(traj.extras["arcs"][ends], base_xyz, strict=True):
