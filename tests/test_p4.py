@@ -282,3 +282,32 @@ def test_batched_arcs_take_the_same_values_with_or_without_a_straight_row(rng):
     np.testing.assert_array_equal(R_bent, R[:5])
     np.testing.assert_array_equal(p_bent, p[:5])
     np.testing.assert_allclose(p, points, atol=1e-9)  # eq. (3) inverts arcs_to_points
+
+
+@pytest.mark.parametrize("select", ["nearest_network", "nearest_previous"])
+def test_the_run_time_ik_batches_its_differences_without_changing_the_posture(rng, select):
+    """The run-time IK readings hand least_squares' forward differences to one batched evaluation
+    (``workers``): a batch's rows are the single postures' residuals bit for bit, so the solver sees the
+    same Jacobian and returns the posture its own differences give, to the last bit."""
+    from scipy.optimize import least_squares
+
+    from common.nn import MinMax
+    from papers.p4_bcm_hybrid.control import HybridIK
+    from papers.p4_bcm_hybrid.networks import SigmoidNet
+
+    lo = np.array([-40.0, -40.0, 80.0, -40.0, -40.0, 80.0])  # NN_1's output range: the postures' bounds
+    hi = np.array([40.0, 40.0, 125.0, 40.0, 40.0, 125.0])
+    tips = MinMax(np.array([-60.0, -60.0, 150.0]), np.array([60.0, 60.0, 240.0]))
+    nn1 = SigmoidNet(rng.normal(size=(4, 8)), rng.normal(size=(9, 6)), tips, MinMax(lo, hi))
+    ik = HybridIK(nn1, nn1, nn1, d=10.0, total_length=220.0, select=select)
+    Q = rng.uniform(lo, hi, size=(7, 6))
+    tip = np.array([12.0, -8.0, 205.0])
+    batched = ik.reach_residuals(Q, tip)
+    for q, row in zip(Q, batched, strict=True):
+        np.testing.assert_array_equal(ik.reach_residual(q, tip), row)
+    previous = rng.uniform(lo, hi)
+    anchor = previous if select == "nearest_previous" else nn1.predict(tip[None, :])[0]
+    weight = np.sqrt(ik.penalty)
+    own = least_squares(lambda q: np.r_[ik.reach_residual(q, tip), weight * (q - anchor)],
+                        np.clip(anchor, lo, hi), bounds=(lo, hi), xtol=1e-10).x  # fmt: skip
+    np.testing.assert_array_equal(ik.posture(tip, previous), own)

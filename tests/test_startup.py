@@ -66,3 +66,23 @@ def test_only_the_scripts_that_write_a_recording_load_rerun():
     recording = {str(s.relative_to(ROOT)) for s in SCRIPTS if records(s)}
     loads_rerun = {s for s, mods in loaded.items() if "rerun" in mods}
     assert loads_rerun and loads_rerun <= recording, loads_rerun - recording
+
+
+def test_a_recording_converts_its_arrays_without_importing_pandas(tmp_path):
+    """pyarrow looks for pandas (about 0.4 s to import) at its first conversion; ``common.recording`` has it
+    look with pandas refused, so a recording job never imports pandas, and pandas stays importable."""
+    probe = f"""
+import sys
+import numpy as np
+import rerun as rr
+from common.recording import log_series, open_recording
+rec = open_recording({str(tmp_path / "probe.rrd")!r}, "probe")
+log_series(rec, "/probe/signal", np.arange(5.0), np.linspace(0.0, 1.0, 5), "signal [1]", (31, 119, 180))
+rec.flush()
+assert "pandas" not in sys.modules, "pandas imported by a recording"
+import pandas
+print(pandas.__name__)
+"""
+    out = subprocess.run([sys.executable, "-c", probe], cwd=ROOT, capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.strip() == "pandas"
