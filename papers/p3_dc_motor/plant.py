@@ -190,11 +190,11 @@ class EncoderDCMotor:
         v = self.voltage = self.driver_voltage(float(np.asarray(u).reshape(-1)[0]))
         Ad, Bd, tc, k, a_stuck = self._Ad, self._Bd, self.tc, self._k, self._a_stuck
         stuck_input = (1 - a_stuck) * v / self.p.resistance_ohm
-        edge_scale, phase = self.p.pulses_per_motor_rev, self.phase
+        pulses, phase = self.p.pulses_per_motor_rev, self.phase  # edge: floor(theta pulses / 2 pi + phase)
         drives = {}  # Bd [v, -Tc sign(w)]: one per direction within the sample
         x = self.x
         i, w, theta = x.tolist()
-        before = math.floor(theta * edge_scale / TWO_PI + phase)
+        before = math.floor(theta * pulses / TWO_PI + phase)
         edges = self.edges
         for _ in range(self.n_sub):
             if w == 0.0 and abs(k * i) <= tc:
@@ -210,7 +210,7 @@ class EncoderDCMotor:
                 if w != 0.0 and _sign(w_next) != _sign(w):
                     x[1] = w_next = 0.0  # friction stops the rotor inside the sub-step
                 w = w_next
-            after = math.floor(theta * edge_scale / TWO_PI + phase)
+            after = math.floor(theta * pulses / TWO_PI + phase)
             edges += abs(after - before)  # one channel only (c2 unconnected): an edge either way counts
             before = after
         self.x, self.edges = x, edges
