@@ -119,6 +119,7 @@ class TendonArm:
         self._Ad, self._Bd = M[:8, :8], M[:8, 8:]
         self.base = np.eye(4)
         self.base[:3, 3] = [params.base_x_mm, params.base_y_mm, params.base_z_mm]
+        self._tip_key, self._tip = b"", np.zeros(3)  # the last bend's tip (``tip``)
 
     def reset(self, rng: np.random.Generator) -> np.ndarray:
         self.rng = rng
@@ -147,7 +148,12 @@ class TendonArm:
         self.q = np.where(np.abs(err) <= p.servo_margin_units * res, self.q, self.q + step)
 
     def tip(self) -> np.ndarray:
-        return self.tip_of(self.mode[:4])
+        """The tip [mm] of the arm as it is bent now (``tip_of``), computed once per bend: the cameras and
+        ``true_state`` read it at every sample."""
+        key = self.mode[:4].tobytes() + self.base.tobytes()
+        if key != self._tip_key:
+            self._tip_key, self._tip = key, self.tip_of(self.mode[:4])
+        return self._tip.copy()
 
     def tip_of(self, u: np.ndarray) -> np.ndarray:
         """The tip [mm] of the arm bent by u = [u1x, u1y, u2x, u2y] (piecewise constant curvature)."""
