@@ -1,10 +1,13 @@
-"""p4's heaviest computations, each alone on one core: a path run and Table 1's trainings of one network.
+"""p4's heaviest computations, each alone on one core: path runs, Table 1's trainings of one network and
+the run-time IK reading.
 
     python benchmarks/p4_loop.py [--repeat 3] [--baseline REV]
 
 Times ``experiments.run_path`` (the Lissajous closed loop at 0.5 Hz: 195 update steps, each a P0 selection
 by SLSQP, 7800 plant samples; the circle open loop at 0.33 Hz) and ``experiments.table1_trainings`` of NN_1
-(16 separate-learning and 16 momentum-MLP trainings), on the networks and the factorial data the workflow
+(16 separate-learning and 16 momentum-MLP trainings) and the ``nearest_network`` reading's IK on the
+first 200 held-out factorial targets (a bounded least_squares each, as the posture ablation solves them),
+on the networks and the factorial data the workflow
 saved under ``results/p4_bcm_hybrid`` (run ``snakemake p4_all`` first). With ``--baseline`` the same
 computations run in git revision REV (checked out into a temporary worktree, its code on PYTHONPATH, the
 same venv and the same saved inputs), alternately with this checkout; each is the best of ``--repeat``
@@ -25,7 +28,8 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 RESULTS = ROOT / "results" / "p4_bcm_hybrid"
-CASES = ("lissajous closed 0.5 Hz", "circle open 0.33 Hz", "Table 1 NN_1 SL", "Table 1 NN_1 MLP")
+CASES = ("lissajous closed 0.5 Hz", "circle open 0.33 Hz", "Table 1 NN_1 SL", "Table 1 NN_1 MLP",
+         "run-time IK, 200 targets")  # fmt: skip
 
 
 def measure(out: str) -> None:
@@ -33,6 +37,7 @@ def measure(out: str) -> None:
     import numpy as np
 
     from common.config import load_paper_config
+    from papers.p4_bcm_hybrid import ablations
     from papers.p4_bcm_hybrid import experiments as ex
 
     cfg = load_paper_config(ROOT / "papers" / "p4_bcm_hybrid", None)
@@ -40,11 +45,14 @@ def measure(out: str) -> None:
     factorial = dict(np.load(RESULTS / "data" / "factorial.npz"))
     train, val = ex.factorial_split(factorial)
     lissajous, circle = ex.lissajous_path(cfg), ex.circle_path(cfg)
+    run_time = {**cfg, "networks": {**cfg["networks"], "posture_selection": "nearest_network"}}
+    ik, targets = ex.hybrid_ik(run_time, nets), ablations.first_samples(cfg, val)["tip"]
     cases = {
         CASES[0]: lambda: ex.run_path(cfg, nets, lissajous, 0.5, True, "lissajous_closed_0.5")[0],
         CASES[1]: lambda: ex.run_path(cfg, nets, circle, 0.33, False, "circle_open_0.33")[0],
         CASES[2]: lambda: [r["val_mse"] for r in ex.table1_trainings(cfg, train, val, "NN1", "SL")],
         CASES[3]: lambda: [r["val_mse"] for r in ex.table1_trainings(cfg, train, val, "NN1", "MLP")],
+        CASES[4]: lambda: np.array([ik.lengths(t)[0] for t in targets]),
     }
     results = {}
     for name, case in cases.items():
