@@ -15,8 +15,11 @@ millimetres.
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 
+from common.nn import FittedNet
 from common.relay import relay_experiment
 from common.workflow import rng_for
 from papers.cross import p2_siso, siso
@@ -38,9 +41,14 @@ def on_plant_cfg(plant: TaskPlant, p2cfg: dict) -> dict:
             "control": {**p2cfg["control"], "servo_min_deg": lo, "servo_max_deg": hi}}  # fmt: skip
 
 
-def fit(plant: TaskPlant, cfg: dict):
+def fit(plant: TaskPlant, cfg: dict, models=None):
     """The NARX network trained by p2's ``train`` on two independent multi-sine records of the plant (p2's
-    ``collect`` on p2's arm)."""
+    ``collect`` on p2's arm); on p2's arm at p2's config seed, the one rule p2_identify trained so
+    (``models``: its directory), read instead of trained again."""
+    if models is not None:
+        if plant.paper != "p2_narx_fuzzy":
+            raise ValueError(f"p2's own NARX network is p2's arm's, not {plant.name}'s")
+        return FittedNet.load(Path(models) / "narx.json")
     if plant.paper == "p2_narx_fuzzy":
         return p2.train(cfg, *(p2.collect(cfg, r) for r in ("training", "validation")))
     return p2.train(cfg, *(record(plant, cfg, r) for r in ("training", "validation")))
@@ -101,10 +109,11 @@ def controller(plant: TaskPlant, cfg: dict, net, ku_tu) -> TaskSpacePID:
     return p2.controller(cfg, net, None, "fuzzy", ku_tu)
 
 
-def identified(plant: TaskPlant, p2cfg: dict):
-    """(the config read on the plant, the NARX network, (Ku, Tu), what the identification measured)."""
+def identified(plant: TaskPlant, p2cfg: dict, models=None):
+    """(the config read on the plant, the NARX network (``fit``), (Ku, Tu), what the identification
+    measured)."""
     cfg = on_plant_cfg(plant, p2cfg)
-    net = fit(plant, cfg)
+    net = fit(plant, cfg, models)
     ku, tu, measured = ultimate(plant, net, cfg)
     return cfg, net, (ku, tu), measured
 

@@ -57,9 +57,10 @@ def timed_tips(traj: Trajectory, step: int, pre: int, count: int) -> np.ndarray:
     return traj.y[step::step, -3:][pre : pre + count]
 
 
-def p2_runs(plant: task_space.TaskPlant, p2cfg: dict, targets: np.ndarray, stairs: dict):
-    """p2's NARX + fuzzy PID on ``plant``: (what the identification measured, {task: (run, metrics)})."""
-    cfg, net, ku_tu, measured = p2_task.identified(plant, p2cfg)
+def p2_runs(plant: task_space.TaskPlant, p2cfg: dict, targets: np.ndarray, stairs: dict, models=None):
+    """p2's NARX + fuzzy PID on ``plant``: (what the identification measured, {task: (run, metrics)}).
+    ``models``: the directory of p2's own NARX network, read on p2's arm at p2's config seed."""
+    cfg, net, ku_tu, measured = p2_task.identified(plant, p2cfg, models)
     own_name = METHODS["p2_fuzzy_pid"].own_name
     if plant.task == "near":  # p2's own closed loop on its own arm (rule p2_control's run)
         traj = p2.run_control(cfg, net, "arm", "near", "fuzzy", ku_tu)
@@ -102,8 +103,9 @@ def p4_runs(plant: task_space.TaskPlant, p4cfg: dict, cross: dict, targets: np.n
 def run_cell(method_name: str, plant_name: str, paper_cfgs: dict, cross: dict, seed: int,
              models=None) -> dict:  # fmt: skip
     """The cell at ``seed``: {"metrics": {...}, "runs": {task: Trajectory}, "failure": ''} (as
-    ``cells.run_cell``); ``models``: the directory of p4's own networks, for p4's method on its trunk at
-    p4's config seed."""
+    ``cells.run_cell``); ``models``: the directory of the method's paper's own trained models, for its
+    method on its own plant at the config seed (p2's NARX network on p2's arm, p4's networks on its
+    trunk)."""
     plant = task_space.build_plant(plant_name, paper_cfgs, seed)
     stairs = cross["task_staircase"]
     targets = task_space.staircase_targets(plant, stairs)
@@ -111,7 +113,7 @@ def run_cell(method_name: str, plant_name: str, paper_cfgs: dict, cross: dict, s
     cfg = {**paper_cfgs[method.paper], "seed": plant.cfg["seed"]}  # the method's config at the plant's seed
     try:
         if method.paper == "p2_narx_fuzzy":
-            measured, runs = p2_runs(plant, cfg, targets, stairs)
+            measured, runs = p2_runs(plant, cfg, targets, stairs, models)
         else:
             measured, runs = p4_runs(plant, cfg, cross, targets, models)
     except siso.IdentificationFailure as e:

@@ -26,8 +26,12 @@ rule cross_all:
         expand(f"{CR}/recordings/{{cell}}.rrd", cell=cross.CELLS),
 
 
-#: p4's own networks, which p4's method on its trunk reads at p4's config seed instead of training them again
-CROSS_OWN_MODELS = {"p4_hybrid_pi@p4_trunk": P4_MODELS}
+#: a paper's own trained models, which its method on its own plant reads at the plant's config seed instead
+#: of training them again: p2's NARX network on p2's arm, p4's networks on its trunk
+CROSS_OWN_MODELS = {
+    "p2_fuzzy_pid@p2_tendon_arm": [rules.p2_identify.output.model],
+    "p4_hybrid_pi@p4_trunk": P4_MODELS,
+}
 
 
 rule cross_cell:

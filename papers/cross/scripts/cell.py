@@ -53,7 +53,7 @@ def main(smk):
     config_seed, runs_at = cfgs[PLANTS[plant]]["seed"], smk.params.seeds
     if config_seed not in runs_at:
         raise ValueError(f"{PLANTS[plant]}'s config seed {config_seed} is not among the seeds {runs_at}")
-    # p4's own trained networks, for p4's method on its trunk at p4's config seed (rule cross_cell)
+    # the method's paper's own trained models, for its method on its own plant at the config seed
     models = Path(smk.input.models[0]).parent if smk.input.get("models") else None
     seeds, progress = {}, Progress(log, f"{method} on {plant}")
     with stage(log, f"{method} on {plant}, {len(runs_at)} seeds"):
