@@ -10,7 +10,7 @@
 #                           the workflow's outputs, notebooks) and snakemake --lint; with CI=true also
 #                           slurm-test and viewer-test
 #   bash run.sh robustness  set up, run every paper's seed, robustness and readings sweep (p4's: about
-#                           45 minutes on 2 cores; extra arguments go to snakemake, e.g. --profile
+#                           42 minutes on 2 cores; extra arguments go to snakemake, e.g. --profile
 #                           profiles/slurm), then rebuild REPORT.md from them
 #   bash run.sh sweep P     the same for one paper P (e.g. p2_narx_fuzzy: about 6 minutes on 2 cores)
 #   bash run.sh setup       only the environment
