@@ -9,6 +9,7 @@ like the results folder, and opens with the time panel on ``time``, paused. Open
 
 from __future__ import annotations
 
+import functools
 import sys
 import uuid
 from pathlib import Path
@@ -28,11 +29,14 @@ class _PandasHidden:
             raise ImportError("pandas is not needed to convert the recordings' numpy arrays")
 
 
+@functools.cache
 def _arrow_without_pandas() -> None:
     """pyarrow looks for pandas once, at its first array conversion, to convert pandas objects; importing
-    it costs a recording job about 0.4 s, and the recordings log numpy arrays only. So pyarrow makes that
-    one look now with pandas refused, and goes on without pandas' objects; pandas stays importable for
-    everything else. Where pandas is imported already, pyarrow uses it as it is."""
+    it costs a recording job about 0.4 s, and the recordings log numpy arrays only. So a process that
+    writes a recording (``open_recording``) has pyarrow make that one look with pandas refused: pyarrow
+    goes on without pandas' objects, and pandas stays importable for everything else. A process that
+    only reads recordings keeps pyarrow's pandas (it converts the timelines' nanosecond times with it);
+    where pandas is imported already, pyarrow uses it as it is."""
     if "pandas" in sys.modules:
         return
     sys.meta_path.insert(0, _PandasHidden)
@@ -40,9 +44,6 @@ def _arrow_without_pandas() -> None:
         pa.array(np.zeros(1))
     finally:
         sys.meta_path.remove(_PandasHidden)
-
-
-_arrow_without_pandas()
 
 
 def recording_name(app_id: str, path: str | Path) -> str:
@@ -53,6 +54,7 @@ def recording_name(app_id: str, path: str | Path) -> str:
 def open_recording(path: str | Path, app_id: str) -> rr.RecordingStream:
     """A recording stream saving to ``path``, named after its paper and file; its id is derived from the
     path, so reruns match; only the ``step`` and ``time`` timelines (no automatic ``log_time``)."""
+    _arrow_without_pandas()
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     rec_id = str(uuid.uuid5(uuid.NAMESPACE_URL, f"{app_id}/{path.name}"))
