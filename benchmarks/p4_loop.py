@@ -7,8 +7,8 @@ Times ``experiments.run_path`` (the Lissajous closed loop at 0.5 Hz: 195 update 
 by SLSQP, 7800 plant samples; the circle open loop at 0.33 Hz) and ``experiments.table1_trainings`` of NN_1
 (16 separate-learning and 16 momentum-MLP trainings) and the ``nearest_network`` reading's IK on the
 first 200 held-out factorial targets (a bounded least_squares each, as the posture ablation solves them),
-on the networks and the factorial data the workflow
-saved under ``results/p4_bcm_hybrid`` (run ``snakemake p4_all`` first). With ``--baseline`` the same
+on the networks and the factorial data the workflow saved under ``results/p4_bcm_hybrid`` (run
+``snakemake p4_all`` first). With ``--baseline`` the same
 computations run in git revision REV (checked out into a temporary worktree, its code on PYTHONPATH, the
 same venv and the same saved inputs), alternately with this checkout; each is the best of ``--repeat``
 runs, as this machine's timing noise is of the order of a run, and each pair's outputs are compared bit

@@ -69,7 +69,7 @@ def test_only_the_scripts_that_write_a_recording_load_rerun():
 
 
 def test_a_recording_converts_its_arrays_without_importing_pandas(tmp_path):
-    """pyarrow looks for pandas (about 0.4 s to import) at its first conversion; ``common.recording`` has it
+    """pyarrow looks for pandas (about 0.4 s to import) at its first conversion; ``open_recording`` has it
     look with pandas refused, so a recording job never imports pandas, and pandas stays importable."""
     probe = f"""
 import sys
