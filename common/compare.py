@@ -6,8 +6,11 @@ Each ``check`` row of ``published.yaml`` names where its reproduced value is rea
     reproduced: {table: tables/table2_closed_loop.csv, row: Koopman_1, column: rise_time_s}
 
 (the file is relative to the paper's results folder, ``row`` matches the table's first column). The
-value is never typed in. Verdict: relative deviation |ours - paper| / |paper| (or / ``scale`` where the
-row states one) <= 25 %: reproduced; <= 100 %: same order; otherwise deviates.
+value is never typed in. Verdict: relative deviation |ours - paper| / |paper| <= 25 %: reproduced; else
+ours / paper between 1/2 and 2 (so the same sign): same order, a band as wide below as above; otherwise
+deviates. A row that states a ``scale`` (a signed mean near zero, a published zero) is judged by
+|ours - paper| / scale: <= 25 % reproduced, <= 100 % same order, as a ratio to a number near zero says
+nothing.
 A ``measured`` row is a machine-dependent number (a training time): it is listed with where our
 measurement is (``measured_in``), and not judged, so that two runs give the same comparison.
 """
@@ -28,15 +31,26 @@ REPRODUCED, SAME_ORDER, DEVIATES = "reproduced", "same order", "deviates"
 ROLES = ("check", "calibration", "setting", "measured")
 
 
+#: the factor-of-two band of "same order": ours / paper within [1 / SAME_ORDER_FACTOR, SAME_ORDER_FACTOR]
+SAME_ORDER_FACTOR = 2.0
+
+
 def verdict(published: float, reproduced: float, scale: float | None = None) -> tuple[float, str]:
-    """(relative deviation, verdict) by the fixed thresholds 0.25 and 1.0."""
+    """(relative deviation, verdict): reproduced within 25 %; same order where ours / paper lies within a
+    factor of two (or, for a row with a ``scale``, where the deviation is at most one scale); otherwise
+    deviates. No reproduced value (None, NaN, infinite) deviates, its deviation NaN."""
     if reproduced is None or not math.isfinite(reproduced):
         return math.nan, DEVIATES
     denom = abs(scale) if scale else abs(published)
     if denom == 0:
         raise ValueError("published value 0 needs a 'scale' to be judged")
     dev = abs(reproduced - published) / denom
-    return dev, REPRODUCED if dev <= 0.25 else SAME_ORDER if dev <= 1.0 else DEVIATES
+    if dev <= 0.25:
+        return dev, REPRODUCED
+    if scale:
+        return dev, SAME_ORDER if dev <= 1.0 else DEVIATES
+    ratio = reproduced / published
+    return dev, SAME_ORDER if 1.0 / SAME_ORDER_FACTOR <= ratio <= SAME_ORDER_FACTOR else DEVIATES
 
 
 def load_published(path: str | Path) -> dict:
@@ -57,6 +71,7 @@ def load_published(path: str | Path) -> dict:
         missing = [k for k in ("id", "text", "uses", "holds_if", "margin") if k not in c]
         if missing:
             raise ValueError(f"{path}: claim {c.get('id', c)} lacks {missing}")
+        check_if_diverged(path, c)
     for a in data.get("assumptions", []):
         check_assumption(path, a)
     for r in data.get("readings", []):
@@ -65,6 +80,19 @@ def load_published(path: str | Path) -> dict:
     if duplicated:
         raise ValueError(f"{path}: ids {sorted(duplicated)} name both a reading and an assumption")
     return data
+
+
+def check_if_diverged(path, claim: dict) -> None:
+    """A claim's ``if_diverged`` (optional: without it a diverged run fails the claim on that seed) says
+    how a run that left its plant's physical bound counts (``counts``: holds or fails) and rests on the
+    paper's words (``quote``) with the reason (``why``)."""
+    spec = claim.get("if_diverged")
+    if spec is None:
+        return
+    missing = [k for k in ("counts", "quote", "why") if k not in spec]
+    if missing or spec["counts"] not in ("holds", "fails"):
+        raise ValueError(f"{path}: claim {claim['id']}: if_diverged needs counts (holds or fails), quote and "
+                         f"why; got {spec}")  # fmt: skip
 
 
 ASSUMPTION_KEYS = ("id", "key", "value", "range", "low_reason", "high_reason")
@@ -202,6 +230,8 @@ def compare(published_path: str | Path, results_dir: str | Path) -> tuple[list[d
         if p["role"] == "check":
             ours = read_reproduced(results_dir, p["reproduced"])
             dev, v = verdict(float(p["value"]), ours, p.get("scale"))
+            if not math.isfinite(ours):  # the table's cell says what it is; no NaN in the comparison
+                ours, dev = ("no value" if math.isnan(ours) else "unbounded"), "no value"
         elif p["role"] == "calibration":
             v = "calibration (not counted)"
         elif p["role"] == "measured":

@@ -112,10 +112,18 @@ def _is_finite_number(checker, instance) -> bool:
     return _JSON_TYPES.is_type(instance, "number") and math.isfinite(instance)
 
 
-#: JSON Schema 2020-12 with ``number`` a finite number and ``any_number`` any (NaN and infinities too)
+def _is_written_integer(checker, instance) -> bool:
+    """An integer written as one: JSON Schema counts 1e30 and 4.0 as integers, and a seed of 1e30 is the
+    same seed as 1e30 + 1."""
+    return isinstance(instance, int) and not isinstance(instance, bool)
+
+
+#: JSON Schema 2020-12 with ``number`` a finite number, ``any_number`` any (NaN and infinities too) and
+#: ``integer`` an integer written as one (not a float of integral value)
 FiniteValidator = jsonschema.validators.extend(
     jsonschema.Draft202012Validator,
-    type_checker=_JSON_TYPES.redefine_many({"number": _is_finite_number, "any_number": _is_any_number}),
+    type_checker=_JSON_TYPES.redefine_many({"number": _is_finite_number, "any_number": _is_any_number,
+                                            "integer": _is_written_integer}),  # fmt: skip
 )
 
 

@@ -31,6 +31,8 @@ class StepInfo:
     overshoot: float
     peak: float
     peak_time: float
+    #: why the characteristics are NaN, where they cannot be computed ('' where they are)
+    reason: str = ""
 
     def as_dict(self) -> dict:
         return asdict(self)
@@ -56,6 +58,9 @@ def stepinfo(t, y, yfinal=None, yinit=None, settling_threshold=0.02, rise_limits
       interpolated on the last exit; 0 if it never leaves, NaN if it is outside at the last sample;
     - overshoot: 100 * (max excursion beyond yfinal) / |yfinal - yinit|, in percent, never negative.
 
+    A step of no size (yfinal equals yinit: a loop stalled on stiction, whose last sample equals its
+    first) has none of them: every field is NaN and ``reason`` says why (MATLAB returns NaN there too).
+
     Unlike python-control's ``step_info`` (sample-based, initial value assumed 0), the crossings are
     interpolated and ``yinit`` defaults to y[0], ``yfinal`` to the last sample.
     """
@@ -65,7 +70,8 @@ def stepinfo(t, y, yfinal=None, yinit=None, settling_threshold=0.02, rise_limits
     yfinal = y[-1] if yfinal is None else float(yfinal)
     step = yfinal - yinit
     if step == 0:
-        raise ValueError("stepinfo: yfinal equals yinit, the step has no size")
+        nan, why = float("nan"), f"the step has no size (yfinal = yinit = {yinit:.4g})"
+        return StepInfo(nan, nan, nan, nan, nan, reason=why)
     s = (y - yinit) / step  # normalised: 0 at yinit, 1 at yfinal
     rise = _first_crossing(t, s, rise_limits[1]) - _first_crossing(t, s, rise_limits[0])
     err = np.abs(s - 1.0)

@@ -30,6 +30,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from common.finite import SolverFailure
+
 # osqp, scipy.sparse and scipy.linalg are imported where a controller is built, not here: the rules that
 # import this module for its predictors (figures, tables, identification) do not pay their start-up
 
@@ -50,11 +52,6 @@ def prediction_matrices(A, B, C, horizon: int):
         for j in range(i + 1):
             Gamma[i * p : (i + 1) * p, j * m : (j + 1) * m] = impulse[i - j]
     return Phi, Gamma
-
-
-class SolverFailure(RuntimeError):
-    """OSQP ended without a solution (iteration limit, infeasible or non-convex data): the controller has
-    no input to send."""
 
 
 class LinearMPC:

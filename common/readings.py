@@ -18,8 +18,8 @@ import math
 import re
 
 from common.compare import DEFAULT_READING, verdict
-from common.robustness import value_at, with_value
-from common.seeds import claim_holds, claim_margin
+from common.robustness import value_at
+from common.seeds import cell, judge_claim, margin_cell
 
 _CITED = re.compile(r"\b(reading|variant)s? `([A-Za-z0-9_.]+)`")
 
@@ -29,16 +29,16 @@ def reading_variants(readings: list[dict]) -> dict[str, dict]:
     return {r["id"]: {"reading": r["id"], "changes": dict(r["changes"])} for r in readings}
 
 
-def apply_changes(cfg: dict, changes: dict) -> dict:
-    """A deep copy of ``cfg`` with every dotted key of ``changes`` set (each must exist already)."""
-    out = cfg
-    for key, value in changes.items():
-        out = with_value(out, key, value)
-    return out
-
-
 def _cell(value: float, judged: str) -> str:
-    return f"{value:.4g} ({judged})"
+    shown = cell(value)
+    return f"{shown:.4g} ({judged})" if isinstance(shown, float) else f"{shown} ({judged})"
+
+
+def _claim_cell(judged: dict) -> str:
+    """'holds (+0.012)', or 'fails (diverged run)': a claim's verdict and margin under one reading."""
+    margin = margin_cell(judged)
+    shown = f"{margin:+.3g}" if isinstance(margin, float) else margin
+    return f"{'holds' if judged['holds'] else 'fails'} ({shown})"
 
 
 def matrix(published: dict, default: dict, reading_rows: dict[str, dict], variant_rows: dict[str, dict]):
@@ -51,10 +51,10 @@ def matrix(published: dict, default: dict, reading_rows: dict[str, dict], varian
     for c in published["claims"]:
         cells = {}
         for name, row in columns.items():
-            holds = claim_holds(c, row["tables"])
-            holding[name] += holds
-            cells[name] = f"{'holds' if holds else 'fails'} ({claim_margin(c, row['tables']):+.3g})"
-        verdicts = {claim_holds(c, r["tables"]) for r in (*columns.values(), *variant_rows.values())}
+            judged = judge_claim(c, row)
+            holding[name] += judged["holds"]
+            cells[name] = _claim_cell(judged)
+        verdicts = {judge_claim(c, r)["holds"] for r in (*columns.values(), *variant_rows.values())}
         rows.append({"row": f"claim {c['id']}", "published": "", **cells,
                      "discriminates": "yes" if len(verdicts) > 1 else "no"})  # fmt: skip
     for n in published["numbers"]:

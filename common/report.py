@@ -14,11 +14,13 @@ def _read_if(path: Path) -> list[dict]:
 
 
 def _over_seeds(robustness: dict | None) -> list[str]:
-    """A claim's margin verdict over the seeds, its mean and interval, and its robustness verdict."""
+    """A claim over the seeds: the verdict from its margin's median interval, k of n seeds with the exact
+    interval and the seeds without numbers, the margin's median and interval, and its robustness
+    verdict (``common.robustness.claim_rows``)."""
     if robustness is None:
-        return ["not swept", "", "not swept"]
-    mean, lo, hi = (float(robustness[f"seed_margin_{k}"]) for k in ("mean", "ci95_low", "ci95_high"))
-    return [robustness["over_seeds"], f"{mean:.3g} [{lo:.3g}, {hi:.3g}]", robustness["robustness"]]
+        return ["not swept", "", "", "not swept"]
+    return [robustness["over_seeds"], robustness["held_at_seeds"], robustness["seed_margin"],
+            robustness["robustness"]]  # fmt: skip
 
 
 def sweep_status(md: Path, today: str, refresh: str, sweep: str = "Seed, robustness and readings sweep",
@@ -61,11 +63,13 @@ def paper_section(name: str, title: str, results_dir: Path, readme: str, figures
         held = sum(c["holds"] == "True" for c in claims)
         robustness = {r["row"]: r for r in _read_if(results_dir / "robustness_claims.csv")}
         swept = "" if robustness else " (robustness: not swept yet)"
-        lines += [f"Claims: {held} of {len(claims)} hold{swept}. *Over seeds*: the claim's margin (positive "
-                  "where it holds) over the seed sweep, mean and 95 % interval.", ""]  # fmt: skip
+        lines += [f"Claims: {held} of {len(claims)} hold{swept}. *Over seeds*: the verdict from the claim's "
+                  "margin (positive where it holds) over the seed sweep, its median and distribution-free "
+                  "95 % interval (a seed where a run it reads diverged or failed counts as minus infinity); "
+                  "*held at*: k of n seeds with the exact 95 % interval.", ""]  # fmt: skip
         lines.append(
             markdown_table(
-                ["claim", "holds", "over seeds", "margin over seeds", "robustness", "text"],
+                ["claim", "holds", "over seeds", "held at", "margin over seeds", "robustness", "text"],
                 [[c["id"], c["holds"], *_over_seeds(robustness.get(c["id"])), c["text"]] for c in claims],
             )
         )
@@ -120,23 +124,25 @@ def cross_section(results_dir: Path, readme: str, figures: list[str], sweep_hash
              "range) and run on that plant's own task and on the family's staircase, over the study's seeds. "
              f"How a method is wired to a plant, the assumptions and the findings: [{readme}]({readme}).", "",
              status, "",
-             "What generalises, with each claim's margin over the seeds (mean, 95 % interval; positive where "
-             "it holds):", ""]  # fmt: skip
+             "What generalises: each claim's verdict from its margin over the seeds (positive where it "
+             "holds; median and distribution-free 95 % interval), held at k of n seeds (exact 95 % "
+             "interval):", ""]  # fmt: skip
     for c in claims:
-        lines.append(f"- **{c['over_seeds']}** ({c['held_at_seeds']} seeds; margin {c['margin_mean']} "
-                     f"[{c['margin_ci95_low']}, {c['margin_ci95_high']}]): {c['text']}")  # fmt: skip
+        lines.append(f"- **{c['over_seeds']}** (held at {c['held_at_seeds']}; margin {c['seed_margin']}): "
+                     f"{c['text']}")  # fmt: skip
     lines += [
         "",
-        "Each cell's headline number at its plant's config seed, its mean [95 % interval] over the "
-        "seeds, and the plant's paper's number where the cell is that paper's method on its own rig:",
+        "Each cell's headline number at its plant's config seed, its median [distribution-free 95 % "
+        "interval] over the seeds, and the plant's paper's number where the cell is that paper's method on "
+        "its own rig:",
         "",
     ]
     cells = []
     for r in rows:
         if r["metric"] in (*CROSS_HEADLINES.get(r["plant"], ()), "(not applicable)"):
             s = over.get((r["plant"], r["method"], r["metric"]))
-            seeds = f"{s['seed_mean']} [{s['ci95_low']}, {s['ci95_high']}]" if s else ""
-            own = "" if r["own_paper_on_own_rig"] == "nan" else r["own_paper_on_own_rig"]
+            seeds = f"median {s['seed_median']} [{s['median_ci_low']}, {s['median_ci_high']}]" if s else ""
+            own = r["own_paper_on_own_rig"]
             note = s["note"] if s else r["note"]  # the sweep's names each failure's seeds
             cells.append([r["plant"], r["method"], r["metric"], r["value"], seeds, own, note])
     header = ["plant", "method", "metric", "config seed", "over seeds", "own paper, own rig", "note"]
@@ -160,8 +166,10 @@ def write_report(papers: list[dict], out: str | Path, cross: dict | None = None)
         "",
         "Generated by `snakemake all`; every reproduced number below was read from the workflow's own "
         "result tables (the seed, robustness and readings sweeps from their committed tables, built by "
-        "`bash run.sh robustness`). Verdicts: relative deviation <= 25 % reproduced, <= 100 % same order, "
-        'otherwise deviates (docs/ARCHITECTURE.md, "Published numbers").',
+        "`bash run.sh robustness`). Verdicts: relative deviation <= 25 % reproduced; ours / paper within "
+        "a factor of two (same sign) same order; otherwise deviates; a row with a declared scale (a signed "
+        'mean near zero) is judged by deviation / scale, <= 100 % same order (docs/ARCHITECTURE.md, '
+        '"Published numbers").',
         "",
     ]
     summary_rows = []

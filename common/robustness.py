@@ -4,20 +4,22 @@ Every assumption of a paper's ``published.yaml`` is moved to the low and to the 
 at a time, and the paper's seed row (the same function its seed sweep runs, ``pN_seed_row``) is computed
 there at the config's seed: a *variant row*. Beside the seed sweep's rows this gives, for every check row
 the seed row carries, the default value, the least and the greatest value over the variants (and which
-variant gives it), and the seed mean with its 95 % interval; for every claim whether it holds at the
-default, at what fraction of seeds, and which assumption, if any, flips it within its range.
+variant gives it), and the seed median with its order-statistic interval (``common.seeds``); for every
+claim whether it holds at the default, at how many seeds (k of n, with the exact interval and the seeds
+where a run diverged or failed), its margin's median over the seeds with the verdict from its interval,
+and which assumption, if any, flips it within its range. A claim is judged on every row as the seed sweep
+judges it (``common.seeds.judge_claim``): a diverged run counts as its ``if_diverged`` says.
 """
 
 from __future__ import annotations
 
-import copy
 import hashlib
 import json
 import math
 import re
 from pathlib import Path
 
-from common.seeds import claim_holds, claim_margin, margin_verdict, mean_interval
+from common.seeds import cell, hold_text, judge_claim, margin_cell, margin_text, median_interval, over_seeds
 
 ENDS = ("low", "high")
 
@@ -36,19 +38,6 @@ def variants(assumptions: list[dict]) -> dict[str, dict]:
             for a in assumptions for i, end in enumerate(ENDS)}  # fmt: skip
 
 
-def with_value(cfg: dict, key: str, value) -> dict:
-    """A deep copy of ``cfg`` with the dotted ``key`` set to ``value`` (it must exist already)."""
-    out = copy.deepcopy(cfg)
-    *parents, leaf = key.split(".")
-    parent = out
-    for part in parents:
-        parent = parent[part]
-    if leaf not in parent:
-        raise KeyError(f"config key {key!r} is not in the rule's config sections")
-    parent[leaf] = value
-    return out
-
-
 def value_at(row: dict, where: dict) -> float:
     """A check row's value in a seed or variant row's ``tables``, NaN where the row does not carry it."""
     try:
@@ -61,7 +50,8 @@ def number_rows(
     numbers: list[dict], default: dict, variant_rows: dict[str, dict], seed_rows: list[dict]
 ) -> list[dict]:
     """Per check row the seed rows carry: published, default, min and max over the variants with the
-    variant that gives each, and the seed mean with its two-sided 95 % t interval."""
+    variant that gives each, and the median over the seeds of its finite values with the order-statistic
+    interval (a seed without a value, a diverged run's, is counted, not averaged)."""
     out = []
     for n in numbers:
         if n.get("role") != "check" or math.isnan(value_at(default, n["reproduced"])):
@@ -70,41 +60,45 @@ def number_rows(
         finite = {k: v for k, v in by_variant.items() if math.isfinite(v)}
         low = min(finite, key=finite.get) if finite else ""
         high = max(finite, key=finite.get) if finite else ""
-        mean, lo, hi = mean_interval([value_at(r, n["reproduced"]) for r in seed_rows])
+        at_seeds = [value_at(r, n["reproduced"]) for r in seed_rows]
+        finite_seeds = [v for v in at_seeds if math.isfinite(v)]
+        median, lo, hi, _ = median_interval(finite_seeds) if finite_seeds else (math.nan,) * 4
+        none = "no 95 % interval at these seeds"
         at_default = value_at(default, n["reproduced"])
-        out.append({"row": n["id"], "published": float(n["value"]), "default": at_default,
-                    "variant_min": finite.get(low, math.nan), "min_at": low,
-                    "variant_max": finite.get(high, math.nan), "max_at": high,
-                    "seed_mean": mean, "seed_ci95_low": lo, "seed_ci95_high": hi})  # fmt: skip
+        out.append({"row": n["id"], "published": float(n["value"]), "default": cell(at_default),
+                    "variant_min": cell(finite.get(low, math.nan)), "min_at": low or "none finite",
+                    "variant_max": cell(finite.get(high, math.nan)), "max_at": high or "none finite",
+                    "seed_median": cell(median), "seed_median_ci_low": cell(lo, none),
+                    "seed_median_ci_high": cell(hi, none),
+                    "seeds_with_value": f"{len(finite_seeds)} of {len(at_seeds)}"})  # fmt: skip
     return out
 
 
 def claim_rows(
     claims: list[dict], default: dict, variant_rows: dict[str, dict], seed_rows: list[dict]
 ) -> list[dict]:
-    """Per claim: holds at the default and its margin there, the fraction of seeds, the margin's mean and
-    95 % interval over the seeds with its verdict (``common.seeds.margin_verdict``), the variants that
-    flip it, and the verdict holds robustly / fragile (flipped by ...) / fails robustly."""
+    """Per claim: holds at the default and its margin there, k of n seeds with the exact interval and
+    the seeds without numbers, the margin's median over the seeds with its interval and verdict
+    (``common.seeds.over_seeds``), the variants that flip it, and the verdict holds robustly / fragile
+    (flipped by ...) / fails robustly."""
     out = []
     for c in claims:
-        at_default = claim_holds(c, default["tables"])
+        judged = judge_claim(c, default)
+        at_default = judged["holds"]
         flipped = sorted(
-            name for name, row in variant_rows.items() if claim_holds(c, row["tables"]) != at_default
+            name for name, row in variant_rows.items() if judge_claim(c, row)["holds"] != at_default
         )
-        fraction = sum(claim_holds(c, r["tables"]) for r in seed_rows) / len(seed_rows)
-        over_seeds = margin_verdict([claim_margin(c, r["tables"]) for r in seed_rows])
+        s = over_seeds(c, seed_rows)
         if flipped:
             verdict = "fragile (flipped by " + ", ".join(flipped) + ")"
-        elif at_default and fraction == 1.0:
+        elif at_default and s["held"] == s["seeds"]:
             verdict = "holds robustly"
-        elif not at_default and fraction == 0.0:
+        elif not at_default and s["held"] == 0:
             verdict = "fails robustly"
         else:
-            verdict = f"fragile (holds at {fraction:.0%} of seeds)"
-        out.append({"row": c["id"], "holds_at_default": at_default,
-                    "margin_at_default": claim_margin(c, default["tables"]), "seed_fraction": fraction,
-                    "seed_margin_mean": over_seeds["mean"], "seed_margin_ci95_low": over_seeds["ci95_low"],
-                    "seed_margin_ci95_high": over_seeds["ci95_high"], "over_seeds": over_seeds["verdict"],
+            verdict = f"fragile (holds at {s['held']} of {s['seeds']} seeds)"
+        out.append({"row": c["id"], "holds_at_default": at_default, "margin_at_default": margin_cell(judged),
+                    "held_at_seeds": hold_text(s), "seed_margin": margin_text(s), "over_seeds": s["verdict"],
                     "flipped_by": ", ".join(flipped), "robustness": verdict})  # fmt: skip
     return out
 

@@ -5,7 +5,7 @@ range (``common.robustness.variants``) or one declared reading (``common.reading
 import json
 from importlib import import_module
 
-from common.readings import apply_changes
+from common.overlays import apply_changes
 from common.workflow import rule_logger, stage
 
 

@@ -6,16 +6,32 @@ import yaml
 from common.compare import DEVIATES, REPRODUCED, SAME_ORDER, compare, evaluate, verdict
 
 
-def test_verdict_thresholds_are_fixed_at_25_and_100_percent():
+def test_verdict_thresholds_are_25_percent_and_a_factor_of_two():
     assert verdict(10.0, 12.5) == (0.25, REPRODUCED)
+    assert verdict(10.0, 7.5) == (0.25, REPRODUCED)
     assert verdict(10.0, 12.6)[1] == SAME_ORDER
     assert verdict(10.0, 20.0)[1] == SAME_ORDER
     assert verdict(10.0, 20.1)[1] == DEVIATES
     assert verdict(10.0, math.nan)[1] == DEVIATES
 
 
+@pytest.mark.parametrize("factor", [1.4, 1.7, 2.0, 2.1, 10.0, 100.0])
+def test_same_order_is_as_wide_below_the_published_value_as_above(factor):
+    """A factor f too large and a factor f too small get the same verdict (beyond the 25 % band both ways)."""
+    assert verdict(15.44, 15.44 * factor)[1] == verdict(15.44, 15.44 / factor)[1]
+    assert verdict(-3.0, -3.0 * factor)[1] == verdict(-3.0, -3.0 / factor)[1]
+
+
+def test_a_zero_or_the_wrong_sign_is_not_the_same_order():
+    assert verdict(15.44, 0.0)[1] == DEVIATES  # Table 2's overshoot of Koopman_3 against our 0
+    assert verdict(15.44, 0.1544)[1] == DEVIATES  # one hundred times smaller
+    assert verdict(10.0, -10.0)[1] == DEVIATES
+
+
 def test_a_signed_mean_near_zero_is_judged_on_its_scale():
     assert verdict(0.001, 0.02, scale=0.1)[1] == REPRODUCED
+    assert verdict(0.001, -0.08, scale=0.1)[1] == SAME_ORDER  # within one scale: the ratio means nothing
+    assert verdict(0.001, 0.2, scale=0.1)[1] == DEVIATES
     with pytest.raises(ValueError, match="scale"):
         verdict(0.0, 0.1)
 

@@ -28,6 +28,9 @@ def test_the_shipped_config_is_valid(repo):
         ({"mpc": {"paper_controller": "simulink"}}, "p3_dc_motor.mpc.paper_controller"),
         ({"mpc": {"reference_rpm": 400}}, "p3_dc_motor.mpc.reference_rpm"),
         ({"stepinfo": {"yfinal": "peak"}}, "p3_dc_motor.stepinfo.yfinal"),
+        ({"seed": 1e30}, "p3_dc_motor.seed"),  # a float: 1e30 and 1e30 + 1 would be the same seed
+        ({"seed": 4.0}, "p3_dc_motor.seed"),  # an integer is written as one
+        ({"seed": 2**32}, "p3_dc_motor.seed"),  # numpy's seeds are below 2^32
     ],
 )
 def test_bad_values_name_the_key(repo, override, key):

@@ -10,9 +10,10 @@ import yaml
 
 from common.compare import config_value
 from common.config import load_paper_config
-from common.readings import apply_changes, cited_ids, matrix, reading_variants
+from common.overlays import apply_changes
+from common.readings import cited_ids, matrix, reading_variants
 from common.robustness import variants
-from common.seeds import claim_holds, claim_margin, margin_verdict
+from common.seeds import claim_holds, claim_margin, over_seeds
 from common.tables import read_table
 from papers.robustness_registry import SWEPT
 
@@ -79,35 +80,36 @@ def test_the_matrix_judges_every_claim_and_check_row_under_every_reading():
 @pytest.mark.parametrize(
     ("margins", "verdict"),
     [
-        ([0.5, 0.6, 0.7, 0.55], "holds"),
-        ([-0.5, -0.6, -0.7], "fails"),
-        ([0.5, -0.6, 0.7, -0.4], "not resolved at 4 seeds"),
-        ([0.2, 0.2, 0.2], "holds"),
-        ([0.3, math.nan, 0.4, 0.35], "holds"),
-        ([0.3], "not resolved at 1 seeds"),
-        ([math.inf, 0.2, math.inf], "holds"),
-        ([-math.inf, 0.2, -math.inf], "not resolved at 3 seeds"),
+        ([0.5, 0.6, 0.7, 0.55, 0.52, 0.58], "holds"),
+        ([-0.5, -0.6, -0.7, -0.4, -0.45, -0.3], "fails"),
+        ([0.5, -0.6, 0.7, -0.4, 0.3, -0.2], "not resolved at 6 seeds"),
+        ([0.3, math.nan, 0.4, 0.35, 0.32, 0.31], "not resolved at 6 seeds"),  # no value: minus infinity
+        ([0.3, 0.4, 0.35], "not resolved at 3 seeds"),  # three seeds give no 95 % interval of a median
+        ([math.inf, 0.2, math.inf, 0.3, 0.25, 0.4], "holds"),
     ],
 )
-def test_a_claims_margin_over_seeds_holds_only_where_its_interval_lies_above_zero(margins, verdict):
-    out = margin_verdict(margins)
-    assert out["verdict"] == verdict
-    if verdict in ("holds", "fails") and all(math.isfinite(m) for m in margins if not math.isnan(m)):
-        assert out["ci95_low"] <= out["mean"] <= out["ci95_high"]
+def test_a_claims_margin_over_seeds_holds_only_where_its_medians_interval_lies_above_zero(margins, verdict):
+    rows = [{"seed": s, "tables": {"t.csv": {"r": {"c": 3.0 - m}}}} for s, m in enumerate(margins)]
+    assert over_seeds(CLAIM, rows)["verdict"] == verdict
 
 
 @pytest.mark.parametrize("paper", list(SWEPT))
 def test_every_claims_margin_is_positive_exactly_where_it_holds_on_every_seed_row(repo, paper):
     """Read from the seed sweep's table (the workflow's, or the committed one of a sweep `all` does not
     build): each seed's holds_<claim> against margin_<claim> > 0 (a margin of exactly 0 is a tie, which
-    holds where the claim's comparison is not strict)."""
+    holds where the claim's comparison is not strict); a seed whose claim lost its numbers says so and
+    holds only where the claim's ``if_diverged`` counts a diverged run as holding."""
     claims = published(paper, repo)["claims"]
     rows = read_table(repo / "results" / paper / "tables" / "seed_sweep.csv")
     assert rows
     for r in rows:
         for c in claims:
-            margin = float(r[f"margin_{c['id']}"])
-            holds = r[f"holds_{c['id']}"] == "True"
+            cell, holds = r[f"margin_{c['id']}"], r[f"holds_{c['id']}"] == "True"
+            if cell in ("diverged run", "failed run", "no value"):
+                lenient = cell == "diverged run" and c.get("if_diverged", {}).get("counts") == "holds"
+                assert holds == lenient, (paper, r["seed"], c["id"], cell)
+                continue
+            margin = math.inf if cell == "unbounded" else float(cell)
             tie = margin == 0 and "<=" in c["holds_if"]
             assert (margin > 0) == holds or (tie and holds), (paper, r["seed"], c["id"], margin)
 

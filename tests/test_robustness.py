@@ -9,7 +9,8 @@ import pytest
 import yaml
 
 from common.config import load_paper_config
-from common.robustness import claim_rows, committed_hash, inputs_hash, number_rows, variants, with_value
+from common.overlays import with_value
+from common.robustness import claim_rows, committed_hash, inputs_hash, number_rows, variants
 from common.tables import read_table
 from papers.robustness_registry import REFRESH_COMMAND, SWEPT, sweep_hash
 
@@ -57,7 +58,7 @@ def test_a_variant_sets_one_dotted_key_and_leaves_the_config_alone():
         (2.0, (1.0, 2.5), (2.0, 2.9), "holds robustly"),
         (2.0, (1.0, 3.5), (2.0, 2.9), "fragile (flipped by k_high)"),
         (4.0, (3.5, 5.0), (4.0, 3.2), "fails robustly"),
-        (2.0, (1.0, 2.5), (2.0, 3.2), "fragile (holds at 50% of seeds)"),
+        (2.0, (1.0, 2.5), (2.0, 3.2), "fragile (holds at 1 of 2 seeds)"),
     ],
 )
 def test_claim_verdicts_on_known_rows(default, ends, seeds, verdict):
@@ -81,7 +82,9 @@ def test_number_rows_name_the_variant_that_gives_the_least_and_the_greatest_valu
         3.5,
         "k_high",
     )
-    assert out["seed_mean"] == pytest.approx(2.1) and out["published"] == 2.5
+    assert out["seed_median"] == pytest.approx(2.1) and out["published"] == 2.5
+    assert out["seed_median_ci_low"] == "no 95 % interval at these seeds"
+    assert out["seeds_with_value"] == "2 of 2"
     assert number_rows([{**NUMBER, "reproduced": {"table": "other.csv", "row": "r", "column": "c"}}],
                        row(2.0), variant_rows, [row(2.0)]) == []  # fmt: skip
 

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from common.mpc import SolverFailure
+from common.finite import SolverFailure
 from common.simulate import Trajectory
 from papers.cross import p2_siso, siso, task_cells
 from papers.cross.registry import METHODS, Method, family_of, not_applicable

@@ -8,7 +8,7 @@ properties:
     type: array
     minItems: 2
     uniqueItems: true
-    items: {type: integer, minimum: 0}
+    items: {type: integer, minimum: 0, maximum: 4294967295}  # numpy seeds: [0, 2^32)
   recipes:
     type: object
     additionalProperties: false

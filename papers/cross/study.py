@@ -9,7 +9,17 @@ import json
 import math
 from pathlib import Path
 
-from common.seeds import claim_holds, claim_margin, margin_verdict, mean_interval
+from common.outcomes import FAILED, outcome
+from common.seeds import (
+    cell,
+    hold_text,
+    judge_claim,
+    margin_cell,
+    margin_text,
+    mean_interval,
+    median_interval,
+    over_seeds,
+)
 from papers.cross.registry import NOT_APPLICABLE, OWN_RIG, PLANTS
 
 
@@ -66,9 +76,25 @@ def _claimable(at_seed: dict) -> dict:
     return at_seed["metrics"]
 
 
-def seed_tables(cells: dict[str, dict], seed: int) -> dict:
-    """The values the claims read at ``seed``: {"method_by_plant": {cell: {metric: value}}}."""
-    return {"method_by_plant": {name: _claimable(c["seeds"][str(seed)]) for name, c in cells.items()}}
+def _judged_row(cells: dict[str, dict], seed_of: dict[str, str]) -> dict:
+    """A seed row as ``common.seeds.judge_claim`` reads it, each cell at its seed in ``seed_of``: the
+    values, and as outcomes the cells whose method could not be identified there (failed, with why; a
+    task that failed leaves only its own metrics without a value)."""
+    at = {name: c["seeds"][seed_of[name]] for name, c in cells.items()}
+    failed = {name: outcome(FAILED, s["failure"]) for name, s in at.items()
+              if s["failure"].startswith("identification")}  # fmt: skip
+    return {"tables": {"method_by_plant": {name: _claimable(s) for name, s in at.items()}},
+            "outcomes": {"method_by_plant": failed}}  # fmt: skip
+
+
+def seed_row(cells: dict[str, dict], seed: int) -> dict:
+    """Every cell at ``seed``, as a seed row (``_judged_row``) with its seed."""
+    return {"seed": seed, **_judged_row(cells, dict.fromkeys(cells, str(seed)))}
+
+
+def config_row(cells: dict[str, dict], config_seeds: dict[str, int]) -> dict:
+    """Every cell at its plant's config seed, as a seed row (``_judged_row``)."""
+    return _judged_row(cells, {name: str(config_seeds[name.split("@")[1]]) for name in cells})
 
 
 def _metrics(c: dict) -> list[str]:
@@ -87,26 +113,27 @@ def metric_rows(cells: dict[str, dict], published: dict, config_seeds: dict[str,
             own = OWN_RIG.get((method, plant, metric))
             rows.append({
                 "plant": plant, "method": method, "metric": metric, "config_seed": config_seeds[plant],
-                "value": at_config["metrics"].get(metric, nan),
-                "own_paper_on_own_rig": published_value(published, *own) if own else nan,
+                "value": cell(at_config["metrics"].get(metric, nan)),
+                "own_paper_on_own_rig": published_value(published, *own) if own else "",
                 "note": at_config["failure"],
             })  # fmt: skip
     for name, reason in NOT_APPLICABLE.items():
         method, plant = name.split("@")
         rows.append({"plant": plant, "method": method, "metric": "(not applicable)",
-                     "config_seed": config_seeds[plant], "value": nan, "own_paper_on_own_rig": nan,
-                     "note": reason})  # fmt: skip
+                     "config_seed": config_seeds[plant], "value": "not applicable",
+                     "own_paper_on_own_rig": "", "note": reason})  # fmt: skip
     return _by_plant(rows)
 
 
 def seed_rows(cells: dict[str, dict]) -> list[dict]:
-    """The seed sweep: one row per cell, seed and metric (NaN where the cell failed at that seed)."""
+    """The seed sweep: one row per cell, seed and metric (no value where the cell failed at that seed:
+    ``common.seeds.cell``)."""
     rows = []
     for name, c in cells.items():
         method, plant = name.split("@")
         for seed, s in sorted(c["seeds"].items(), key=lambda kv: int(kv[0])):
             for metric in _metrics(c) or ["(none)"]:
-                value = s["metrics"].get(metric, math.nan)
+                value = cell(s["metrics"].get(metric, math.nan))
                 rows.append({"plant": plant, "method": method, "seed": int(seed), "metric": metric,
                              "value": value, "failure": s["failure"]})  # fmt: skip
     return _by_plant(rows)
@@ -122,9 +149,14 @@ def summary_rows(cells: dict[str, dict]) -> list[dict]:
         for metric in _metrics(c) or ["(none)"]:
             values = [s["metrics"].get(metric, math.nan) for s in c["seeds"].values()]
             mean, lo, hi = mean_interval(values)
-            finite = sum(math.isfinite(v) for v in values)
-            rows.append({"plant": plant, "method": method, "metric": metric, "seed_mean": mean,
-                         "ci95_low": lo, "ci95_high": hi, "seeds_finite": finite, "seeds": len(values),
+            finite = [v for v in values if math.isfinite(v)]
+            median, m_lo, m_hi, _ = median_interval(finite) if finite else (math.nan,) * 4
+            few, none = "fewer than 2 finite values", "no 95 % interval at these seeds"
+            rows.append({"plant": plant, "method": method, "metric": metric,
+                         "seed_mean": cell(mean, "no finite value"), "ci95_low": cell(lo, few),
+                         "ci95_high": cell(hi, few), "seed_median": cell(median, "no finite value"),
+                         "median_ci_low": cell(m_lo, none), "median_ci_high": cell(m_hi, none),
+                         "seeds_finite": len(finite), "seeds": len(values),
                          "note": _note(failed)})  # fmt: skip
     return _by_plant(rows)
 
@@ -163,26 +195,19 @@ def _note(failed: dict[int, str]) -> str:
     return "; ".join(f"{failure} (seed {', '.join(map(str, s))})" for failure, s in seeds_of.items())
 
 
-def config_tables(cells: dict[str, dict], config_seeds: dict[str, int]) -> dict:
-    """The values the claims read at the config seeds (each cell at its plant's paper's seed)."""
-    return {"method_by_plant": {name: _claimable(c["seeds"][str(config_seeds[name.split("@")[1]])])
-                                for name, c in cells.items()}}  # fmt: skip
-
-
 def claim_rows(
     cells: dict[str, dict], claims: list[dict], config_seeds: dict[str, int], seeds: list[int]
 ) -> list[dict]:
-    """Each claim at the config seeds (each cell at its plant's) and its margin over the seeds."""
-    at_config = config_tables(cells, config_seeds)
+    """Each claim at the config seeds (each cell at its plant's) and over the seeds: k of n with the exact
+    interval and the seeds without numbers, the margin's median with its order-statistic interval and the
+    verdict from it (``common.seeds.over_seeds``)."""
+    at_config = config_row(cells, config_seeds)
+    rows_at = [seed_row(cells, s) for s in seeds]
     rows = []
     for claim in claims:
-        margins = [claim_margin(claim, seed_tables(cells, s)) for s in seeds]
-        held = sum(claim_holds(claim, seed_tables(cells, s)) for s in seeds)
-        v = margin_verdict(margins)
-        rows.append({"id": claim["id"], "holds": claim_holds(claim, at_config),
-                     "margin": claim_margin(claim, at_config), "held_at_seeds": f"{held} of {len(seeds)}",
-                     "margin_mean": v["mean"], "margin_ci95_low": v["ci95_low"],
-                     "margin_ci95_high": v["ci95_high"], "over_seeds": v["verdict"],
+        judged, s = judge_claim(claim, at_config), over_seeds(claim, rows_at)
+        rows.append({"id": claim["id"], "holds": judged["holds"], "margin": margin_cell(judged),
+                     "held_at_seeds": hold_text(s), "seed_margin": margin_text(s), "over_seeds": s["verdict"],
                      "text": claim["text"]})  # fmt: skip
     return rows
 
@@ -211,7 +236,7 @@ def variant_rows(
     cell it reruns, its headline metrics beside the default's; then each claim's margin with the variant's
     cells in place of the default's."""
     nan, rows = math.nan, []
-    at_default = config_tables(cells, config_seeds)
+    at_default = config_row(cells, config_seeds)
     for variant, changed in variants.items():
         for name, c in changed.items():
             seed = str(config_seeds[name.split("@")[1]])
@@ -219,13 +244,13 @@ def variant_rows(
             metrics = [m for m in VARIANT_METRICS if m in under["metrics"] or m in default["metrics"]]
             for metric in metrics or ["(none)"]:  # "(none)": neither has a number here; the note says why
                 rows.append({"variant": variant, "row": name, "quantity": metric,
-                             "default": default["metrics"].get(metric, nan),
-                             "value": under["metrics"].get(metric, nan),
+                             "default": cell(default["metrics"].get(metric, nan)),
+                             "value": cell(under["metrics"].get(metric, nan)),
                              "note": under["failure"]})  # fmt: skip
-        at_variant = config_tables({**cells, **changed}, config_seeds)
+        at_variant = config_row({**cells, **changed}, config_seeds)
         for claim in claims:
-            holds, by_default = claim_holds(claim, at_variant), claim_holds(claim, at_default)
+            judged, by_default = judge_claim(claim, at_variant), judge_claim(claim, at_default)
             rows.append({"variant": variant, "row": f"claim {claim['id']}", "quantity": "margin",
-                         "default": claim_margin(claim, at_default), "value": claim_margin(claim, at_variant),
-                         "note": f"holds: {holds} (default: {by_default})"})  # fmt: skip
+                         "default": margin_cell(by_default), "value": margin_cell(judged),
+                         "note": f"holds: {judged['holds']} (default: {by_default['holds']})"})  # fmt: skip
     return rows

@@ -21,7 +21,7 @@ $defs:
           motor_angle_rad: {type: number}
           deformation_rad: {type: number}
 properties:
-  seed: {type: integer, minimum: 0}
+  seed: {type: integer, minimum: 0, maximum: 4294967295}  # numpy seeds: [0, 2^32)
   plant:
     type: object
     additionalProperties: false

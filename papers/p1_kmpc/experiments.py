@@ -137,6 +137,14 @@ def validate_tight(cfg: dict) -> Trajectory:
     return run_open_loop(make_plant(cfg["plant"], "tight"), u, rng_for(cfg["seed"], "fig6"))
 
 
+def failed_run(reference) -> Trajectory:
+    """A run a solver or numerical error stopped (``common.outcomes``): its reference, NaN for every
+    measurement and command, so that every table row computed from it is NaN; its outcome says why."""
+    r = np.asarray(reference, float).reshape(len(reference), -1)
+    nan = np.full_like(r, np.nan)
+    return Trajectory(t=np.arange(len(r), dtype=float), r=r, y=nan, u=nan.copy())
+
+
 def tight_validation_errors(cfg: dict, traj: Trajectory) -> dict[str, np.ndarray]:
     """Fig. 6: Method 1's angle for each motor angle vs the measured angle, and the tip positions (eq. 1)."""
     u = traj.u[:-1, 0]
@@ -212,9 +220,15 @@ def random_targets(cfg: dict) -> dict[str, np.ndarray]:
     return {"tip": tip, "angle": planar_arc_angle(tip[:, 0], tip[:, 1])}
 
 
+def targets_reference(cfg: dict) -> np.ndarray:
+    """Fig. 11's reference, (targets + 1, 1): the targets one after another, then NaN (no command follows
+    the last measurement)."""
+    return np.append(random_targets(cfg)["angle"], np.nan)[:, None]
+
+
 def run_targets(cfg: dict, method: str, kmpc_model=None) -> Trajectory:
     """Sec. IV-E / Fig. 11: the targets one after another on the slack plant."""
-    ref = np.append(random_targets(cfg)["angle"], np.nan)[:, None]
+    ref = targets_reference(cfg)
     plant = make_plant(cfg["plant"], "slack")
     ctl = controller_for(cfg, method, kmpc_model)
     return run_closed_loop(plant, ctl, ref, len(ref) - 1, rng_for(cfg["seed"], f"targets_{method}"))

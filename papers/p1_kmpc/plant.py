@@ -33,6 +33,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from common.kinematics import planar_arc_angle, planar_arc_tip
+from common.outcomes import Bound
 
 
 @dataclass(frozen=True)
@@ -145,6 +146,12 @@ class SlackWireManipulator:
     def true_state(self) -> dict[str, float]:
         t1, t2 = self.tensions(self.u, self.b)
         return {"phi_rad": -self.b, "motor_angle_rad": self.u, "tension1_n": t1, "tension2_n": t2}
+
+
+def angle_bound(p: ManipulatorParameters) -> Bound:
+    """The tube's physical bound: its bending angle never exceeds the notches' hard stop
+    (``bend_limit_rad``); a run beyond it is one the tube cannot make (``common.outcomes``)."""
+    return Bound("the tube's true bending angle [rad]", p.bend_limit_rad, "the notches close there")
 
 
 def make_plant(plant_cfg: dict, wire_state: str) -> SlackWireManipulator:

@@ -7,9 +7,11 @@ from __future__ import annotations
 
 import numpy as np
 
+from common.outcomes import guarded, judge_run, worst
 from papers.p1_kmpc import experiments as ex
 from papers.p1_kmpc import result_tables as rt
 from papers.p1_kmpc.methods import RIDGE_RULES, NoStableRidge, choose_ridge
+from papers.p1_kmpc.plant import angle_bound, make_plant
 
 #: beside the paper's three cosine methods: the plain receding-horizon KMPC that uses the measurement
 SEED_COSINE_METHODS = (*ex.COSINE_METHODS, "kmpc_first_input")
@@ -26,9 +28,17 @@ def seed_row(cfg: dict, seed: int) -> dict:
     cfg = {**cfg, "seed": int(seed)}
     sweep = ex.collect_sweep(cfg, "slack")
     model, net = ex.fit_model(cfg, sweep), ex.fit_nn(cfg, sweep)  # the ridge by config's rule
-    runs = {f"cosine_{m}": ex.run_cosine(cfg, m, "slack", model, net) for m in SEED_COSINE_METHODS}
+    bound = angle_bound(make_plant(cfg["plant"], "slack").p)
+    runs, outcomes = {}, {}
+    closed_loops = {f"cosine_{m}": (ex.run_cosine, (cfg, m, "slack", model, net), ex.cosine_reference(cfg))
+                    for m in SEED_COSINE_METHODS}  # fmt: skip
+    closed_loops |= {f"targets_{m}": (ex.run_targets, (cfg, m, model), ex.targets_reference(cfg))
+                     for m in ex.TARGET_METHODS}  # fmt: skip
+    for name, (run, args, reference) in closed_loops.items():
+        traj, failed = guarded(run, *args)
+        outcomes[name] = failed or judge_run(traj.extras["phi_rad"], bound, settled=None)
+        runs[name] = ex.failed_run(reference) if failed else traj
     runs["fig6_tight_method1"] = ex.validate_tight(cfg)
-    runs |= {f"targets_{m}": ex.run_targets(cfg, m, model) for m in ex.TARGET_METHODS}
     table2, fig11 = keyed(rt.table2_angle_error(cfg, runs, {})), keyed(rt.fig11_targets(cfg, runs, {}))
     first_input = ex.error_stats(ex.tracking_errors(runs["cosine_kmpc_first_input"]))
     maps = keyed(ex.inverse_map_summary(ex.inverse_maps(cfg, model, net)))
@@ -62,4 +72,14 @@ def seed_row(cfg: dict, seed: int) -> dict:
         "tables/fig8_fig9_kmpc.csv": keyed(rt.fig8_fig9_kmpc(cfg, runs, analysis)),
         "tables/fig6_tight_validation.csv": keyed(rt.fig6_tight_validation(cfg, runs, {})),
     }
+    row["outcomes"] = run_outcomes(outcomes)
     return row
+
+
+def run_outcomes(outcomes: dict[str, dict]) -> dict:
+    """The closed-loop runs' outcomes keyed as the tables their numbers are in: Table II's slack rows
+    (the cosine runs) and Fig. 11's rows (the target runs; the reduction by the worse of the two)."""
+    table2 = {f"slack_{m}": outcomes[f"cosine_{m}"] for m in ex.COSINE_METHODS}
+    fig11 = {m: outcomes[f"targets_{m}"] for m in ex.TARGET_METHODS}
+    fig11["reduction_pct"] = worst(list(fig11.values()))
+    return {"tables/table2_angle_error.csv": table2, "tables/fig11_targets.csv": fig11}

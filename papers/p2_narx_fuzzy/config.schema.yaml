@@ -8,7 +8,7 @@ $defs:
   nonneg: {type: number, minimum: 0}
   point: {type: array, items: {type: number}, minItems: 3, maxItems: 3}
 properties:
-  seed: {type: integer, minimum: 0}
+  seed: {type: integer, minimum: 0, maximum: 4294967295}  # numpy seeds: [0, 2^32)
   plant:
     type: object
     additionalProperties: false

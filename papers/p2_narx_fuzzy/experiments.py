@@ -6,12 +6,13 @@ import numpy as np
 
 from common.metrics import rmse
 from common.nn import input_jacobian
+from common.outcomes import guarded, judge_run, kept_out
 from common.relay import RelayCycle, relay_experiment
 from common.simulate import Trajectory, run_closed_loop, run_open_loop
 from common.workflow import rng_for
 from papers.p2_narx_fuzzy.fuzzy import TaskSpacePID
 from papers.p2_narx_fuzzy.narx import NarxPlant, fit_narx, free_run, one_step, regressors, static_gain
-from papers.p2_narx_fuzzy.plant import TendonArm, make_plant
+from papers.p2_narx_fuzzy.plant import TendonArm, distance_from_base, make_plant, reach_bound
 from papers.p2_narx_fuzzy.registry import GAIN_ABLATIONS
 
 
@@ -331,6 +332,21 @@ def response_metrics(traj: Trajectory, band_mm: float) -> dict[str, float]:
             "final_error_mm": float(np.linalg.norm(traj.y[-1] - traj.r[-1]))}  # fmt: skip
 
 
+#: the metrics of a loop that failed before it gave a response (``response_metrics``' keys)
+NO_RESPONSE = dict.fromkeys(("settling_iterations", "x_overshoot_pct", "final_error_x_mm",
+                             "settling_iterations_xyz", "final_error_mm"), np.nan)  # fmt: skip
+
+
+def control_outcome(cfg: dict, traj: Trajectory) -> dict:
+    """What became of a position loop (``common.outcomes``): diverged where the tip it reports left the
+    arm's reach (``plant.reach_bound``; the NARX model as the plant can run away), else settled where x
+    entered the band and stayed (Sec. 5's judgement, ``response_metrics``), not settled otherwise."""
+    p = make_plant(cfg["plant"]).p
+    inside = np.abs(traj.y[:, 0] - traj.r[:, 0]) <= cfg["control"]["settle_band_mm"]
+    settled = bool(np.isfinite(settling_iteration(inside)))
+    return judge_run(distance_from_base(p, traj.y), reach_bound(p), settled)
+
+
 #: where the far target is put (config ``control.far_placement``): ``reachable``, the paper's point moved
 #: to the nearest tip the arm reaches with its goals inside the excited servo range; ``as_published``, the
 #: paper's coordinates in our frame (beyond any stroke the servos give)
@@ -441,13 +457,16 @@ def seed_row(cfg: dict, seed: int) -> dict:
            **{f"free_run_rmse_{a}_mm": float(rmse_mm[i]) for i, a in enumerate("xyz")},
            **{f"Ku_{a}": float(ku[i]) for i, a in enumerate("xyz")},
            **{f"Tu_{a}_s": float(tu[i]) for i, a in enumerate("xyz")}}  # fmt: skip
-    runs = {}
+    runs, outcomes = {}, {}
     for target in ("near", "far"):
-        traj = run_control(cfg, net, "narx", target, "fuzzy", (ku, tu))
-        m = response_metrics(traj, cfg["control"]["settle_band_mm"])
-        runs[f"narx_{target}_fuzzy"] = m
-        row |= {f"{target}_{k}": v for k, v in m.items()}
+        name = f"narx_{target}_fuzzy"
+        traj, failed = guarded(run_control, cfg, net, "narx", target, "fuzzy", (ku, tu))
+        outcomes[name] = failed or control_outcome(cfg, traj)
+        m = response_metrics(traj, cfg["control"]["settle_band_mm"]) if failed is None else NO_RESPONSE
+        runs[name] = kept_out(m, outcomes[name])
+        row |= {f"{target}_{k}": v for k, v in runs[name].items()}
     fit = {f"validation_free_run_{a}": {"rmse_mm": float(rmse_mm[i])} for i, a in enumerate("xyz")}
     # what the claims and the robustness sweep read (common.seeds, common.robustness)
     row["tables"] = {"tables/control_response.csv": runs, "tables/narx_fit.csv": fit}
+    row["outcomes"] = {"tables/control_response.csv": outcomes}
     return row

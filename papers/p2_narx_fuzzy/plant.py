@@ -28,6 +28,7 @@ import numpy as np
 from scipy.linalg import expm
 
 from common.kinematics import cc_transform, pcc_backbone
+from common.outcomes import Bound
 from papers.p2_narx_fuzzy.registry import SERVO_SIGNALS, TIP_SIGNALS
 
 PROXIMAL_DEG = (0.0, 120.0, 240.0)
@@ -205,6 +206,23 @@ class TendonArm:
     def true_state(self) -> dict[str, np.ndarray]:
         return {"tip_mm": self.tip(), "servo_deg": self.q.copy(), "bend_rad": self.mode[:4].copy(),
                 "tension_n": self.tensions()}  # fmt: skip
+
+
+def reach_bound(p: ArmParameters) -> Bound:
+    """The arm's physical bound: no tip of the arm lies farther from its base than the backbone is long
+    (two sections; a bent arc's chord is shorter than the arc), and the arm at rest stands nearly straight,
+    its tip at that length, so a model of it errs past the length by its own error (a few mm, the
+    free-run RMSE). The bound is twice the length: nothing the arm or a model of it does within its
+    errors comes near it, a run beyond it (an identified model used as the plant running away) is one
+    the arm cannot make (``common.outcomes``)."""
+    return Bound("the tip's distance from the arm's base [mm]", 2.0 * 2.0 * p.section_length_mm,
+                 "twice the backbone's length of two sections")  # fmt: skip
+
+
+def distance_from_base(p: ArmParameters, tips) -> np.ndarray:
+    """Each tip's distance [mm] from the arm's base (what ``reach_bound`` bounds)."""
+    base = np.array([p.base_x_mm, p.base_y_mm, p.base_z_mm])
+    return np.linalg.norm(np.asarray(tips, float) - base, axis=1)
 
 
 def make_plant(plant_cfg: dict) -> TendonArm:

@@ -138,12 +138,20 @@ claims:
       iterations: {table: tables/control_response.csv, row: narx_far_fuzzy, column: settling_iterations}
     holds_if: "not iterations <= 200"
     margin: "iterations - 200"
+    if_diverged:
+      counts: fails
+      quote: '"it takes much iteration to reach the steady state response" (Sec. 5, Fig. 14)'
+      why: "The paper's far loop approaches its target slowly and is still short of it at iteration 200; a loop whose model runs away (to 1e20 mm and more) approaches nothing, so it is not the response the claim describes: a diverged far run fails the claim on that seed."
   - id: far_not_settled_xyz
     text: 'The same on all three axes (a second measure)'
     uses:
       iterations: {table: tables/control_response.csv, row: narx_far_fuzzy, column: settling_iterations_xyz}
     holds_if: "not iterations <= 200"
     margin: "iterations - 200"
+    if_diverged:
+      counts: fails
+      quote: '"it takes much iteration to reach the steady state response" (Sec. 5, Fig. 14)'
+      why: "The paper's far loop approaches its target slowly and is still short of it at iteration 200; a loop whose model runs away (to 1e20 mm and more) approaches nothing, so it is not the response the claim describes: a diverged far run fails the claim on that seed."
   - id: far_no_overshoot
     text: '"In this case, the response also has no overshoot" (Sec. 5, Fig. 14); read as x overshoot below 1 %'
     uses:
@@ -157,6 +165,10 @@ claims:
       far: {table: tables/control_response.csv, row: narx_far_fuzzy, column: final_error_x_mm}
     holds_if: "near < far"
     margin: "far - near"
+    if_diverged:
+      counts: fails
+      quote: '"the performance of the controller for the points near to the trained positions is much better" (Sec. 5)'
+      why: "The comparison is between two responses that reach or approach their targets (Figs. 13, 14); a loop whose model runs away has no performance to compare, so a diverged run, near or far, fails the claim on that seed rather than making the near loop better by default."
   - id: near_better_than_far_xyz
     text: 'The same on the final error''s norm over the three axes (a second measure)'
     uses:
@@ -164,6 +176,10 @@ claims:
       far: {table: tables/control_response.csv, row: narx_far_fuzzy, column: final_error_mm}
     holds_if: "near < far"
     margin: "far - near"
+    if_diverged:
+      counts: fails
+      quote: '"the performance of the controller for the points near to the trained positions is much better" (Sec. 5)'
+      why: "The comparison is between two responses that reach or approach their targets (Figs. 13, 14); a loop whose model runs away has no performance to compare, so a diverged run, near or far, fails the claim on that seed rather than making the near loop better by default."
 # Parameters neither the paper nor a datasheet of a named part gives: the value used (it must equal the
 # config's), a plausible range, and the reasoning for both ends. Not results: a robustness sweep moves them.
 assumptions:

@@ -30,7 +30,7 @@ $defs:
       soft_linear: {$ref: "#/$defs/nonneg"}
       estimator: {enum: [kalman, lifted_measurement]}
 properties:
-  seed: {type: integer, minimum: 0}
+  seed: {type: integer, minimum: 0, maximum: 4294967295}  # numpy seeds: [0, 2^32)
   plant:
     type: object
     additionalProperties: false
@@ -82,7 +82,7 @@ properties:
           settings:
             type: object
             additionalProperties: {type: array, items: {$ref: "#/$defs/nonneg"}, minItems: 2, maxItems: 2}
-          seeds: {type: array, items: {type: integer, minimum: 0}}
+          seeds: {type: array, items: {type: integer, minimum: 0, maximum: 4294967295}}
   mpc:
     type: object
     additionalProperties: false

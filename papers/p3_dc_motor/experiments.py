@@ -4,13 +4,16 @@ MPC tracking (Sec. III-D, Figs. 10, 11) and Table II's metrics. The rule scripts
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from common.metrics import rmse, stepinfo
 from common.mpc import KalmanMPCController, LinearMPC, MPCController
+from common.outcomes import NOT_SETTLED, SETTLED, guarded, judge_run, kept_out, outcome
 from common.simulate import Trajectory, run_closed_loop, run_open_loop
 from common.workflow import rng_for
-from papers.p3_dc_motor.plant import make_plant
+from papers.p3_dc_motor.plant import make_plant, speed_bound
 from papers.p3_dc_motor.predictors import fit_predictors, predictor_parts
 
 
@@ -37,17 +40,20 @@ def collect_step(cfg: dict, run: str) -> Trajectory:
 
 def transient_end(t, y, settling_threshold: float) -> float:
     """Where a step response's transient ends and its steady state begins: its settling time (MATLAB
-    stepinfo(y, t) defaults: final value = last sample, initial value 0)."""
+    stepinfo(y, t) defaults: final value = last sample, initial value 0); NaN where the response never
+    moved (``StepInfo.reason``)."""
     return stepinfo(t, y, yinit=0.0, settling_threshold=settling_threshold).settling_time
 
 
 def open_loop_errors(t, y_true, y_model, t_settle: float) -> dict:
-    """Whole-record RMSE (Sec. IV), and RMSE over the transient (t < t_settle) and the steady state."""
+    """Whole-record RMSE (Sec. IV), and RMSE over the transient (t < t_settle) and the steady state (NaN
+    both where the response has no transient end: it never moved or never settled)."""
     transient = t < t_settle
+    split = math.isfinite(t_settle) and 0 < transient.sum() < len(t)
     return {
         "rmse_rpm": rmse(y_model, y_true),
-        "transient_rmse_rpm": rmse(y_model[transient], y_true[transient]),
-        "steady_rmse_rpm": rmse(y_model[~transient], y_true[~transient]),
+        "transient_rmse_rpm": rmse(y_model[transient], y_true[transient]) if split else math.nan,
+        "steady_rmse_rpm": rmse(y_model[~transient], y_true[~transient]) if split else math.nan,
     }
 
 
@@ -104,6 +110,29 @@ def closed_loop_metrics(traj: Trajectory, scfg: dict) -> dict:
     return {**measured, **{f"true_{k}": v for k, v in true.items()}}
 
 
+def mpc_outcome(cfg: dict, traj: Trajectory, metrics: dict) -> dict:
+    """What became of an MPC run (``common.outcomes``): diverged where the true output speed left the
+    motor's physical bound (``plant.speed_bound`` at the run's supply), else settled where the measured
+    speed's settling time is finite (Table II's own metric), not settled otherwise; the reason names each
+    speed, measured or true, whose metrics stepinfo could not compute (a step of no size: the loop
+    stalled on stiction)."""
+    bound = speed_bound(make_plant(cfg["plant"]).p, float(traj.extras["supply_voltage_v"][0]))
+    result = judge_run(traj.extras["output_speed_rpm"], bound, math.isfinite(metrics["settling_time_s"]))
+    r = traj.r[:, 0]
+    final = r[-1] if cfg["stepinfo"]["yfinal"] == "reference" else None
+    speeds = {"measured speed": traj.y[:, 0], "true speed": traj.extras["output_speed_rpm"]}
+    reasons = [f"{name}: {why}" for name, y in speeds.items()
+               if (why := stepinfo(traj.t, y, yfinal=final, yinit=0.0).reason)]  # fmt: skip
+    if not reasons or result["outcome"] not in (SETTLED, NOT_SETTLED):
+        return result
+    return outcome(result["outcome"], "; ".join(filter(None, [result["reason"], *reasons])))
+
+
+#: Table II's metrics of one run (``closed_loop_metrics``), measured and true
+TABLE2_METRICS = tuple(f"{kind}{k}" for kind in ("", "true_")
+                       for k in ("rise_time_s", "settling_time_s", "overshoot_pct", "rmse_rpm"))  # fmt: skip
+
+
 def fit_and_validate(cfg: dict) -> tuple[Trajectory, dict]:
     """Both step runs under ``cfg`` and the four predictors fitted on the identification run: the
     validation run and {predictor: (its ``predictor_parts``, its open-loop prediction of the validation
@@ -118,19 +147,27 @@ def fit_and_validate(cfg: dict) -> tuple[Trajectory, dict]:
 
 def seed_row(cfg: dict, seed: int) -> dict:
     """One seed of the sweep: both step runs drawn, the four predictors fitted, their open-loop errors on
-    the validation run and Table II's metrics of their MPC runs with the paper's controller; ``tables``
-    holds them keyed as the claims' ``uses`` read them (common.seeds)."""
+    the validation run and Table II's metrics of their MPC runs with the paper's controller, each MPC
+    run's outcome (``mpc_outcome``; a failed solver's run has no numbers); ``tables`` holds the numbers
+    keyed as the claims' ``uses`` read them, ``outcomes`` the runs' outcomes keyed the same
+    (common.seeds)."""
     cfg = {**cfg, "seed": int(seed)}
     validation, fitted = fit_and_validate(cfg)
     t, y = validation.t, validation.y[:, 0]
     t_settle = transient_end(t, y, cfg["validation"]["settling_threshold"])
-    open_loop, table2, row = {}, {}, {"seed": int(seed)}
+    open_loop, table2, outcomes, row = {}, {}, {}, {"seed": int(seed)}
     for name, (parts, prediction) in fitted.items():
         open_loop[name] = open_loop_errors(t, y, prediction, t_settle)
-        traj, _ = run_mpc(cfg, cfg["mpc"]["paper_controller"], name, parts)
-        table2[name] = closed_loop_metrics(traj, cfg["stepinfo"])
+        result, failed = guarded(run_mpc, cfg, cfg["mpc"]["paper_controller"], name, parts)
+        if failed is None:
+            metrics = closed_loop_metrics(result[0], cfg["stepinfo"])
+            outcomes[name] = mpc_outcome(cfg, result[0], metrics)
+            table2[name] = kept_out(metrics, outcomes[name])
+        else:
+            outcomes[name], table2[name] = failed, dict.fromkeys(TABLE2_METRICS, math.nan)
         row[f"{name}_open_loop_rmse_rpm"] = open_loop[name]["rmse_rpm"]
         row |= {f"{name}_{k}": table2[name][k] for k in ("rise_time_s", "settling_time_s", "overshoot_pct",
                                                           "rmse_rpm")}  # fmt: skip
     row["tables"] = {"tables/open_loop_rmse.csv": open_loop, "tables/table2_closed_loop.csv": table2}
+    row["outcomes"] = {"tables/table2_closed_loop.csv": outcomes}
     return row

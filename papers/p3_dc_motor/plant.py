@@ -26,6 +26,8 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.linalg import expm
 
+from common.outcomes import Bound
+
 RPM_PER_RAD_S = 60.0 / (2.0 * np.pi)
 TWO_PI = 2 * np.pi
 
@@ -224,6 +226,15 @@ class EncoderDCMotor:
             "motor_voltage_v": self.voltage,
             "unfiltered_rpm": self.chain.raw_rpm,
         }
+
+
+def speed_bound(p: MotorParameters, supply_v: float) -> Bound:
+    """The motor's physical bound: the output shaft never turns faster than the no-load speed the run's
+    supply voltage gives with no friction and no current (V / Ke, through the gear), the most any duty
+    can drive it to; a run beyond it is one the motor cannot make (``common.outcomes``)."""
+    limit = supply_v / p.torque_constant * RPM_PER_RAD_S / p.gear_ratio
+    return Bound("the output shaft's true speed [RPM]", limit,
+                 f"the frictionless no-load speed at the run's supply of {supply_v:.4g} V")  # fmt: skip
 
 
 def make_plant(plant_cfg: dict) -> EncoderDCMotor:

@@ -19,7 +19,7 @@ properties:
         model: {type: string}
         fk_mm: {type: any_number}  # .nan: the cited work reports no FK error
         ik_mm: {type: any_number}  # .nan: the cited work reports no IK error
-  seed: {type: integer, minimum: 0}
+  seed: {type: integer, minimum: 0, maximum: 4294967295}  # numpy seeds: [0, 2^32)
   plant:
     type: object
     additionalProperties: false

@@ -31,6 +31,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.linalg import expm
 
+from common.outcomes import Bound
 from papers.p4_bcm_hybrid.kinematics import arc_parameters, forward, marker_positions, segment_transform
 
 
@@ -241,6 +242,24 @@ class PneumaticTrunk:
             "base_mm": self.base_xy,
             "sway_mm": self.sway_xy,
         }
+
+
+def reach_bound(p: TrunkParameters) -> Bound:
+    """The trunk's physical bound: its tip body's centroid lies no farther from the base than both
+    segments' backbones at their longest (every bellow at the fully pressurised free length: an arc is
+    never shorter than its chord), plus one marker radius (the body around the backbone's end), measured
+    with the base's sway taken out: a run beyond it is one the trunk cannot make (``common.outcomes``)."""
+    longest = 2.0 * (p.free_length_mm + p.extension_mm_per_bar * p.max_pressure_bar)
+    return Bound("the tip's distance from the base, sway removed [mm]", longest + p.marker_radius_mm,
+                 "two segments of bellows at full pressure, plus the tip body's marker radius")  # fmt: skip
+
+
+def tip_from_base(states: dict[str, np.ndarray]) -> np.ndarray:
+    """A run's true tip distance from its base, sample by sample, the sway taken out (what ``reach_bound``
+    bounds): ``states`` are the run's true-state extras (tip_mm, base_mm, sway_mm)."""
+    tip = np.asarray(states["tip_mm"], float).copy()
+    tip[:, :2] -= np.asarray(states["base_mm"], float) + np.asarray(states["sway_mm"], float)
+    return np.linalg.norm(tip, axis=1)
 
 
 def make_plant(plant_cfg: dict) -> PneumaticTrunk:

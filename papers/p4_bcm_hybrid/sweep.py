@@ -7,8 +7,10 @@ test run, so p4's seed and robustness sweep is committed with the hash of its in
 
 from __future__ import annotations
 
+from common.outcomes import COMPLETED, FAILED, guarded, judge_run, outcome, worst
 from papers.p4_bcm_hybrid import experiments as ex
-from papers.p4_bcm_hybrid.path_tables import path_error_rows, unplaced_rows
+from papers.p4_bcm_hybrid.path_tables import PARTS, path_error_rows, unplaced_rows
+from papers.p4_bcm_hybrid.plant import make_plant, reach_bound, tip_from_base
 from papers.p4_bcm_hybrid.registry import ALGORITHMS, LM_NETWORKS, NETWORKS, RUNS, TABLE2_RUN
 
 
@@ -28,24 +30,39 @@ def trained_networks(cfg: dict, factorial: dict) -> tuple[list[dict], dict]:
 
 def seed_row(cfg: dict, seed: int) -> dict:
     """One seed: Table 1's best sizes and MSEs, Table 2's FK and IK errors, every path's errors and the
-    reductions with slower updates, and how many path runs could not be placed in the trunk's workspace
-    (their rows NaN); ``tables`` holds them keyed as the result tables (common.seeds)."""
+    reductions with slower updates, how many path runs could not be placed in the trunk's workspace and
+    how many gave no numbers (not placed, diverged or failed: their rows NaN), and each path run's outcome
+    (``common.outcomes``: completed, diverged beyond the trunk's reach, or failed, an unplaced path among
+    them); ``tables`` holds the numbers keyed as the result tables, ``outcomes`` the runs' outcomes keyed
+    the same (common.seeds)."""
     cfg = {**cfg, "seed": int(seed)}
     factorial = ex.factorial_data(cfg)
     table1, nets = trained_networks(cfg, factorial)
-    runs, unplaced = {}, []
+    bound = reach_bound(make_plant(cfg["plant"]).p)
+    runs, unplaced, no_numbers, outcomes = {}, [], [], {}
     for name, (path_name, loop, hz) in RUNS.items():
         try:  # a variant's trunk may not reach where the text's rule places the double circle
             path = ex.PATHS[path_name](cfg, factorial["tip"])
-        except ex.OutsideWorkspace:
+        except ex.OutsideWorkspace as e:  # no run: it counts as failed, with the reason
             unplaced.append(name)
+            no_numbers.append(name)
+            outcomes[name] = outcome(FAILED, f"the path could not be placed: {e}")
             continue
-        runs[name], _ = ex.run_path(cfg, nets, path, hz, loop == "closed", f"{path_name}_{loop}_{hz}")
+        stream = f"{path_name}_{loop}_{hz}"
+        result, failed = guarded(ex.run_path, cfg, nets, path, hz, loop == "closed", stream)
+        outcomes[name] = failed or judge_run(tip_from_base(result[1].extras), bound, settled=None)
+        if outcomes[name]["outcome"] != COMPLETED:
+            no_numbers.append(name)  # its rows NaN, as an unplaced run's
+            continue
+        runs[name] = result[0]
     rows = path_error_rows(cfg, runs)
-    errors = keyed(rows + [r for name in unplaced for r in unplaced_rows(name, list(rows[0]))])
+    errors = keyed(rows + [r for name in no_numbers for r in unplaced_rows(name, list(rows[0]))])
     reductions = keyed(ex.reduction_rows(errors))
-    table2 = keyed(ex.table2_rows(cfg["table2_cited"], ex.run_accuracy(cfg, runs[TABLE2_RUN])))
-    row = {"seed": int(seed), "paths_not_placed": len(unplaced)}
+    if TABLE2_RUN in runs:
+        table2 = keyed(ex.table2_rows(cfg["table2_cited"], ex.run_accuracy(cfg, runs[TABLE2_RUN])))
+    else:  # its run gave no numbers (its outcome says why)
+        table2 = {"present_project": {"fk_mm": float("nan"), "ik_mm": float("nan")}}
+    row = {"seed": int(seed), "paths_not_placed": len(unplaced), "path_runs_without_numbers": len(no_numbers)}
     row |= {f"{r['row']}_hidden": r["hidden"] for r in table1 if r["algorithm"] == "SL"}
     row |= {f"{r['row']}_val_mse_1e5": r["val_mse_1e5"] for r in table1}
     row |= {f"table2_{k}": table2["present_project"][k] for k in ("fk_mm", "ik_mm")}
@@ -60,4 +77,22 @@ def seed_row(cfg: dict, seed: int) -> dict:
         "tables/path_errors.csv": errors,
         "tables/update_rate_reductions.csv": reductions,
     }
+    row["outcomes"] = run_outcomes(outcomes)
     return row
+
+
+def run_outcomes(outcomes: dict[str, dict]) -> dict:
+    """The path runs' outcomes keyed as the tables their numbers are in: each path_errors row of a run,
+    Table 2's row of its run, and each reduction by the worst of the runs it compares."""
+    by_row = {}
+    for name, result in outcomes.items():
+        path_name, loop, hz = RUNS[name]
+        by_row |= {f"{path_name}_{part}_{loop}_{hz}": result for part in PARTS[path_name]}
+    reductions = {}
+    for name, pairs in ex.REDUCTIONS.items():
+        compared = [by_row[r] for pair in pairs for r in pair if r in by_row]
+        if compared:
+            reductions[name] = worst(compared)
+    table2 = {"present_project": outcomes[TABLE2_RUN]} if TABLE2_RUN in outcomes else {}
+    return {"tables/path_errors.csv": by_row, "tables/table2_accuracy.csv": table2,
+            "tables/update_rate_reductions.csv": reductions}  # fmt: skip

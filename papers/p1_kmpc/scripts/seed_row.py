@@ -1,7 +1,7 @@
 """Rule p1_seed_row: Table II and Fig. 11 at one seed (the ``seed`` wildcard), every claim's inputs with
 them (``papers.p1_kmpc.sweep.seed_row``)."""
 
-from common.seeds import write_seed_row
+from common.workflow import write_seed_row
 from papers.p1_kmpc.sweep import seed_row
 
 if "snakemake" in globals():
