@@ -372,3 +372,15 @@ def test_the_far_target_is_reachable_and_far_from_the_training_record(cfg):
     np.testing.assert_allclose([rows["far"][f"{a}_mm"] for a in "xyz"], far)
     published = {**cfg, "control": cfg["control"] | {"far_placement": "as_published"}}
     np.testing.assert_array_equal(ex.target_of(published, "far"), cfg["control"]["far_target_mm"])
+
+
+def test_every_tip_the_arm_reaches_at_rest_lies_well_inside_its_physical_bound(cfg):
+    """Property: over random servo goals the static tip stays within the backbone's length of the base, and
+    the declared bound (twice that) leaves room only for a model's errors, not for a reachable tip."""
+    from papers.p2_narx_fuzzy.plant import distance_from_base, reach_bound
+
+    arm = make_plant(cfg["plant"])
+    goals = np.random.default_rng(7).uniform(0.0, 100.0, (40, 6))
+    distance = distance_from_base(arm.p, np.array([arm.static_tip(q) for q in goals]))
+    length = 2 * cfg["plant"]["section_length_mm"]
+    assert np.all(distance <= length + 1e-9) and reach_bound(arm.p).limit == pytest.approx(2 * length)

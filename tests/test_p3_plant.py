@@ -135,3 +135,34 @@ def test_the_spread_study_spans_the_declared_assumption_ranges():
     keys = ("plant.supply_voltage_sd_v", "plant.friction_sd")
     assert settings["top of both ranges"] == [assumptions[k]["range"][1] for k in keys]
     assert settings["configured spread"] == [assumptions[k]["value"] for k in keys]
+
+
+#: a joint sample of the declared assumptions (Latin hypercube, design seed 12345, sample 26 of 400) on
+#: which the MPC loop stalls on stiction: the true shaft speed at the last sample equals the first, 0, so
+#: stepinfo has no step; the seed row used to raise there
+STALLING = {"plant.count_window_samples": 5, "plant.lowpass_time_constant_s": 0.2828,
+            "plant.resistance_ohm": 10.97, "plant.inductance_h": 0.002947, "plant.no_load_current_a": 0.08853,
+            "plant.coulomb_share": 0.59995, "plant.mechanical_time_constant_s": 0.01511,
+            "plant.supply_voltage_sd_v": 0.02795, "plant.friction_sd": 0.1393,
+            "mpc.duration_s": 27.95}  # fmt: skip
+
+
+def test_the_motor_bound_is_the_frictionless_no_load_speed_of_the_runs_supply():
+    from papers.p3_dc_motor.plant import speed_bound
+
+    p = MOTOR
+    assert speed_bound(p, p.rated_voltage_v).limit > p.rated_speed_rpm  # the rating is at its no-load current
+    rated = speed_bound(p, p.rated_voltage_v).limit
+    assert speed_bound(p, 2 * p.rated_voltage_v).limit == pytest.approx(2 * rated)
+
+
+def test_a_stalled_loop_gives_its_reason_not_an_exception():
+    from common.overlays import apply_changes
+    from papers.p3_dc_motor.experiments import seed_row
+
+    row = seed_row(apply_changes(CFG, STALLING), CFG["seed"])
+    outcomes = row["outcomes"]["tables/table2_closed_loop.csv"]
+    stalled = [name for name, r in outcomes.items() if "true speed: the step has no size" in r["reason"]]
+    assert stalled
+    for name in stalled:
+        assert np.isnan(row["tables"]["tables/table2_closed_loop.csv"][name]["true_rise_time_s"])

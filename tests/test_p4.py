@@ -311,3 +311,21 @@ def test_the_run_time_ik_batches_its_differences_without_changing_the_posture(rn
     own = least_squares(lambda q: np.r_[ik.reach_residual(q, tip), weight * (q - anchor)],
                         np.clip(anchor, lo, hi), bounds=(lo, hi), xtol=1e-10).x  # fmt: skip
     np.testing.assert_array_equal(ik.posture(tip, previous), own)
+
+
+def test_the_trunk_never_reaches_past_its_physical_bound_and_comes_within_reach_of_it():
+    """Property: at random pressures (full pressure among them) the tip, sway taken out, stays within both
+    segments at full extension plus the marker radius; the bound is not loose by more than a factor of two."""
+    from papers.p4_bcm_hybrid.plant import reach_bound, tip_from_base
+
+    cfg = load_paper_config(Path(__file__).parents[1] / "papers" / "p4_bcm_hybrid")
+    trunk = make_plant(cfg["plant"])
+    trunk.reset(np.random.default_rng(3))
+    states = []
+    for p in [np.full(6, 2.0), *np.random.default_rng(4).uniform(0.0, 2.0, (30, 6))]:
+        for _ in range(20):
+            trunk.step(p)
+        states.append(trunk.true_state)
+    distance = tip_from_base({k: np.array([s[k] for s in states]) for k in ("tip_mm", "base_mm", "sway_mm")})
+    limit = reach_bound(trunk.p).limit
+    assert np.all(distance <= limit) and distance.max() > limit / 2
