@@ -25,7 +25,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from common.tables import read_table, write_table
+from common.tables import number, read_table, write_table
 
 REPRODUCED, SAME_ORDER, DEVIATES = "reproduced", "same order", "deviates"
 ROLES = ("check", "calibration", "setting", "measured")
@@ -150,7 +150,7 @@ def read_reproduced(results_dir: Path, where: dict) -> float:
     key = next(iter(rows[0]))
     for r in rows:
         if r[key] == str(where["row"]):
-            return float(r[where["column"]])
+            return number(r[where["column"]])
     raise KeyError(f"{where['table']}: no row {where['row']!r} in column {key!r}")
 
 
@@ -230,8 +230,6 @@ def compare(published_path: str | Path, results_dir: str | Path) -> tuple[list[d
         if p["role"] == "check":
             ours = read_reproduced(results_dir, p["reproduced"])
             dev, v = verdict(float(p["value"]), ours, p.get("scale"))
-            if not math.isfinite(ours):  # the table's cell says what it is; no NaN in the comparison
-                ours, dev = ("no value" if math.isnan(ours) else "unbounded"), "no value"
         elif p["role"] == "calibration":
             v = "calibration (not counted)"
         elif p["role"] == "measured":

@@ -32,6 +32,7 @@ import numpy as np
 
 from common.compare import evaluate
 from common.outcomes import DIVERGED, FAILED, NO_NUMBERS
+from common.tables import non_finite_word
 
 #: the statuses of a claim at one seed: judged on its numbers, or not (a run diverged, failed, or a value
 #: it reads is not a number)
@@ -156,12 +157,13 @@ def seeds_list(seeds) -> str:
 
 
 def cell(value: float, what_nan: str = "no value") -> float | str:
-    """A number as a table shows it: finite as it is; NaN as ``what_nan``; plus and minus infinity as
-    'unbounded' and 'unbounded below' (a loop that never settles has no settling iteration)."""
+    """A number as a summary shows it: finite as it is; NaN as ``what_nan`` (which says what is missing);
+    plus and minus infinity by ``common.tables``' words ('unbounded': a loop that never settles has no
+    settling iteration)."""
     if math.isnan(value):
         return what_nan
     if math.isinf(value):
-        return "unbounded" if value > 0 else "unbounded below"
+        return non_finite_word(value)
     return float(value)
 
 

@@ -129,8 +129,15 @@ def test_the_committed_seed_sweep_at_each_config_seed_is_what_all_computes_today
 
 
 def test_a_claim_holds_exactly_where_its_margin_is_positive(cross_results):
+    """A margin that is a word (no value, a failed run) never holds; a number holds exactly where it is
+    positive."""
     for c in read_table(cross_results / "claims.csv"):
-        assert (c["holds"] == "True") == (float(c["margin"]) > 0), c["id"]
+        try:
+            margin = float(c["margin"])
+        except ValueError:
+            assert c["holds"] == "False" and c["margin"] in ("no value", "failed run", "diverged run"), c
+            continue
+        assert (c["holds"] == "True") == (margin > 0), c["id"]
 
 
 def test_every_cell_is_recorded_on_the_two_timelines_with_a_blueprint_or_says_why_it_has_no_run(
@@ -154,7 +161,8 @@ def test_the_report_states_every_claim_with_its_verdict_and_links_the_figure(rep
     report = (repo / "results" / "REPORT.md").read_text()
     section = report[report.index("## Method by plant") :]
     for c in read_table(cross_results / "claims.csv"):
-        assert f"**{c['over_seeds']}** ({c['held_at_seeds']} seeds" in section, c["id"]
+        stated = f"**{c['over_seeds']}** (held at {c['held_at_seeds']}; margin {c['seed_margin']})"
+        assert stated in section, c["id"]
     assert "[siso_responses](cross/figures/siso_responses.png)" in section
     assert "[task_space_responses](cross/figures/task_space_responses.png)" in section
 

@@ -149,3 +149,16 @@ def test_every_3d_view_opens_on_a_finite_eye(paper):
                 eye = chunk.to_record_batch().to_pydict()
                 for key in ("EyeControls3D:position", "EyeControls3D:look_target"):
                     assert all(math.isfinite(v) for v in eye[key][-1][0]), (name, key, eye[key])
+
+
+def test_no_table_or_report_prints_nan_or_infinity(repo):
+    """Every committed and regenerated table, comparison, sweep and REPORT.md says what a missing or
+    unbounded number means (``common.tables.NON_FINITE``, ``common.seeds.cell``) instead of nan or inf."""
+    import re
+
+    printed = re.compile(r"(?<![\w.])[-+]?(?:nan|inf)\b", re.IGNORECASE)
+    files = [*(repo / "results").rglob("*.csv"), *(repo / "results").rglob("*.md")]
+    assert len(files) > 50
+    for f in files:
+        bad = printed.findall(f.read_text())
+        assert not bad, (str(f.relative_to(repo)), bad[:3])

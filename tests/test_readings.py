@@ -155,5 +155,8 @@ def test_the_readings_matrix_starts_from_the_main_tables(repo, paper):
     comparison = {r["id"]: r for r in read_table(results / "comparison.csv")}
     for ident, r in matrix_rows.items():
         if ident in comparison:
-            value = float(r["default"].split()[0])
-            assert value == pytest.approx(float(comparison[ident]["reproduced"]), rel=1e-3), ident
+            shown, ours = r["default"].split()[0], comparison[ident]["reproduced"]
+            if ours == "unbounded":  # a loop that never settles: both tables say so
+                assert shown == ours, ident
+            else:
+                assert float(shown) == pytest.approx(float(ours), rel=1e-3), ident

@@ -99,12 +99,14 @@ def test_the_robustness_tables_start_from_the_main_tables(repo, paper):
     names = set(variants(published["assumptions"]))
     assert numbers, "no checked number is carried by the seed row"
     for r in numbers:
-        assert float(r["default"]) == pytest.approx(float(comparison[r["row"]]["reproduced"]), rel=1e-3), r[
-            "row"
-        ]
-        assert {r["min_at"], r["max_at"]} <= names | {""}, r["row"]
-        if "" in (r["min_at"], r["max_at"]):  # no variant gives a finite value (a loop that never settles)
-            assert r["variant_min"] == r["variant_max"] == "nan", r["row"]
+        ours = comparison[r["row"]]["reproduced"]
+        if ours == "unbounded":  # a loop that never settles: both tables say so
+            assert r["default"] == ours, r["row"]
+        else:
+            assert float(r["default"]) == pytest.approx(float(ours), rel=1e-3), r["row"]
+        assert {r["min_at"], r["max_at"]} <= names | {"none finite"}, r["row"]
+        if "none finite" in (r["min_at"], r["max_at"]):  # no variant gives a finite value
+            assert r["variant_min"] == r["variant_max"] == "no value", r["row"]
     claims = {c["id"]: c["holds"] for c in read_table(results / "claims.csv")}
     for c in read_table(results / "robustness_claims.csv"):
         assert c["holds_at_default"] == claims[c["row"]], c["row"]

@@ -5,7 +5,7 @@ from pathlib import Path
 
 import numpy as np
 
-from common.tables import read_table, write_table
+from common.tables import number, read_table, write_table
 from common.workflow import rule_logger, stage
 from papers.p4_bcm_hybrid import ablations
 from papers.p4_bcm_hybrid import experiments as ex
@@ -24,7 +24,7 @@ def rows_for(smk, name: str, cfg: dict, nets: dict) -> list[dict]:
     if name == "base_motion":
         return ablations.base_motion(cfg, main)
     paths = {
-        r["row"]: {k: float(v) for k, v in r.items() if k not in ("row", "path", "part", "loop")}
+        r["row"]: {k: number(v) for k, v in r.items() if k not in ("row", "path", "part", "loop")}
         for r in read_table(smk.input.path_errors)
     }
     return ablations.error_measures(
