@@ -60,13 +60,14 @@ show_figure(RES, "task_space_responses")
 
 # %% [markdown]
 # ## Each plant's headline number, per method
-# At the plant's own config seed, and the mean over the ten seeds (the seed sweep). On its own paper's
+# At the plant's own config seed, and the median over the ten seeds (the seed sweep). On its own paper's
 # plant, a method's value is that paper's own result (the tests check it); the paper's published number
 # is beside it.
 
 # %%
 rows = read_table(RES / "method_by_plant.csv")
-over = {(r["plant"], r["method"], r["metric"]): r["seed_mean"] for r in read_table(RES / "seed_summary.csv")}
+summary = read_table(RES / "seed_summary.csv")
+over = {(r["plant"], r["method"], r["metric"]): r["seed_median"] for r in summary}
 headline = {
     "p1_slack_wire": "mean_abs_error_rad",
     "p3_dc_motor": "rmse_rpm",
@@ -75,18 +76,16 @@ headline = {
 }
 for r in rows:
     if r["metric"] == headline[r["plant"]]:
-        own = (
-            "" if r["own_paper_on_own_rig"] == "nan" else f"   (paper, own rig: {r['own_paper_on_own_rig']})"
-        )
+        own = f"   (paper, own rig: {r['own_paper_on_own_rig']})" if r["own_paper_on_own_rig"] else ""
         print(
             f"{r['plant']:14s} {r['method']:13s} {r['metric']:20s} {r['value']:>8s}",
-            f" seeds: {over.get((r['plant'], r['method'], r['metric']), 'nan')}{own}",
+            f" seeds: {over.get((r['plant'], r['method'], r['metric']), 'not swept')}{own}",
         )
 
 # %% [markdown]
 # ## What generalises
-# Each claim at the config seeds and over the seeds, with its margin (positive where it holds), from the
-# committed seed sweep:
+# Each claim at the config seeds and over the seeds (k of n seeds with the exact interval; the margin,
+# positive where it holds, by its median and distribution-free interval), from the committed seed sweep:
 
 # %%
 show_table(RES, "claims")
