@@ -14,7 +14,7 @@ from common.overlays import apply_changes
 from common.readings import cited_ids, matrix, reading_variants
 from common.robustness import variants
 from common.seeds import claim_holds, claim_margin, over_seeds
-from common.tables import read_table
+from common.tables import number, read_table
 from papers.robustness_registry import SWEPT
 
 WHERE = {"table": "t.csv", "row": "r", "column": "c"}
@@ -109,7 +109,7 @@ def test_every_claims_margin_is_positive_exactly_where_it_holds_on_every_seed_ro
                 lenient = cell == "diverged run" and c.get("if_diverged", {}).get("counts") == "holds"
                 assert holds == lenient, (paper, r["seed"], c["id"], cell)
                 continue
-            margin = math.inf if cell == "unbounded" else float(cell)
+            margin = number(cell)  # "unbounded" (below): a loop that never settles
             tie = margin == 0 and "<=" in c["holds_if"]
             assert (margin > 0) == holds or (tie and holds), (paper, r["seed"], c["id"], margin)
 
