@@ -10,6 +10,7 @@ from scipy import stats
 
 from common.outcomes import outcome
 from common.seeds import (
+    SUMMARY_COLUMNS,
     claim_holds,
     hold_interval,
     judge_claim,
@@ -111,6 +112,7 @@ def test_the_sweep_tables_say_what_happened_instead_of_printing_nan_or_infinity(
     assert [r["x"] for r in judged] == ["unbounded", "no value", 3.0]
     assert [r["runs_without_numbers"] for r in judged] == ["none", "near (diverged)", "none"]
     s = {r["quantity"]: r for r in summary(rows, [CLAIM])}
+    assert all(tuple(r) == SUMMARY_COLUMNS for r in s.values())  # one set of columns, numbers and claims
     assert s["claim fast"]["mean"] == pytest.approx(1 / 3) and "diverged at 2" in s["claim fast"]["verdict"]
     assert s["x"]["median"] == 3.0 and s["x"]["verdict"] == "no value at seeds 2; unbounded at seeds 1"
     assert s["margin fast"]["median_ci_low"] == "no 95 % interval at these seeds"
