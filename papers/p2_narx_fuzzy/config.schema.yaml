@@ -62,7 +62,7 @@ properties:
   control:
     type: object
     additionalProperties: false
-    required: [iterations, near_target_mm, far_target_mm, far_placement, far_margin_deg, servo_min_deg, servo_max_deg,
+    required: [iterations, near_target_mm, far_target_mm, far_placement, far_margin_deg, far_approach_fractions, servo_min_deg, servo_max_deg,
                fixed_alpha, settle_band_mm, scheduler, jacobian_damping, integral, terms, anti_windup, integral_scale, ultimate_cycle,
                ultimate_gain, relay_amplitude_mm, relay_hysteresis_mm, relay_samples, sine_samples]
     properties:
@@ -71,6 +71,7 @@ properties:
       far_target_mm: {$ref: "#/$defs/point"}
       far_placement: {enum: [reachable, as_published]}
       far_margin_deg: {type: number, minimum: 0, maximum: 50}
+      far_approach_fractions: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0, maximum: 1.5}}
       servo_min_deg: {type: number, minimum: 0, maximum: 300}
       servo_max_deg: {type: number, minimum: 0, maximum: 300}
       fixed_alpha: {type: number, minimum: 2, maximum: 5}

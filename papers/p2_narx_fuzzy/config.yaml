@@ -49,6 +49,7 @@ control:                             # Sec. 4
   far_placement: reachable           # the reachable tip nearest far_target_mm, servo goals inside the excited
                                      # range; as_published: far_target_mm itself (a reading)
   far_margin_deg: 5.0                # the far target's goals stay this far inside the excited range
+  far_approach_fractions: [0.25, 0.5, 0.75, 1.0]   # tables/far_approach: targets this far from home to the far one
   servo_min_deg: 0.0                 # the excitation's range: the identified region
   servo_max_deg: 100.0
   fixed_alpha: 3.0                   # the fixed-gain PID: mid-range Kp, Kd and this alpha

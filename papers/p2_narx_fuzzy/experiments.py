@@ -464,17 +464,47 @@ def target_of(cfg: dict, target: str) -> np.ndarray:
 
 def target_rows(cfg: dict, training: dict) -> list[dict]:
     """Each target, its distance to the nearest measured tip of the training record and to the nearest
-    tip the arm reaches with goals in the excited servo range (0: reachable there)."""
+    tip the arm reaches with goals in the excited servo range (0: reachable there), and the same distance
+    for the paper's point as published."""
     from scipy.spatial import cKDTree
 
     tree = cKDTree(training["x"])
     rows = []
     for target in ("near", "far"):
-        p = target_of(cfg, target)
+        p, published = target_of(cfg, target), np.asarray(cfg["control"][f"{target}_target_mm"], float)
         reach = np.linalg.norm(reachable_nearest(cfg, p) - p)
+        published_reach = np.linalg.norm(reachable_nearest(cfg, published) - published)
         rows.append({"row": target, "published_mm": str(cfg["control"][f"{target}_target_mm"]),
                      "x_mm": p[0], "y_mm": p[1], "z_mm": p[2], "to_training_mm": float(tree.query(p)[0]),
-                     "to_reachable_mm": float(reach)})  # fmt: skip
+                     "to_reachable_mm": float(reach),
+                     "published_to_reachable_mm": float(published_reach)})  # fmt: skip
+    return rows
+
+
+def far_approach_rows(cfg: dict, net, training: dict) -> list[dict]:
+    """Whether the far loop's goals on the servo limits come from the target or from the gains: targets at
+    ``control.far_approach_fractions`` of the way from the model's home tip to the far target, each run on
+    the model with the fuzzy and with the fixed-gain PID (the config's Ku, Tu), with the target's distance
+    to the training record, its steps with a goal on a limit and its x response (``response_metrics``)."""
+    from scipy.spatial import cKDTree
+
+    tree, ultimate = cKDTree(training["x"]), ultimate_gains(cfg, net)
+    _, x_home = home_of(cfg, net)
+    far, rows = target_of(cfg, "far"), []
+    for fraction in cfg["control"]["far_approach_fractions"]:
+        point = x_home + float(fraction) * (far - x_home)
+        moved = {**cfg, "control": cfg["control"] | {"far_target_mm": point.tolist(),
+                                                     "far_placement": "as_published"}}  # fmt: skip
+        for gains in ("fuzzy", "fixed"):
+            traj, failed = guarded(run_control, moved, net, "narx", "far", gains, ultimate)
+            m, outcome = NO_RESPONSE, failed
+            if failed is None:
+                m = response_metrics(traj, cfg["control"]["settle_band_mm"]) | goals_on_limits(cfg, traj)
+                outcome = control_outcome(moved, traj)
+            rows.append({"row": f"{fraction:g}_{gains}", "fraction": float(fraction), "gains": gains,
+                         "x_mm": point[0], "y_mm": point[1], "z_mm": point[2],
+                         "to_training_mm": float(tree.query(point)[0]), "outcome": outcome["outcome"],
+                         **kept_out(m, outcome)})  # fmt: skip
     return rows
 
 
@@ -484,19 +514,23 @@ def home_of(cfg: dict, net) -> tuple[np.ndarray, np.ndarray]:
 
 
 def ultimate_gain_rows(cfg: dict, net) -> list[dict]:
-    """Ku, Tu and ZTI's ranges per axis from every source: the relay experiment on the arm and on the
-    model (with the cycle's amplitude and whether it was found), sine tests on the arm at the phase
-    crossover (the relay's cross-check: no describing function), the model linearised at home (through
-    the damped J^+, and all axes through the undamped one), and what the controller uses (the config's
-    source and rule). Each with the ultimate frequency 1 / Tu against the excitation's band (``above_band``:
-    the cycle is faster than anything the identification data held). ``Ti_mid_samples``: the PID's integral
-    time Kp / Ki = alpha Kd / Kp (eq. 9) at mid-range gains and the fixed alpha, in samples."""
+    """Ku, Tu and ZTI's ranges per axis from every source: the relay experiment on the arm (with the
+    cameras' noise and without it) and on the model (with the cycle's amplitude and whether it was
+    found), sine tests on the arm at the phase crossover (the relay's cross-check: no describing
+    function), the model linearised at home (through the damped J^+, and all axes through the undamped
+    one), and what the controller uses (the config's source and rule). Each with the ultimate frequency
+    1 / Tu against the excitation's band (``above_band``: the cycle is faster than anything the
+    identification data held). ``Ti_mid_samples``: the PID's integral time Kp / Ki = alpha Kd / Kp (eq. 9)
+    at mid-range gains and the fixed alpha, in samples."""
     c, dt = cfg["control"], cfg["plant"]["sample_time_s"]
     band_hz = cfg["excitation"]["max_frequency_hz"]
     sources = {}
-    for kind in ("arm", "narx"):
-        cycles = relay_cycles(cfg, net, kind)
-        sources[f"relay on the {kind}"] = tuple(
+    quiet = {**cfg, "plant": cfg["plant"] | {"camera_noise_mm": 0.0}}
+    relays = {"relay on the arm": (cfg, "arm"), "relay on the arm, cameras noise-free": (quiet, "arm"),
+              "relay on the narx": (cfg, "narx")}  # fmt: skip
+    for source, (relay_cfg, kind) in relays.items():
+        cycles = relay_cycles(relay_cfg, net, kind)
+        sources[source] = tuple(
             [getattr(r, name) for r in cycles] for name in ("ku", "tu_s", "amplitude", "detected")
         )
     sine = sine_cycles(cfg, net)

@@ -51,7 +51,9 @@ TABLES = {
     "control_response": "Figs. 13, 14: closed-loop responses",
     "ultimate_gain": "Ultimate gain and period per axis of the loop at home, and ZTI's gain ranges",
     "targets": "Sec. 5's targets: where the loops run to, how far from the training record and the reach",
-    "ablation_narx": "Ablation: the network's form and data division, free-run RMSE on the validation record",
+    "far_approach": "Fig. 14's loop to targets part of the way from home to the far one: goals on the servo "
+    "limits under the fuzzy and the fixed gains",
+    "ablation_narx": "Ablation: the network's form and data division, free-run RMSE on the test record",
     "seed_sweep": "Seed sweep: NARX free-run RMSE, Ku, iterations to converge and the claims, per seed",
     "seed_summary": "Seed sweep summary: mean and 95 % interval over the seeds, claims held",
 }

@@ -162,6 +162,8 @@ rule p2_tables:
         gains_md=f"{P2R}/tables/ultimate_gain.md",
         targets=f"{P2R}/tables/targets.csv",
         targets_md=f"{P2R}/tables/targets.md",
+        far_approach=f"{P2R}/tables/far_approach.csv",
+        far_approach_md=f"{P2R}/tables/far_approach.md",
         ablation=f"{P2R}/tables/ablation_narx.csv",
         ablation_md=f"{P2R}/tables/ablation_narx.md",
     params:

@@ -1,5 +1,6 @@
 """Rule p2_tables: the response of every closed loop (Figs. 13, 14) as numbers, the ultimate gain per axis
-behind ZTI's gain ranges, the two targets against the training record, and the network ablation beside
+behind ZTI's gain ranges, the two targets against the training record, the far loop to targets part of
+the way there, and the network ablation beside
 the paper's network."""
 
 import json
@@ -12,6 +13,7 @@ from common.simulate import Trajectory
 from common.tables import read_table, write_table
 from common.workflow import rule_logger
 from papers.p2_narx_fuzzy.experiments import (
+    far_approach_rows,
     goals_on_limits,
     response_metrics,
     target_rows,
@@ -40,8 +42,10 @@ def main(smk):
     write_table(gains, Path(smk.output.gains).with_suffix(""), title=TABLES["ultimate_gain"])
     targets = target_rows(cfg, dict(np.load(smk.input.training)))
     write_table(targets, Path(smk.output.targets).with_suffix(""), title=TABLES["targets"])
-    fit = {r["row"]: r for r in read_table(smk.input.fit)}
     model = FittedNet.load(smk.input.model)
+    far = far_approach_rows(cfg, model, dict(np.load(smk.input.training)))
+    write_table(far, Path(smk.output.far_approach).with_suffix(""), title=TABLES["far_approach"])
+    fit = {r["row"]: r for r in read_table(smk.input.fit)}
     paper = {
         "variant": "paper",
         "network": cfg["narx"]["network"],
