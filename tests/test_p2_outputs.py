@@ -132,3 +132,24 @@ def test_the_far_target_the_loops_ran_to_is_the_tabled_one_and_far_from_the_trai
         np.testing.assert_allclose(run.r[0], tabled, rtol=1e-3)
     assert float(targets["far"]["to_training_mm"]) > 10 * float(targets["near"]["to_training_mm"])
     assert float(targets["far"]["to_reachable_mm"]) < 1e-3
+
+
+def test_the_far_approach_table_runs_the_figure_14_loop_on_the_line_to_the_far_target(results):
+    """far_approach.csv's targets lie on the line from the model's home tip to the far target at the
+    configured fractions, and its last row (fraction 1) is the far loop of Fig. 14 itself: the same
+    target and the same run as control_response's narx_far_fuzzy and narx_far_fixed rows."""
+    rows = read_table(results / "tables" / "far_approach.csv")
+    far = {r["row"]: r for r in read_table(results / "tables" / "targets.csv")}["far"]
+    end = np.array([float(far[f"{a}_mm"]) for a in "xyz"])
+    start = Trajectory.load(results / "runs" / "control_narx_far_fuzzy.npz").y[0]
+    response = {r["row"]: r for r in read_table(results / "tables" / "control_response.csv")}
+    for r in rows:
+        point = np.array([float(r[f"{a}_mm"]) for a in "xyz"])
+        # the loop starts from the measured tip at home; the line starts from the model's steady tip there
+        along = np.dot(point - start, end - start) / np.dot(end - start, end - start)
+        assert abs(along - float(r["fraction"])) < 0.05
+        if float(r["fraction"]) == 1.0:
+            np.testing.assert_allclose(point, end, rtol=1e-6)
+            same = response[f"narx_far_{r['gains']}"]
+            for column in ("goals_on_limit_steps", "final_error_x_mm", "x_overshoot_pct"):
+                assert float(r[column]) == pytest.approx(float(same[column]), rel=1e-9, abs=1e-12)
