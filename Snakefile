@@ -40,17 +40,19 @@ include: "papers/cross/workflow.smk"
 # (scripts/sweep_hash.py); the test also rebuilds the cheap ones (`rebuilt_by_test`) and diffs them.
 import yaml as _yaml
 
-from common.readings import reading_variants as _reading_variants
+from common.readings import reading_variants as _reading_variants, seed_readings as _seed_readings
 from common.robustness import variants as _variants
 
 from papers.robustness_registry import REFRESH_COMMAND, SWEPT as ROBUSTNESS, module_path as _module_path
 from papers.robustness_registry import robustness_outputs as _robustness_outputs
 from papers.robustness_registry import sweep_hash_function as _sweep_hash_function
 from papers.robustness_registry import readings_outputs as _readings_outputs, sweep_outputs as _sweep_outputs
+from papers.robustness_registry import sweep_seeds as _sweep_seeds
 
 _PUBLISHED = {p: _yaml.safe_load(open(f"papers/{p}/published.yaml")) for p in ROBUSTNESS}
 VARIANTS = {p: _variants(_PUBLISHED[p]["assumptions"]) for p in ROBUSTNESS}
 READINGS = {p: _reading_variants(_PUBLISHED[p]["readings"]) for p in ROBUSTNESS}
+SEED_READINGS = {p: _seed_readings(_PUBLISHED[p]["readings"]) for p in ROBUSTNESS}  # run at every sweep seed
 ROBUSTNESS_OUT = {p: _robustness_outputs(p) for p in ROBUSTNESS}
 READINGS_OUT = {p: _readings_outputs(p) for p in ROBUSTNESS}
 
@@ -155,11 +157,38 @@ for _paper, _spec in ROBUSTNESS.items():
             script:
                 "scripts/variant_row.py"
 
+    # the readings marked over_seeds, at every seed of the paper's sweep
+    rule:
+        name:
+            f"{_paper}_reading_seed_row"
+        input:
+            code=rule_code("scripts/variant_row.py", _module_path(_paper)),
+        output:
+            row=f"results/readings/{_paper}/seeds/{{variant}}/seed_{{seed}}.json",
+        wildcard_constraints:
+            variant="|".join(SEED_READINGS[_paper]) or "(?!)",
+            seed=r"\d+",
+        params:
+            cfg=sections(CFG[_paper], *_spec["sections"]),
+            module=_spec["module"],
+            seed=lambda wc: int(wc.seed),
+            variant=lambda wc, p=_paper: READINGS[p][wc.variant],
+        log:
+            f"results/readings/{_paper}/seeds/{{variant}}/logs/seed_{{seed}}.log",
+        benchmark:
+            f"results/readings/{_paper}/seeds/{{variant}}/benchmarks/seed_{{seed}}.tsv"
+        conda:
+            "environment.yml"
+        script:
+            "scripts/variant_row.py"
+
     rule:
         name:
             f"{_paper}_readings"
         input:
             readings=[f"results/readings/{_paper}/{r}.json" for r in READINGS[_paper]],
+            seed_readings=[f"results/readings/{_paper}/seeds/{r}/seed_{s}.json"
+                           for r in SEED_READINGS[_paper] for s in _sweep_seeds(_paper)],
             variants=[f"results/variants/{_paper}/{v}.json" for v in VARIANTS[_paper]],
             seeds=lambda wc, p=_paper: getattr(rules, f"{p.split('_')[0]}_seeds").input.rows,
             published=f"papers/{_paper}/published.yaml",
@@ -168,12 +197,15 @@ for _paper, _spec in ROBUSTNESS.items():
             table=READINGS_OUT[_paper][0],
             table_md=READINGS_OUT[_paper][1],
             cells=READINGS_OUT[_paper][2],
+            over_seeds=READINGS_OUT[_paper][3],
+            over_seeds_md=READINGS_OUT[_paper][4],
         params:
             seed=CFG[_paper]["seed"],
             inputs_hash=lambda wildcards, p=_paper: sweep_hash_of(p),
             refresh=REFRESH_COMMAND,
             title=f"{_paper}: every claim and checked number under each declared reading (config seed)",
             cells_title=f"{_paper}: every number and claim of every seed, variant and reading row",
+            over_seeds_title=f"{_paper}: each claim under the readings run over the seeds, beside the default",
         log:
             f"results/{_paper}/logs/readings.log",
         conda:

@@ -72,6 +72,7 @@ def load_published(path: str | Path) -> dict:
         if missing:
             raise ValueError(f"{path}: claim {c.get('id', c)} lacks {missing}")
         check_if_diverged(path, c)
+        check_resolution(path, c)
     for a in data.get("assumptions", []):
         check_assumption(path, a)
     for r in data.get("readings", []):
@@ -93,6 +94,39 @@ def check_if_diverged(path, claim: dict) -> None:
     if missing or spec["counts"] not in ("holds", "fails"):
         raise ValueError(f"{path}: claim {claim['id']}: if_diverged needs counts (holds or fails), quote and "
                          f"why; got {spec}")  # fmt: skip
+
+
+def check_resolution(path, claim: dict) -> None:
+    """A claim's ``resolution`` (optional) is the smallest margin the measurement resolves, in the margin's
+    units: a number or an expression over the claim's ``uses`` (``value``), with the reason (``why``); its
+    ``tie_if`` (optional) an expression over the same names that is true where the runs compared are
+    identical."""
+    spec = claim.get("resolution")
+    if spec is not None and (not isinstance(spec, dict) or {"value", "why"} - set(spec)):
+        raise ValueError(f"{path}: claim {claim['id']}: resolution needs value (a number or an expression "
+                         f"over its uses) and why; got {spec}")  # fmt: skip
+    if "tie_if" in claim and not isinstance(claim["tie_if"], str):
+        raise ValueError(f"{path}: claim {claim['id']}: tie_if must be an expression over its uses")
+
+
+#: a claim's status at one set of values beside judged: inside its resolution, or identical runs
+UNRESOLVED, TIE = "unresolved", "tie"
+
+
+def resolution_status(claim: dict, names: dict[str, float], margin: float) -> tuple[str | None, str]:
+    """Whether a claim's judged margin says nothing: ``TIE`` where its ``tie_if`` holds (the runs it
+    compares are identical), ``UNRESOLVED`` where |margin| lies below its ``resolution`` (what the sensor
+    resolves, ``check_resolution``); (None, '') otherwise. With the reason."""
+    if "tie_if" in claim and evaluate(claim["tie_if"], names):
+        return TIE, f"identical runs ({claim['tie_if']})"
+    spec = claim.get("resolution")
+    if spec is None:
+        return None, ""
+    value = spec["value"]
+    resolution = float(value) if isinstance(value, int | float) else float(evaluate(value, names))
+    if abs(margin) < resolution:
+        return UNRESOLVED, f"|margin| {abs(margin):.3g} below the resolution {resolution:.3g}"
+    return None, ""
 
 
 ASSUMPTION_KEYS = ("id", "key", "value", "range", "low_reason", "high_reason")
@@ -134,6 +168,8 @@ def check_reading(path, r: dict) -> None:
         raise ValueError(
             f"{path}: '{DEFAULT_READING}' names the config as it is; give the reading another id"
         )
+    if not isinstance(r.get("over_seeds", False), bool):
+        raise ValueError(f"{path}: reading {r['id']}: over_seeds must be true or false")
 
 
 def config_value(cfg: dict, key: str):
@@ -159,6 +195,7 @@ _OPS = {
     ast.LtE: operator.le,
     ast.Gt: operator.gt,
     ast.GtE: operator.ge,
+    ast.Eq: operator.eq,
     ast.Add: operator.add,
     ast.Sub: operator.sub,
     ast.Mult: operator.mul,
@@ -207,7 +244,8 @@ def evaluate(expression: str, names: dict[str, float]):
                 left = ev(a)
                 for op, c in zip(ops, cs, strict=True):
                     if type(op) not in _OPS:
-                        raise ValueError(f"unsupported comparison {type(op).__name__} in claim; use < <= > >")
+                        name = type(op).__name__
+                        raise ValueError(f"unsupported comparison {name} in claim; use < <= > >= ==")
                     right = ev(c)
                     if not _OPS[type(op)](left, right):
                         return False
@@ -253,7 +291,11 @@ def compare(published_path: str | Path, results_dir: str | Path) -> tuple[list[d
     for c in data.get("claims", []):
         names = {k: read_reproduced(results_dir, w) for k, w in c["uses"].items()}
         holds = bool(evaluate(c["holds_if"], names))
-        claims.append({"id": c["id"], "text": c["text"], "holds_if": c["holds_if"], "holds": holds})
+        status, why = resolution_status(c, names, float(evaluate(c["margin"], names)))
+        if status == UNRESOLVED:
+            holds = False
+        claims.append({"id": c["id"], "text": c["text"], "holds_if": c["holds_if"], "holds": holds,
+                       "resolved": status or "resolved", "why_unresolved": why})  # fmt: skip
     return rows, claims
 
 

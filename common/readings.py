@@ -5,7 +5,9 @@ way to read a step the text states ambiguously or not at all, given as the dotte
 from the default (the config as it is), the paper's words it rests on, and why it is or is not the
 default. Each reading runs through the paper's own seed row at the config's seed (rule
 ``pN_reading_row``, the same script as the robustness variants), so every check row and every claim is
-computed under every reading; the *readings matrix* sets them side by side.
+computed under every reading; the *readings matrix* sets them side by side. A reading marked
+``over_seeds: true`` (one a README cites as the cause of a claim) also runs at every seed of the sweep
+(rule ``pN_reading_seed_row``): ``over_seeds_rows`` sets each claim's k of n under it beside the default's.
 
 A README that gives a cause for a deviating row or a failed claim cites the reading or assumption variant
 that changes that cause alone, as ``reading `<id>` `` or ``variant `<assumption>_<low|high>` ``;
@@ -17,9 +19,9 @@ from __future__ import annotations
 import math
 import re
 
-from common.compare import DEFAULT_READING, verdict
+from common.compare import DEFAULT_READING, TIE, UNRESOLVED, verdict
 from common.robustness import value_at
-from common.seeds import cell, judge_claim, margin_cell
+from common.seeds import cell, hold_text, judge_claim, margin_cell, margin_text, over_seeds
 
 _CITED = re.compile(r"\b(reading|variant)s? `([A-Za-z0-9_.]+)`")
 
@@ -34,11 +36,20 @@ def _cell(value: float, judged: str) -> str:
     return f"{shown:.4g} ({judged})" if isinstance(shown, float) else f"{shown} ({judged})"
 
 
+def claim_word(judged: dict) -> str:
+    """A claim's verdict at one row: 'holds', 'fails', 'unresolved' (its margin inside the claim's
+    resolution) or 'holds, identical runs' / 'fails, identical runs' (``common.seeds.judge_claim``)."""
+    if judged["status"] == UNRESOLVED:
+        return "unresolved"
+    word = "holds" if judged["holds"] else "fails"
+    return f"{word}, identical runs" if judged["status"] == TIE else word
+
+
 def _claim_cell(judged: dict) -> str:
     """'holds (+0.012)', or 'fails (diverged run)': a claim's verdict and margin under one reading."""
     margin = margin_cell(judged)
     shown = f"{margin:+.3g}" if isinstance(margin, float) else margin
-    return f"{'holds' if judged['holds'] else 'fails'} ({shown})"
+    return f"{claim_word(judged)} ({shown})"
 
 
 def matrix(published: dict, default: dict, reading_rows: dict[str, dict], variant_rows: dict[str, dict]):
@@ -78,6 +89,31 @@ def matrix(published: dict, default: dict, reading_rows: dict[str, dict], varian
     return rows
 
 
+def seed_readings(readings: list[dict]) -> list[str]:
+    """The ids of the readings that run at every seed of the sweep (``over_seeds: true``)."""
+    return [r["id"] for r in readings if r.get("over_seeds", False)]
+
+
+def over_seeds_rows(published: dict, default_rows: list[dict], reading_rows: dict[str, list[dict]]):
+    """Each claim under each reading run over the seeds, beside the default: k of n with its exact
+    interval and the seeds without a verdict (``common.seeds.hold_text``), the margin's median with its
+    interval and the verdict from it, and by how many seeds the hold count moves (the same seeds, the
+    same plant draws: only the reading differs)."""
+    rows = []
+    for reading, at_seeds in reading_rows.items():
+        if sorted(r["seed"] for r in at_seeds) != sorted(r["seed"] for r in default_rows):
+            raise ValueError(f"reading {reading}: its seeds differ from the default sweep's")
+        for c in published["claims"]:
+            base, moved = over_seeds(c, default_rows), over_seeds(c, at_seeds)
+            rows.append({"row": f"{reading}: {c['id']}", "reading": reading, "claim": c["id"],
+                         "default_held": base["held"], "reading_held": moved["held"], "seeds": moved["seeds"],
+                         "held_change": moved["held"] - base["held"], "default": hold_text(base),
+                         "under_reading": hold_text(moved), "default_margin": margin_text(base),
+                         "reading_margin": margin_text(moved),
+                         "reading_verdict": moved["verdict"]})  # fmt: skip
+    return rows
+
+
 def cited_ids(text: str) -> list[tuple[str, str]]:
     """Every ``reading `<id>` `` and ``variant `<id>` `` a README cites: (kind, id) pairs in order."""
     return [(kind, ident) for kind, ident in _CITED.findall(text)]
@@ -88,9 +124,15 @@ def sweep_cells(published: dict, named_rows: dict[str, dict]) -> list[dict]:
     number a seed row carries, and per claim its verdict and margin, for every named row (``seed_<n>``,
     each assumption variant, each reading), so that any number a README quotes from a variant or a reading
     can be read without a rerun. The run's outcome (``common.outcomes``) stands beside a number of a run
-    that gave none."""
+    that gave none. The seed row's own columns (those of ``seed_sweep``: a chosen ridge, a first-input
+    run's error) are lines of the table ``seed_row``."""
     out = []
     for name, row in named_rows.items():
+        for column, value in row.items():
+            if column == "seed" or isinstance(value, bool) or not isinstance(value, int | float):
+                continue
+            out.append({"sweep_row": name, "table": "seed_row", "row": "", "column": column,
+                        "value": cell(float(value)), "outcome": ""})  # fmt: skip
         for table, rows in row["tables"].items():
             outcomes = row.get("outcomes", {}).get(table, {})
             for key, columns in rows.items():
@@ -102,7 +144,6 @@ def sweep_cells(published: dict, named_rows: dict[str, dict]) -> list[dict]:
                                 "value": cell(float(value)), "outcome": ran})  # fmt: skip
         for c in published["claims"]:
             judged = judge_claim(c, row)
-            verdict_word = "holds" if judged["holds"] else "fails"
             out.append({"sweep_row": name, "table": "claims", "row": c["id"], "column": "margin",
-                        "value": margin_cell(judged), "outcome": verdict_word})  # fmt: skip
+                        "value": margin_cell(judged), "outcome": claim_word(judged)})  # fmt: skip
     return out

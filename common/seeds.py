@@ -30,13 +30,17 @@ import math
 
 import numpy as np
 
-from common.compare import evaluate
+from common.compare import TIE, UNRESOLVED, evaluate, resolution_status
 from common.outcomes import DIVERGED, FAILED, NO_NUMBERS
 from common.tables import non_finite_word
 
 #: the statuses of a claim at one seed: judged on its numbers, or not (a run diverged, failed, or a value
-#: it reads is not a number)
+#: it reads is not a number); judged, its margin may say nothing: inside the claim's resolution
+#: (``UNRESOLVED``, not a hold) or between identical runs (``TIE``, held or not as its ``holds_if`` says)
 JUDGED, NO_VALUE = "judged", "no value"
+
+#: the statuses under which a claim has a finite margin from its numbers
+WITH_MARGIN = (JUDGED, UNRESOLVED, TIE)
 
 #: the level of every interval over seeds
 LEVEL = 0.95
@@ -66,7 +70,9 @@ def diverged_counts(claim: dict) -> str:
 def judge_claim(claim: dict, row: dict) -> dict:
     """A claim at one seed row: ``holds``, ``margin`` (minus infinity where it fails for want of numbers,
     plus infinity where a diverged run satisfies it), ``status`` (``JUDGED``, diverged, failed or
-    ``NO_VALUE``) and ``reason`` (the runs and what became of them)."""
+    ``NO_VALUE``; judged with a margin the measurement does not resolve, ``UNRESOLVED``, which is no
+    hold, or between identical runs, ``TIE``: ``common.compare.resolution_status``) and ``reason`` (the
+    runs and what became of them)."""
     outcomes = row.get("outcomes", {})
     lost = {}
     for u in claim["uses"].values():
@@ -84,7 +90,9 @@ def judge_claim(claim: dict, row: dict) -> dict:
         missing = [n for n, v in _names(claim, row["tables"]).items() if math.isnan(v)]
         return {"holds": False, "margin": -math.inf, "status": NO_VALUE,
                 "reason": "no value for " + ", ".join(missing)}  # fmt: skip
-    return {"holds": claim_holds(claim, row["tables"]), "margin": margin, "status": JUDGED, "reason": ""}
+    status, reason = resolution_status(claim, _names(claim, row["tables"]), margin)
+    holds = claim_holds(claim, row["tables"]) and status != UNRESOLVED
+    return {"holds": holds, "margin": margin, "status": status or JUDGED, "reason": reason}
 
 
 def mean_interval(values) -> tuple[float, float, float]:
@@ -169,7 +177,7 @@ def cell(value: float, what_nan: str = "no value") -> float | str:
 
 def margin_cell(judged: dict) -> float | str:
     """A claim's margin at one seed as the sweep table shows it: the number, or what happened."""
-    if judged["status"] != JUDGED:
+    if judged["status"] not in WITH_MARGIN:
         return f"{judged['status']} run" if judged["status"] in (DIVERGED, FAILED) else "no value"
     return cell(judged["margin"])
 
@@ -185,19 +193,22 @@ def over_seeds(claim: dict, rows: list[dict]) -> dict:
     median, lo, hi, coverage = median_interval(margins)
     verdict = margin_verdict(lo, hi, n) if math.isfinite(coverage) else f"not resolved at {n} seeds"
     by_status = {s: [seed for seed, j in sorted(judged.items()) if j["status"] == s]
-                 for s in (DIVERGED, FAILED, NO_VALUE)}  # fmt: skip
-    mean, t_lo, t_hi = mean_interval([j["margin"] for j in judged.values() if j["status"] == JUDGED])
+                 for s in (DIVERGED, FAILED, NO_VALUE, UNRESOLVED, TIE)}  # fmt: skip
+    mean, t_lo, t_hi = mean_interval([j["margin"] for j in judged.values() if j["status"] in WITH_MARGIN])
     return {"held": k, "seeds": n, "hold_ci95_low": p_lo, "hold_ci95_high": p_hi,
             "diverged_at": by_status[DIVERGED], "failed_at": by_status[FAILED],
-            "no_value_at": by_status[NO_VALUE],
+            "no_value_at": by_status[NO_VALUE], "unresolved_at": by_status[UNRESOLVED],
+            "tied_at": by_status[TIE],
             "median": median, "median_ci_low": lo, "median_ci_high": hi, "median_ci_coverage": coverage,
             "mean": mean, "t_ci95_low": t_lo, "t_ci95_high": t_hi, "verdict": verdict}  # fmt: skip
 
 
 def hold_text(s: dict) -> str:
-    """'7 of 10 seeds [0.35, 0.93]; diverged at 3, 5, 9' (what over_seeds found)."""
+    """'7 of 10 seeds [0.35, 0.93]; diverged at 3, 5, 9' (what over_seeds found; with the seeds where the
+    margin lies inside the claim's resolution and where the runs compared are identical)."""
     text = f"{s['held']} of {s['seeds']} seeds [{s['hold_ci95_low']:.2f}, {s['hold_ci95_high']:.2f}]"
-    for what, key in (("diverged", "diverged_at"), ("failed", "failed_at"), ("no value", "no_value_at")):
+    for what, key in (("diverged", "diverged_at"), ("failed", "failed_at"), ("no value", "no_value_at"),
+                      ("unresolved", "unresolved_at"), ("identical runs", "tied_at")):  # fmt: skip
         if s[key]:
             text += f"; {what} at {seeds_list(s[key])}"
     return text

@@ -77,9 +77,12 @@ def robustness_outputs(paper: str) -> list[str]:
 
 
 def readings_outputs(paper: str) -> list[str]:
-    """The files rule pN_readings writes: the readings matrix readings.csv/.md and the sweep's long table
-    sweep_cells.csv (every number and claim of every seed, variant and reading row)."""
-    return [f"results/{paper}/readings.{e}" for e in ("csv", "md")] + [f"results/{paper}/sweep_cells.csv"]
+    """The files rule pN_readings writes: the readings matrix readings.csv/.md, the sweep's long table
+    sweep_cells.csv (every number and claim of every seed, variant and reading row) and the claims under
+    the readings run over the seeds, readings_over_seeds.csv/.md, in that order."""
+    r = f"results/{paper}"
+    return ([f"{r}/readings.{e}" for e in ("csv", "md")] + [f"{r}/sweep_cells.csv"]
+            + [f"{r}/readings_over_seeds.{e}" for e in ("csv", "md")])  # fmt: skip
 
 
 def sweep_outputs(paper: str) -> list[str]:

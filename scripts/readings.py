@@ -10,7 +10,7 @@ from pathlib import Path
 
 import yaml
 
-from common.readings import matrix, sweep_cells
+from common.readings import matrix, over_seeds_rows, sweep_cells
 from common.robustness import HASH_LINE
 from common.tables import markdown_table, write_table
 from common.workflow import rule_logger
@@ -36,13 +36,28 @@ def main(smk):
         ],  # fmt: skip
         title="The readings (published.yaml, `readings:`); default: the config as it is",
     )
-    seeds = {f"seed_{r['seed']}": r for r in map(json.loads, map(Path.read_text, map(Path, smk.input.seeds)))}
-    cells = sweep_cells(published, seeds | variants | readings)
+    seed_rows = [json.loads(Path(p).read_text()) for p in smk.input.seeds]
+    seeds = {f"seed_{r['seed']}": r for r in seed_rows}
+    at_seeds = {}
+    for path in smk.input.seed_readings:
+        row = json.loads(Path(path).read_text())
+        at_seeds.setdefault(row["variant"], []).append(row)
+    over = over_seeds_rows(published, seed_rows, at_seeds)
+    if over:
+        write_table(over, Path(smk.output.over_seeds).with_suffix(""), title=smk.params.over_seeds_title)
+    else:  # no reading runs over the seeds: an empty table that says so
+        Path(smk.output.over_seeds).write_text("row,reading,claim\n")
+        none = "No reading of this paper is marked `over_seeds` in published.yaml."
+        Path(smk.output.over_seeds_md).write_text(f"**{smk.params.over_seeds_title}**\n\n{none}\n")
+    cells = sweep_cells(published, seeds | variants | readings
+                        | {f"{r['variant']}@seed_{r['seed']}": r for rows in at_seeds.values() for r in rows})
     write_table(cells, Path(smk.output.cells).with_suffix(""), title=smk.params.cells_title, digits=6,
                 markdown=False)
     stamp = HASH_LINE.format(digest=smk.params.inputs_hash, command=smk.params.refresh)
     md = Path(smk.output.table_md)
     md.write_text(md.read_text() + "\n" + legend + "\n" + stamp + "\n")
+    md = Path(smk.output.over_seeds_md)
+    md.write_text(md.read_text() + "\n" + stamp + "\n")
 
 
 if "snakemake" in globals():

@@ -45,8 +45,9 @@ def test_claim_expressions():
         evaluate("d < a", names)
     with pytest.raises(ValueError, match="unsupported"):
         evaluate("__import__('os')", names)
-    with pytest.raises(ValueError, match="unsupported comparison Eq"):
-        evaluate("a == 1", names)
+    assert evaluate("a == 1 and not b == 1", names) is True  # equality: a claim's tie_if
+    with pytest.raises(ValueError, match="unsupported comparison NotEq"):
+        evaluate("a != 1", names)
 
 
 def test_compare_reads_reproduced_values_from_the_result_tables(tmp_path):

@@ -163,14 +163,17 @@ def test_the_readings_matrix_starts_from_the_main_tables(repo, paper):
 
 
 def test_the_long_table_carries_every_number_and_claim_of_every_row():
-    """sweep_cells on known rows: one line per number of each row's tables (booleans and labels left out)
-    and one per claim, with the claim's margin and verdict."""
+    """sweep_cells on known rows: one line per number of the row's own columns (table seed_row, its seed
+    left out) and of each row's tables (booleans and labels left out) and one per claim, with the claim's
+    margin and verdict."""
     from common.readings import sweep_cells
 
-    rows = {"seed_1": {"tables": {"t.csv": {"r": {"c": 1.0, "label": "x", "flag": True}}}},
-            "wide": {"tables": {"t.csv": {"r": {"c": 4.0}}}}}  # fmt: skip
+    table = {"t.csv": {"r": {"c": 1.0, "label": "x", "flag": True}}}
+    rows = {"seed_1": {"seed": 1, "ridge": 0.1, "tables": table},
+            "wide": {"variant": "wide", "tables": {"t.csv": {"r": {"c": 4.0}}}}}  # fmt: skip
     cells = sweep_cells({"claims": [CLAIM]}, rows)
     assert [(c["sweep_row"], c["table"], c["row"], c["column"], c["value"], c["outcome"]) for c in cells] == [
+        ("seed_1", "seed_row", "", "ridge", 0.1, ""),
         ("seed_1", "t.csv", "r", "c", 1.0, ""),
         ("seed_1", "claims", "small", "margin", 2.0, "holds"),
         ("wide", "t.csv", "r", "c", 4.0, ""),

@@ -119,3 +119,36 @@ def test_the_sweep_tables_say_what_happened_instead_of_printing_nan_or_infinity(
     for r in [*judged, *s.values()]:
         for v in r.values():
             assert not (isinstance(v, float) and not math.isfinite(v)), r
+
+
+def test_a_margin_inside_the_claims_resolution_is_unresolved_and_no_hold():
+    """With a resolution of 2 iterations, 19 iterations (margin 1) says nothing: unresolved, not a hold;
+    15 (margin 5) holds and 25 (margin -5) fails as without it; an expression over the uses works too."""
+    claim = CLAIM | {"resolution": {"value": 2, "why": "one sample each way"}}
+    at = {n: judge_claim(claim, seed_row(1, n)) for n in (19.0, 15.0, 25.0)}
+    assert (at[19.0]["status"], at[19.0]["holds"], at[19.0]["margin"]) == ("unresolved", False, 1.0)
+    assert (at[15.0]["status"], at[15.0]["holds"]) == ("judged", True)
+    assert (at[25.0]["status"], at[25.0]["holds"]) == ("judged", False)
+    relative = CLAIM | {"resolution": {"value": "0.1 * n", "why": "a tenth of the count"}}
+    assert judge_claim(relative, seed_row(1, 18.5))["status"] == "unresolved"  # |1.5| < 1.85
+    assert judge_claim(relative, seed_row(1, 17.0))["status"] == "judged"  # |3| > 1.7
+    s = over_seeds(claim, [seed_row(1, 19.0), seed_row(2, 15.0), seed_row(3, 25.0)])
+    assert (s["held"], s["unresolved_at"]) == (1, [1])
+
+
+def test_identical_runs_are_a_tie_that_keeps_the_claims_verdict():
+    """A claim comparing two rows with ``tie_if`` a == b: equal values are a tie (status tie, held as its
+    holds_if says, counted among the tied seeds), unequal ones judged as usual."""
+    uses = {"a": WHERE, "b": {**WHERE, "row": "far"}}
+    claim = {"id": "similar", "uses": uses, "holds_if": "abs(a - b) <= 1", "margin": "1 - abs(a - b)",
+             "tie_if": "a == b"}  # fmt: skip
+
+    def row(seed, a, b):
+        values = {"near": {"iterations": a}, "far": {"iterations": b}}
+        return {"seed": seed, "tables": {"tables/t.csv": values}}
+
+    tied, apart = judge_claim(claim, row(1, 3.0, 3.0)), judge_claim(claim, row(2, 3.0, 3.5))
+    assert (tied["status"], tied["holds"]) == ("tie", True) and "identical" in tied["reason"]
+    assert (apart["status"], apart["holds"]) == ("judged", True)
+    s = over_seeds(claim, [row(1, 3.0, 3.0), row(2, 3.0, 3.5)])
+    assert (s["held"], s["tied_at"]) == (2, [1])

@@ -109,17 +109,19 @@ properties:
   cosine:
     type: object
     additionalProperties: false
-    required: [amplitude_deg, steps]
+    required: [amplitude_deg, steps, draws]
     properties:
       amplitude_deg: {type: number, exclusiveMinimum: 0, maximum: 30}
       steps: {type: integer, minimum: 2, maximum: 720}  # 10 x the cosine's 72 commands
+      draws: {enum: [shared, per_method]}
   targets:
     type: object
     additionalProperties: false
-    required: [count, max_abs_angle_rad]
+    required: [count, max_abs_angle_rad, draws]
     properties:
       count: {type: integer, minimum: 1, maximum: 210}  # 10 x Fig. 11's 21 targets
       max_abs_angle_rad: {type: number, exclusiveMinimum: 0, maximum: 0.5236}
+      draws: {enum: [shared, per_method]}
   selective:
     type: object
     additionalProperties: false

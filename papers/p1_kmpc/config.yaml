@@ -61,10 +61,13 @@ verification:                      # Fig. 9: receding steps on the identified mo
 cosine:                            # eq. 30: Def_angle = -(210/11) deg cos(pi i / 18)
   amplitude_deg: 19.0909           # 210 / 11
   steps: 72                        # two periods; the paper's Fig. 10 runs past step 50
+  draws: shared                    # one camera-noise sequence per seed for every method's run (the paper's one rig);
+                                   # per_method: each method its own (a reading)
 
 targets:                           # Sec. IV-E, Fig. 11
   count: 21
   max_abs_angle_rad: 0.45          # tips drawn uniformly along the workspace's arc, 0.07 rad clear of the stops
+  draws: shared                    # as cosine.draws
 
 selective:                         # Fig. 4
   slack_tolerance: 0.1             # slack when |phi(u_max)| < 0.9 |Method 1's phi(u_max)|

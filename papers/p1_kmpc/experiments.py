@@ -187,14 +187,31 @@ def controller_for(cfg: dict, method: str, kmpc_model=None, nn=None):
     )
 
 
+#: how the compared runs draw the camera's noise (config ``cosine.draws``, ``targets.draws``): ``shared``,
+#: one noise sequence per seed and run family for every method (the paper's one rig, common random
+#: numbers); ``per_method``, each method's run its own (a reading)
+DRAWS = ("shared", "per_method")
+
+
+def run_stream(section: dict, family: str, method: str) -> str:
+    """The random stream a compared run draws from: ``family`` (e.g. 'cosine_slack') shared by every
+    method, or ``family`` with the method's name in it, by the section's ``draws`` (``DRAWS``)."""
+    if section["draws"] not in DRAWS:
+        raise ValueError(f"draws must be one of {DRAWS}, got {section['draws']!r}")
+    if section["draws"] == "shared":
+        return family
+    head, _, tail = family.partition("_")
+    return f"{head}_{method}_{tail}" if tail else f"{head}_{method}"
+
+
 def run_cosine(cfg: dict, method: str, wire_state: str, kmpc_model=None, nn=None) -> Trajectory:
-    """Sec. IV-D / Fig. 10: the cosine reference of eq. (30), from a straight tube."""
+    """Sec. IV-D / Fig. 10: the cosine reference of eq. (30), from a straight tube, on the noise of
+    ``run_stream``."""
     ref = cosine_reference(cfg)
     plant = make_plant(cfg["plant"], wire_state)
     ctl = controller_for(cfg, method, kmpc_model, nn)
-    return run_closed_loop(
-        plant, ctl, ref, len(ref) - 1, rng_for(cfg["seed"], f"cosine_{method}_{wire_state}")
-    )
+    stream = run_stream(cfg["cosine"], f"cosine_{wire_state}", method)
+    return run_closed_loop(plant, ctl, ref, len(ref) - 1, rng_for(cfg["seed"], stream))
 
 
 def identify_and_run_cosine(cfg: dict, data: dict, methods) -> tuple[KoopmanPredictor, object, dict]:
@@ -227,11 +244,13 @@ def targets_reference(cfg: dict) -> np.ndarray:
 
 
 def run_targets(cfg: dict, method: str, kmpc_model=None) -> Trajectory:
-    """Sec. IV-E / Fig. 11: the targets one after another on the slack plant."""
+    """Sec. IV-E / Fig. 11: the targets one after another on the slack plant, on the noise of
+    ``run_stream``."""
     ref = targets_reference(cfg)
     plant = make_plant(cfg["plant"], "slack")
     ctl = controller_for(cfg, method, kmpc_model)
-    return run_closed_loop(plant, ctl, ref, len(ref) - 1, rng_for(cfg["seed"], f"targets_{method}"))
+    stream = run_stream(cfg["targets"], "targets", method)
+    return run_closed_loop(plant, ctl, ref, len(ref) - 1, rng_for(cfg["seed"], stream))
 
 
 def target_errors(cfg: dict, traj: Trajectory) -> dict[str, np.ndarray]:

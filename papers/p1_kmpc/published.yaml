@@ -342,6 +342,9 @@ claims:
       method1: {table: tables/table2_angle_error.csv, row: slack_method1, column: mean_abs_error_rad}
     holds_if: "kmpc < nn < method1"
     margin: "min(nn - kmpc, method1 - nn)"
+    resolution:
+      value: 0.00037
+      why: "A mean absolute error over the cosine's 72 samples carries the camera's angle noise, 0.0022 rad per sample (the D435 chain's 0.045 mm tip noise through eq. (3) on the 41 mm tube: 0.045 / (41 / 2)) divided by sqrt(72), 0.00026 rad; a difference of two such means sqrt(2) times that"
   - id: kmpc_slack_close_to_tight
     text: '"the accuracy of the K-MPC algorithm in the slack state of the driving wire is close to Method 1 in the tight state" (Sec. IV-D); close read as within a factor 2 (the paper has 0.0345 vs 0.0211)'
     uses:
@@ -349,6 +352,9 @@ claims:
       tight: {table: tables/table2_angle_error.csv, row: tight_method1, column: mean_abs_error_rad}
     holds_if: "kmpc <= 2 * tight"
     margin: "2 * tight - kmpc"
+    resolution:
+      value: 0.0006
+      why: "Each mean absolute error over 72 samples carries the camera's angle noise, 0.0022 rad per sample (the D435 chain's 0.045 mm tip noise through eq. (3) on the 41 mm tube: 0.045 / (41 / 2)) divided by sqrt(72), 0.00026 rad; 2 tight - kmpc sqrt(5) times that"
   - id: fig11_kmpc_lower_maxima
     text: '"Compared with Method 1, the error of the K-MPC algorithm is reduced" in angle, x and y (Sec. IV-E, Fig. 11)'
     uses:
@@ -360,6 +366,9 @@ claims:
       method1_y: {table: tables/fig11_targets.csv, row: method1, column: max_y_error}
     holds_if: "kmpc_angle < method1_angle and kmpc_x < method1_x and kmpc_y < method1_y"
     margin: "min((method1_angle - kmpc_angle) / method1_angle, (method1_x - kmpc_x) / method1_x, (method1_y - kmpc_y) / method1_y)"
+    resolution:
+      value: "max(0.0022 / method1_angle, 0.045 / method1_x, 0.0135 / method1_y)"
+      why: "A largest error is one sample, not averaged: the camera's angle noise, 0.0022 rad per sample (the D435 chain's 0.045 mm tip noise through eq. (3) on the 41 mm tube: 0.045 / (41 / 2)), and what it makes of the tip's x and y by eq. (1): x = L (1 - cos phi) / phi moves about L / 2 = 20 mm per rad (0.045 mm), y = L sin(phi) / phi at most L |phi| / 3 = 6.2 mm per rad at |phi| <= 0.45 (0.0135 mm); each relative to Method 1's largest error, as the margin is"
   - id: slack_degrades_method1
     text: '"After the driving wire is slack, the effectiveness of the constant curvature assumption will deteriorate" (Sec. I, Table II)'
     uses:
@@ -367,6 +376,9 @@ claims:
       tight: {table: tables/table2_angle_error.csv, row: tight_method1, column: mean_abs_error_rad}
     holds_if: "slack > 2 * tight"
     margin: "slack - 2 * tight"
+    resolution:
+      value: 0.0006
+      why: "As kmpc_slack_close_to_tight: two means over 72 samples of the camera's angle noise, 0.0022 rad per sample (the D435 chain's 0.045 mm tip noise through eq. (3) on the 41 mm tube: 0.045 / (41 / 2))"
 # Parameters neither the paper nor a datasheet of a named part gives (docs/ARCHITECTURE.md, "Assumptions");
 # the robustness sweep moves each across its range. Calibrated ones (length, slack) are not here.
 assumptions:
@@ -444,6 +456,7 @@ readings:
     section: 'Sec. III-B 1), before eq. (18)'
     why: 'The text names no rule for the ridge. This one, the repository''s own, takes the least held-out free-run error over the nine sweeps (leave one out). Not the default: eq. (18) is a plain pseudo-inverse, and the default departs from it only as far as "The stability of the Koopman theory can be judged by the eigenvalues of (18)" asks, the least ridge whose A is stable (none where the pseudo-inverse''s A is stable). At the config seed both pick 0.1.'
   - id: kmpc_command_first_input
+    over_seeds: true
     changes: {mpc.command: first_input}
     quote: 'The control input is obtained by solving an open-loop optimal control problem in the finite time domain at each sampling.'
     section: 'Sec. III-B 2)'
@@ -459,12 +472,32 @@ readings:
     section: 'Sec. III-B 2), eq. (28)'
     why: 'Eq. (28) keeps a generic bound E z + F u <= b and gives no value; the default bounds the motor to the identification sweep''s +-pi/9 (Sec. IV-C: "from -20000 to 20000" pulses), where the model has data. 100 rad is never active: no bound.'
   - id: nn_no_division
+    over_seeds: true
     changes: {nn.val_fraction: 0.0, nn.test_fraction: 0.0}
     quote: 'Based on the MATLAB Neural Network Fitting Toolbox, the model is trained through 80 sets of experimental data.'
     section: 'Sec. IV-D'
     why: 'All 80 samples train, with no validation stop (one factor, the data division, set by its two keys). The default is the Fitting Toolbox''s own division (70/15/15, validation stop), which "the MATLAB Neural Network Fitting Toolbox" implies.'
   - id: camera_noise_free
+    over_seeds: true
     changes: {plant.camera.edge_accuracy_px: 0.0}
     quote: 'a camera (Intel RealSense Depth Camera D435)'
     section: 'Sec. IV-A'
     why: 'A diagnostic bound, not a reading of words: the paper gives no camera accuracy, the default derives the tip noise from the D435 and an assumed edge accuracy. With none, what the camera''s noise does to every row is isolated.'
+  - id: camera_noise_free_ridge_held
+    over_seeds: true
+    changes: {plant.camera.edge_accuracy_px: 0.0, identification.ridge_grid: [0.1], identification.ridge_rule: held_out_repetition}
+    quote: 'a camera (Intel RealSense Depth Camera D435)'
+    section: 'Sec. IV-A'
+    why: 'camera_noise_free moves two factors: the noise, and through the ridge rule the ridge (at the config seed from 0.1 to none). This reading removes the noise with the ridge held at 0.1 (a grid of that one value, taken whatever A''s stability), so the noise''s effect is told from the ridge''s.'
+  - id: ridge_fixed
+    over_seeds: true
+    changes: {identification.ridge_grid: [0.1], identification.ridge_rule: held_out_repetition}
+    quote: 'Regularization may need to be carried out to obtain the unique solution [24].'
+    section: 'Sec. III-B 1), before eq. (18)'
+    why: 'The ridge the default rule picks moves with the identification data from seed to seed (none or 0.1 mostly). This reading holds it at 0.1 at every seed (a grid of that one value, taken whatever A''s stability), so what the ridge decides in a claim is told from what the rest of the seed does.'
+  - id: own_draws
+    over_seeds: true
+    changes: {cosine.draws: per_method, targets.draws: per_method}
+    quote: 'the accuracy of the nonlinear model prediction algorithms is better than the linear model algorithm (Method 1)'
+    section: 'Sec. IV-D, IV-E'
+    why: 'The methods run on one manipulator. By default each seed draws the camera noise once per run family (the cosine, the targets) for every method, so a difference between Table II''s or Fig. 11''s rows is the methods'', not the noise draw''s (common random numbers); this reading gives each method''s run its own draw.'

@@ -45,7 +45,7 @@ RECORDINGS = list(RUNS)
 
 #: the seed sweep: Table II and Fig. 11 at each of these seeds (rule p1_seed_row, one per seed; the config
 #: seed, 1, is the first)
-SWEEP_SEEDS = tuple(range(1, 12))
+SWEEP_SEEDS = tuple(range(1, 31))
 
 #: the paper's figures (and the supplements that explain a result), file stem -> caption
 FIGURES = {

@@ -59,7 +59,7 @@ properties:
     required: [duration_s, pwm_duty]
     properties:
       duration_s: {type: number, exclusiveMinimum: 0, maximum: 100}  # 10 x the paper's 10 s record
-      pwm_duty: {type: integer, minimum: 1, maximum: 255}
+      pwm_duty: {type: integer, minimum: 1, maximum: 65535}  # up to plant.pwm_levels
   predictors:
     type: object
     additionalProperties: false
@@ -87,7 +87,7 @@ properties:
     type: object
     additionalProperties: false
     required: [reference_rpm, duration_s, u_min_v, u_max_v, x_min_rpm, x_max_rpm, solver_eps,
-               paper_controller, controllers]
+               paper_controller, draws, controllers]
     properties:
       reference_rpm: {type: number, exclusiveMinimum: 0, maximum: 260}
       duration_s: {type: number, exclusiveMinimum: 0, maximum: 100}  # 10 x the paper's 10 s record
@@ -97,6 +97,7 @@ properties:
       x_max_rpm: {type: number}
       solver_eps: {type: number, exclusiveMinimum: 0, maximum: 0.01}
       paper_controller: {enum: [matlab_default, eq4_lifted]}
+      draws: {enum: [shared, per_predictor]}
       controllers:
         type: object
         additionalProperties: false

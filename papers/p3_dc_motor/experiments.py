@@ -57,6 +57,14 @@ def open_loop_errors(t, y_true, y_model, t_settle: float) -> dict:
     }
 
 
+def record_errors(record: Trajectory, simulate, settling_threshold: float) -> dict:
+    """A model driven open loop by one record's input from its first measured speed, scored against that
+    record (``open_loop_errors``, the transient ending at the record's own settling time, also given)."""
+    t, y = record.t, record.y[:, 0]
+    t_settle = transient_end(t, y, settling_threshold)
+    return {**open_loop_errors(t, y, simulate(y[0], record.u[:-1, 0]), t_settle), "transient_end_s": t_settle}
+
+
 def build_controller(mcfg: dict, controller: str, parts):
     """The MPC of eq. (4) with one predictor (its ``predictor_parts``) and one reading of the MPC block
     (config ``mpc.controllers``); the same weights, horizon and bounds for all four predictors."""
@@ -74,14 +82,29 @@ def build_controller(mcfg: dict, controller: str, parts):
     return MPCController(mpc, state, offset_free=True)
 
 
+#: how the MPC runs draw the bench (config ``mpc.draws``): ``shared``, one draw of the run's conditions
+#: (supply, friction, encoder phase) and noise per seed for the four predictors (the paper's one motor,
+#: common random numbers); ``per_predictor``, each predictor's run its own draw (a reading)
+MPC_DRAWS = ("shared", "per_predictor")
+
+
+def mpc_stream(cfg: dict, controller: str, name: str) -> str:
+    """The random stream an MPC run draws its bench from (``MPC_DRAWS``)."""
+    draws = cfg["mpc"]["draws"]
+    if draws not in MPC_DRAWS:
+        raise ValueError(f"mpc.draws must be one of {MPC_DRAWS}, got {draws!r}")
+    return f"mpc_{controller}" if draws == "shared" else f"mpc_{controller}_{name}"
+
+
 def run_mpc(cfg: dict, controller: str, name: str, parts) -> tuple[Trajectory, object]:
-    """Sec. III-D / Fig. 10: track the reference from standstill with one predictor (its parts)."""
+    """Sec. III-D / Fig. 10: track the reference from standstill with one predictor (its parts), on the
+    bench drawn by ``mpc_stream``."""
     plant = make_plant(cfg["plant"])
     mcfg = cfg["mpc"]
     ctrl = build_controller(mcfg, controller, parts)
     n = n_samples(mcfg["duration_s"], plant.dt)
     ref = np.full((n + 1, 1), mcfg["reference_rpm"])
-    traj = run_closed_loop(plant, ctrl, ref, n, rng_for(cfg["seed"], f"mpc_{controller}_{name}"))
+    traj = run_closed_loop(plant, ctrl, ref, n, rng_for(cfg["seed"], mpc_stream(cfg, controller, name)))
     return with_conditions(traj, plant), ctrl
 
 
@@ -133,31 +156,33 @@ TABLE2_METRICS = tuple(f"{kind}{k}" for kind in ("", "true_")
                        for k in ("rise_time_s", "settling_time_s", "overshoot_pct", "rmse_rpm"))  # fmt: skip
 
 
-def fit_and_validate(cfg: dict) -> tuple[Trajectory, dict]:
+def fit_and_validate(cfg: dict) -> tuple[Trajectory, Trajectory, dict]:
     """Both step runs under ``cfg`` and the four predictors fitted on the identification run: the
-    validation run and {predictor: (its ``predictor_parts``, its open-loop prediction of the validation
-    run from that run's input)} (Sec. III-C, IV)."""
+    identification run, the validation run and {predictor: (its ``predictor_parts``, its open-loop
+    prediction of the validation run from that run's input)} (Sec. III-C, IV)."""
     identification, validation = collect_step(cfg, "step_response"), collect_step(cfg, "validation_step")
     fitted = {}
     for name, model in fit_predictors(cfg, identification).items():
         parts = predictor_parts(model)
         fitted[name] = (parts, parts[4](validation.y[0, 0], validation.u[:-1, 0]))
-    return validation, fitted
+    return identification, validation, fitted
 
 
 def seed_row(cfg: dict, seed: int) -> dict:
     """One seed of the sweep: both step runs drawn, the four predictors fitted, their open-loop errors on
-    the validation run and Table II's metrics of their MPC runs with the paper's controller, each MPC
-    run's outcome (``mpc_outcome``; a failed solver's run has no numbers); ``tables`` holds the numbers
-    keyed as the claims' ``uses`` read them, ``outcomes`` the runs' outcomes keyed the same
-    (common.seeds)."""
+    the validation run and on the identification record itself, and Table II's metrics of their MPC runs
+    with the paper's controller (on one bench draw, ``mpc_stream``), each MPC run's outcome
+    (``mpc_outcome``; a failed solver's run has no numbers); ``tables`` holds the numbers keyed as the
+    claims' ``uses`` read them, ``outcomes`` the runs' outcomes keyed the same (common.seeds)."""
     cfg = {**cfg, "seed": int(seed)}
-    validation, fitted = fit_and_validate(cfg)
+    identification, validation, fitted = fit_and_validate(cfg)
     t, y = validation.t, validation.y[:, 0]
-    t_settle = transient_end(t, y, cfg["validation"]["settling_threshold"])
-    open_loop, table2, outcomes, row = {}, {}, {}, {"seed": int(seed)}
+    threshold = cfg["validation"]["settling_threshold"]
+    t_settle = transient_end(t, y, threshold)
+    open_loop, on_identification, table2, outcomes, row = {}, {}, {}, {}, {"seed": int(seed)}
     for name, (parts, prediction) in fitted.items():
         open_loop[name] = open_loop_errors(t, y, prediction, t_settle)
+        on_identification[name] = record_errors(identification, parts[4], threshold)
         result, failed = guarded(run_mpc, cfg, cfg["mpc"]["paper_controller"], name, parts)
         if failed is None:
             metrics = closed_loop_metrics(result[0], cfg["stepinfo"])
@@ -168,6 +193,7 @@ def seed_row(cfg: dict, seed: int) -> dict:
         row[f"{name}_open_loop_rmse_rpm"] = open_loop[name]["rmse_rpm"]
         row |= {f"{name}_{k}": table2[name][k] for k in ("rise_time_s", "settling_time_s", "overshoot_pct",
                                                           "rmse_rpm")}  # fmt: skip
-    row["tables"] = {"tables/open_loop_rmse.csv": open_loop, "tables/table2_closed_loop.csv": table2}
+    row["tables"] = {"tables/open_loop_rmse.csv": open_loop, "tables/table2_closed_loop.csv": table2,
+                     "tables/open_loop_identification_rmse.csv": on_identification}  # fmt: skip
     row["outcomes"] = {"tables/table2_closed_loop.csv": outcomes}
     return row

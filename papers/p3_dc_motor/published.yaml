@@ -246,6 +246,9 @@ claims:
       tf: {table: tables/open_loop_rmse.csv, row: TF, column: transient_rmse_rpm}
     holds_if: "tf < min(koopman_1, koopman_2, koopman_3)"
     margin: "min(koopman_1, koopman_2, koopman_3) - tf"
+    resolution:
+      value: 0.16
+      why: "One encoder edge in a 0.1 s window is 1.25 RPM of output speed (3 edges per motor revolution, 160:1); its quantisation error, uniform over an edge, has a standard deviation of 1.25 / sqrt(12) = 0.36 RPM per sample, and an RMSE over the transient's about five samples resolves 0.36 / sqrt(5) = 0.16 RPM"
   - id: koopman_steady_better
     text: '"the steady-state response is better captured by Koopman-based models" (Sec. IV)'
     uses:
@@ -255,6 +258,33 @@ claims:
       tf: {table: tables/open_loop_rmse.csv, row: TF, column: steady_rmse_rpm}
     holds_if: "max(koopman_1, koopman_2, koopman_3) < tf"
     margin: "tf - max(koopman_1, koopman_2, koopman_3)"
+    resolution:
+      value: 0.037
+      why: "The quantisation error of one encoder edge (1.25 RPM; standard deviation 1.25 / sqrt(12) = 0.36 RPM per sample) over the steady state's about 95 samples: 0.36 / sqrt(95) = 0.037 RPM"
+  - id: tf_transient_better_identification
+    text: 'The same on the identification record itself, where no run-to-run difference enters (the models driven by its own input)'
+    uses:
+      koopman_1: {table: tables/open_loop_identification_rmse.csv, row: Koopman_1, column: transient_rmse_rpm}
+      koopman_2: {table: tables/open_loop_identification_rmse.csv, row: Koopman_2, column: transient_rmse_rpm}
+      koopman_3: {table: tables/open_loop_identification_rmse.csv, row: Koopman_3, column: transient_rmse_rpm}
+      tf: {table: tables/open_loop_identification_rmse.csv, row: TF, column: transient_rmse_rpm}
+    holds_if: "tf < min(koopman_1, koopman_2, koopman_3)"
+    margin: "min(koopman_1, koopman_2, koopman_3) - tf"
+    resolution:
+      value: 0.16
+      why: "One encoder edge in a 0.1 s window is 1.25 RPM of output speed (3 edges per motor revolution, 160:1); its quantisation error, uniform over an edge, has a standard deviation of 1.25 / sqrt(12) = 0.36 RPM per sample, and an RMSE over the transient's about five samples resolves 0.36 / sqrt(5) = 0.16 RPM"
+  - id: koopman_steady_better_identification
+    text: 'The same on the identification record itself'
+    uses:
+      koopman_1: {table: tables/open_loop_identification_rmse.csv, row: Koopman_1, column: steady_rmse_rpm}
+      koopman_2: {table: tables/open_loop_identification_rmse.csv, row: Koopman_2, column: steady_rmse_rpm}
+      koopman_3: {table: tables/open_loop_identification_rmse.csv, row: Koopman_3, column: steady_rmse_rpm}
+      tf: {table: tables/open_loop_identification_rmse.csv, row: TF, column: steady_rmse_rpm}
+    holds_if: "max(koopman_1, koopman_2, koopman_3) < tf"
+    margin: "tf - max(koopman_1, koopman_2, koopman_3)"
+    resolution:
+      value: 0.037
+      why: "The quantisation error of one encoder edge (1.25 RPM; standard deviation 1.25 / sqrt(12) = 0.36 RPM per sample) over the steady state's about 95 samples: 0.36 / sqrt(95) = 0.037 RPM"
   - id: k12_higher_overshoot
     text: '"the Koopman_1, Koopman_2 models are having a higher overshoot" (Sec. IV, Table II)'
     uses:
@@ -264,6 +294,9 @@ claims:
       tf: {table: tables/table2_closed_loop.csv, row: TF, column: overshoot_pct}
     holds_if: "min(koopman_1, koopman_2) > max(koopman_3, tf)"
     margin: "min(koopman_1, koopman_2) - max(koopman_3, tf)"
+    resolution:
+      value: 2.5
+      why: "The overshoot is read off the highest measured sample: one encoder edge (1.25 RPM) above the 50 RPM reference is 2.5 % of overshoot, so two overshoots closer than that differ by less than one count"
   - id: k12_faster_rise
     text: '"... with a faster rise time" (Sec. IV, Table II)'
     uses:
@@ -273,6 +306,9 @@ claims:
       tf: {table: tables/table2_closed_loop.csv, row: TF, column: rise_time_s}
     holds_if: "max(koopman_1, koopman_2) < min(koopman_3, tf)"
     margin: "min(koopman_3, tf) - max(koopman_1, koopman_2)"
+    resolution:
+      value: 0.01
+      why: "stepinfo interpolates the 10 % and 90 % crossings between samples; one encoder edge (1.25 RPM) on a rise of about 40 RPM in 0.2 s (200 RPM/s) moves a crossing by about 0.006 s, the two crossings of a rise time together by about 0.01 s"
   - id: k3_tf_similar
     text: '"the Koopman_3 and TF models have lower overshoot and approximately similar closed-loop characteristics" (Sec. IV), on the characteristics Table II compares beside the overshoot the same sentence judges: rise time, settling time and RMSE each within 25 % of each other; the margin is the least of 0.25 minus their relative differences'
     uses:
@@ -283,6 +319,7 @@ claims:
       k3_rmse: {table: tables/table2_closed_loop.csv, row: Koopman_3, column: rmse_rpm}
       tf_rmse: {table: tables/table2_closed_loop.csv, row: TF, column: rmse_rpm}
     holds_if: "abs(k3_rise - tf_rise) <= 0.25 * max(k3_rise, tf_rise) and abs(k3_settle - tf_settle) <= 0.25 * max(k3_settle, tf_settle) and abs(k3_rmse - tf_rmse) <= 0.25 * max(k3_rmse, tf_rmse)"
+    tie_if: "k3_rise == tf_rise and k3_settle == tf_settle and k3_rmse == tf_rmse"
     margin: "min(0.25 - abs(k3_rise - tf_rise) / max(k3_rise, tf_rise), 0.25 - abs(k3_settle - tf_settle) / max(k3_settle, tf_settle), 0.25 - abs(k3_rmse - tf_rmse) / max(k3_rmse, tf_rmse))"
   - id: k3_tf_similar_overshoot
     text: 'The same on the overshoot alone, within 25 % of each other (a second row: a relative test that two overshoots near 0 % fail by any difference)'
@@ -291,6 +328,9 @@ claims:
       tf: {table: tables/table2_closed_loop.csv, row: TF, column: overshoot_pct}
     holds_if: "abs(k3 - tf) <= 0.25 * max(k3, tf)"
     margin: "0.25 * max(k3, tf) - abs(k3 - tf)"
+    resolution:
+      value: 2.5
+      why: "One encoder edge above the reference is 2.5 % of overshoot (k12_higher_overshoot): a margin of overshoot points below that is below one count"
   - id: koopman1_best_steady_rmse
     text: '"the steady-state results using Koopman models are better than those of the transfer function model" (Sec. V); read as Koopman_1''s closed-loop RMSE below the TF''s (Table II, where Koopman_1 has the lowest of the four)'
     uses:
@@ -300,6 +340,9 @@ claims:
       tf: {table: tables/table2_closed_loop.csv, row: TF, column: rmse_rpm}
     holds_if: "koopman_1 < tf"
     margin: "tf - koopman_1"
+    resolution:
+      value: 0.036
+      why: "The quantisation error of one encoder edge (standard deviation 1.25 / sqrt(12) = 0.36 RPM per sample) over the RMSE's 100 samples: 0.036 RPM"
 # Parameters neither the paper nor a datasheet of a named part gives: the value used (it must equal the
 # config's), a plausible range, and the reasoning for both ends. Not results: the robustness sweep moves them.
 assumptions:
@@ -367,7 +410,14 @@ assumptions:
 # each alternative as the config keys it changes from the default (the config as it is), run through the
 # seed row; the readings matrix (results/p3_dc_motor/readings.md) judges every claim and check row under each.
 readings:
+  - id: own_draws
+    over_seeds: true
+    changes: {mpc.draws: per_predictor}
+    quote: 'Fig. 10 shows the MPC-based angular velocity tracking of 50 RPM for all the data-driven predictors.'
+    section: 'Sec. IV, Fig. 10, Table II'
+    why: 'The four predictors run on one motor. By default each seed draws the bench (supply, friction, encoder phase, noise) once for all four runs, so a difference between Table II''s rows is the predictors'', not the draw''s (common random numbers); this reading gives each run its own draw, as four runs on a drifting bench would have.'
   - id: stepinfo_yfinal_reference
+    over_seeds: true
     changes: {stepinfo.yfinal: reference}
     quote: 'is performed considering the rise time (t_r), settling time (t_s), percentage overshoot (ϕ), and RMSE as shown in Table II.'
     section: 'Sec. IV, Table II'
@@ -383,11 +433,13 @@ readings:
     section: 'Sec. IV, Table II'
     why: 'The settling band is not stated; the default is stepinfo''s SettlingTimeThreshold default, 2 %, this reading the other textbook band, 5 %.'
   - id: mpc_eq4_lifted
+    over_seeds: true
     changes: {mpc.paper_controller: eq4_lifted}
     quote: 'which contains the information of the prediction model, the quadratic cost function as discussed in (4) and the constraints specified by the user.'
     section: 'Sec. III-D'
     why: 'The text ran MATLAB''s MPC block (the default: its defaults, horizon 10, two moves, rate weight, Kalman output-disturbance estimator) and says its cost is eq. (4); this reading is eq. (4) as written (N = Nc = 10, no rate term, the lifted measurement). It moves several block settings at once; the next two readings move one each.'
   - id: mpc_full_control_horizon
+    over_seeds: true
     changes: {mpc.controllers.matlab_default.control_horizon: 10}
     quote: '\min_{u(k:k+N-1)} \sum_{j=k}^{k+N-1} \|x(j) - x_{ref}\|_Q^2 + \|u(j)\|_R^2'
     section: 'Sec. II-C, eq. (4)'
@@ -398,6 +450,7 @@ readings:
     section: 'Sec. II-C, eq. (4)'
     why: 'Eq. (4) has no input-rate term; the default keeps the block''s ManipulatedVariablesRate weight (0.1). One block setting moved alone.'
   - id: mpc_block_lifted_state
+    over_seeds: true
     changes: {mpc.controllers.matlab_default.estimator: lifted_measurement}
     quote: 'The obtained Koopman predictor is used as the prediction model within the MPC architecture [15].'
     section: 'Sec. II-C'
@@ -408,7 +461,14 @@ readings:
     section: 'Table I'
     why: 'sin x and cos x of a speed could take x in rad/s (2 pi / 60 per RPM); the default takes x in RPM, the unit Sec. III-A records ("angular velocity (RPM) is collected as output") and Table I writes.'
   - id: transient_band_5pct
+    over_seeds: true
     changes: {validation.settling_threshold: 0.05}
     quote: 'It can be inferred that the transient response characteristics are better captured by the TF model, while the steady-state response is better captured by Koopman-based models.'
     section: 'Sec. IV'
     why: 'Where the transient ends is not stated. The default ends it at the validation response''s 2 % settling time, this reading at its 5 % settling time; both are the repository''s.'
+  - id: pwm_16_bit
+    over_seeds: true
+    changes: {plant.pwm_levels: 65535, collect.pwm_duty: 65535}
+    quote: 'It receives values from 0-255, being an 8-bit converter, by which the duty cycle can be varied from 0-100%.'
+    section: 'Sec. III-A'
+    why: 'A diagnostic, not a reading of words: the text gives the 8-bit PWM. With a 16-bit one (the full-duty step still at full duty) the driver''s 0.046 V step shrinks 257-fold, so whether the PWM''s step is what makes the closed loop dither around the reference is isolated.'

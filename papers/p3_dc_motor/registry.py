@@ -28,13 +28,15 @@ FIGURES = {
 }
 
 #: the seed sweep: both step runs, the four predictors, their open loop and MPC runs at each of these seeds
-SWEEP_SEEDS = tuple(range(1, 11))
+SWEEP_SEEDS = tuple(range(1, 31))
 
 #: result tables, file stem -> title
 TABLES = {
     "table1_observables": "Table I: observable functions",
     "tf_model": "TF = b0 / (s^2 + a1 s + a0), tfest(data, 2, 0)",
     "open_loop_rmse": "Open-loop RMSE (Sec. IV) against the motor's validation run, RPM",
+    "open_loop_identification_rmse": "Open-loop RMSE on the identification record itself (no run-to-run "
+    "difference), RPM",
     "table2_closed_loop": "Table II: closed-loop response (measured speed; true_*: the true shaft speed)",
     "ablation_open_loop": "Ablation: which record the open-loop comparison is read on, RMSE in RPM",
     "ablation_open_loop_spread": "Ablation: open-loop RMSE (validation run) against the bench's spread, RPM",

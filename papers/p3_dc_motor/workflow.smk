@@ -67,6 +67,8 @@ rule p3_open_loop:
         run=f"{P3R}/runs/open_loop.npz",
         table=f"{P3R}/tables/open_loop_rmse.csv",
         table_md=f"{P3R}/tables/open_loop_rmse.md",
+        identification=f"{P3R}/tables/open_loop_identification_rmse.csv",
+        identification_md=f"{P3R}/tables/open_loop_identification_rmse.md",
         ablation=f"{P3R}/tables/ablation_open_loop.csv",
         ablation_md=f"{P3R}/tables/ablation_open_loop.md",
         rrd=f"{P3R}/recordings/open_loop.rrd",

@@ -1,6 +1,7 @@
 """Rule p3_open_loop: every model driven by the input of the motor's validation run, beside the motor
 (Sec. III-C, IV: "the same input voltage is applied to all the models along with the DC motor";
-Figs. 8, 9), and the ablation of which record the comparison is read on."""
+Figs. 8, 9), the same errors on the identification record itself (no run-to-run difference), and the
+ablation of which record the comparison is read on."""
 
 from pathlib import Path
 
@@ -11,7 +12,7 @@ from common.recording import log_series, open_recording, role_color, send_bluepr
 from common.simulate import Trajectory
 from common.tables import write_table
 from common.workflow import rule_logger
-from papers.p3_dc_motor.experiments import open_loop_errors, transient_end
+from papers.p3_dc_motor.experiments import open_loop_errors, record_errors, transient_end
 from papers.p3_dc_motor.predictors import load_predictor
 from papers.p3_dc_motor.registry import PREDICTORS, TABLES
 
@@ -43,16 +44,20 @@ def main(smk):
     t, y, u = validation.t, validation.y[:, 0], validation.u[:-1, 0]
     t_settle = transient_end(t, y, vcfg["settling_threshold"])
     log.info("validation run settles (2 %%) at %.3f s: transient before, steady state after", t_settle)
-    predictions, rows, ablation = {}, [], []
+    predictions, rows, on_identification, ablation = {}, [], [], []
     for name, path in zip(PREDICTORS, smk.input.models, strict=True):
         *_, simulate = load_predictor(path)
         predictions[name] = simulate(y[0], u)
         rows.append({"predictor": name, **open_loop_errors(t, y, predictions[name], t_settle),
                      "transient_end_s": t_settle})  # fmt: skip
+        errors = record_errors(identification, simulate, vcfg["settling_threshold"])
+        on_identification.append({"predictor": name, **errors})
         ablation += ablation_rows(name, simulate, identification, validation)
         log.info("%s: open-loop RMSE %.3f RPM", name, rows[-1]["rmse_rpm"])
     np.savez(smk.output.run, t=t, y=y, u=u, true_speed=validation.extras["output_speed_rpm"], **predictions)
     write_table(rows, Path(smk.output.table).with_suffix(""), title=TABLES["open_loop_rmse"])
+    write_table(on_identification, Path(smk.output.identification).with_suffix(""),
+                title=TABLES["open_loop_identification_rmse"])  # fmt: skip
     write_table(ablation, Path(smk.output.ablation).with_suffix(""), title=TABLES["ablation_open_loop"])
     rec = open_recording(smk.output.rrd, "p3_dc_motor")
     log_series(rec, "/open_loop/speed/motor_rpm", t, y, "motor (measured)", role_color("measured", 0))

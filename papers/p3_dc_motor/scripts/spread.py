@@ -14,7 +14,7 @@ from papers.p3_dc_motor.registry import TABLES
 
 def open_loop_rmse(cfg: dict) -> dict:
     """Collect both step runs under ``cfg``, fit the four models, and score them on the validation run."""
-    validation, fitted = fit_and_validate(cfg)
+    _, validation, fitted = fit_and_validate(cfg)
     measured = validation.y[:, 0]
     return {f"{name}_rmse_rpm": rmse(prediction, measured) for name, (_, prediction) in fitted.items()}
 
