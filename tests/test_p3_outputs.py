@@ -100,3 +100,36 @@ def test_the_seed_sweep_reproduces_the_config_seeds_tables_and_judges_each_claim
     for c in claims:
         assert at_config[f"holds_{c['id']}"] == judged[c["id"]], c["id"]
     assert len({r["Koopman_3_open_loop_rmse_rpm"] for r in rows.values()}) == len(rows)  # seeds vary it
+
+
+def test_every_mpc_run_of_a_seed_runs_on_one_bench_draw(results, cfg):
+    """mpc.draws shared: Table II's runs, every predictor under every controller, share the supply and
+    friction drawn for the seed (the paper's one motor), and the two step runs have draws of their own."""
+    assert cfg["mpc"]["draws"] == "shared"
+    rows = {r["run"]: r for r in read_table(results / "tables" / "bench_conditions.csv")}
+    def drawn(name):
+        return rows[name]["supply_voltage_v"], rows[name]["friction_scale"]
+
+    runs = [n for n in rows if n.startswith("mpc_")]
+    assert len(runs) == len(CONTROLLERS) * len(PREDICTORS)
+    mpc = {drawn(n) for n in runs}
+    assert len(mpc) == 1
+    steps = {drawn(n) for n in ("step_response", "validation_step")}
+    assert len(steps) == 2 and not steps & mpc
+
+
+def test_the_open_loop_on_the_identification_record_is_each_models_own_fit(results, cfg):
+    """open_loop_identification_rmse: each model driven by the identification run's own input, scored by
+    ``open_loop_errors`` on that run with its own transient end (recomputed here from the saved run and
+    models)."""
+    from papers.p3_dc_motor.predictors import load_predictor
+
+    run = Trajectory.load(results / "data" / "step_response.npz")
+    t, y = run.t, run.y[:, 0]
+    t_settle = transient_end(t, y, cfg["validation"]["settling_threshold"])
+    table = {r["predictor"]: r for r in read_table(results / "tables" / "open_loop_identification_rmse.csv")}
+    for name in PREDICTORS:
+        *_, simulate = load_predictor(results / "models" / f"{name}.json")
+        ours = open_loop_errors(t, y, simulate(y[0], run.u[:-1, 0]), t_settle)
+        for column, value in ours.items():
+            assert float(table[name][column]) == pytest.approx(value, rel=1e-3), (name, column)

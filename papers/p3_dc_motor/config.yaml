@@ -52,8 +52,9 @@ mpc:                           # Sec. III-D: the same MPC for all four predictor
   x_max_rpm: 260.0             # Sec. III-D
   solver_eps: 1.0e-6           # OSQP abs. and rel. tolerance; polishing then gives the exact active-set solution
   paper_controller: matlab_default  # the reading Table II and the comparison use; the others are ablations
-  draws: shared                # one bench draw (supply, friction, encoder phase, noise) per seed for the four
-                               # predictors' runs, the paper's one motor; per_predictor: each its own (a reading)
+  draws: shared                # one bench draw (supply, friction, encoder phase) per seed for every MPC run (the
+                               # four predictors, both controllers), the paper's one motor; per_predictor: each
+                               # run its own (a reading)
   controllers:
     matlab_default:            # the "MPC controller block" with mpc()'s documented defaults where the text is
                                # silent. MATLAB squares its weights: cost Q e^2 + R_u u^2 + R_du du^2

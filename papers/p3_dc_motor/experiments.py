@@ -83,8 +83,8 @@ def build_controller(mcfg: dict, controller: str, parts):
 
 
 #: how the MPC runs draw the bench (config ``mpc.draws``): ``shared``, one draw of the run's conditions
-#: (supply, friction, encoder phase) and noise per seed for the four predictors (the paper's one motor,
-#: common random numbers); ``per_predictor``, each predictor's run its own draw (a reading)
+#: (supply, friction, encoder phase) per seed for every predictor and every reading of the MPC block (the
+#: paper's one motor, common random numbers); ``per_predictor``, each run its own draw (a reading)
 MPC_DRAWS = ("shared", "per_predictor")
 
 
@@ -93,7 +93,7 @@ def mpc_stream(cfg: dict, controller: str, name: str) -> str:
     draws = cfg["mpc"]["draws"]
     if draws not in MPC_DRAWS:
         raise ValueError(f"mpc.draws must be one of {MPC_DRAWS}, got {draws!r}")
-    return f"mpc_{controller}" if draws == "shared" else f"mpc_{controller}_{name}"
+    return "mpc" if draws == "shared" else f"mpc_{controller}_{name}"
 
 
 def run_mpc(cfg: dict, controller: str, name: str, parts) -> tuple[Trajectory, object]:
