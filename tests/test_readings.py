@@ -13,7 +13,7 @@ from common.config import load_paper_config
 from common.overlays import apply_changes
 from common.readings import cited_ids, matrix, reading_variants
 from common.robustness import variants
-from common.seeds import claim_holds, claim_margin, over_seeds
+from common.seeds import claim_holds, claim_margin, judge_claim, over_seeds
 from common.tables import number, read_table
 from papers.robustness_registry import SWEPT
 
@@ -98,10 +98,17 @@ def test_every_claims_margin_is_positive_exactly_where_it_holds_on_every_seed_ro
     """Read from the seed sweep's table (the workflow's, or the committed one of a sweep `all` does not
     build): each seed's holds_<claim> against margin_<claim> > 0 (a margin of exactly 0 is a tie, which
     holds where the claim's comparison is not strict); a seed whose claim lost its numbers says so and
-    holds only where the claim's ``if_diverged`` counts a diverged run as holding."""
+    holds only where the claim's ``if_diverged`` counts a diverged run as holding. A positive margin that
+    does not hold must lie inside the claim's declared resolution: judged again here on the seed row's
+    numbers from the committed long table, its status is unresolved."""
     claims = published(paper, repo)["claims"]
     rows = read_table(repo / "results" / paper / "tables" / "seed_sweep.csv")
     assert rows
+    tables = {}
+    for line in read_table(repo / "results" / paper / "sweep_cells.csv"):
+        if line["sweep_row"].startswith("seed_") and line["table"] not in ("claims", "seed_row"):
+            by_seed = tables.setdefault(line["sweep_row"], {}).setdefault(line["table"], {})
+            by_seed.setdefault(line["row"], {})[line["column"]] = number(line["value"])
     for r in rows:
         for c in claims:
             cell, holds = r[f"margin_{c['id']}"], r[f"holds_{c['id']}"] == "True"
@@ -111,6 +118,10 @@ def test_every_claims_margin_is_positive_exactly_where_it_holds_on_every_seed_ro
                 continue
             margin = number(cell)  # "unbounded" (below): a loop that never settles
             tie = margin == 0 and "<=" in c["holds_if"]
+            if margin > 0 and not holds:
+                status = judge_claim(c, {"tables": tables[f"seed_{r['seed']}"]})["status"]
+                assert status == "unresolved", (paper, r["seed"], c["id"], margin)
+                continue
             assert (margin > 0) == holds or (tie and holds), (paper, r["seed"], c["id"], margin)
 
 
@@ -149,9 +160,10 @@ def test_the_readings_matrix_starts_from_the_main_tables(repo, paper):
         *(r["id"] for r in published(paper, repo)["readings"]),
     }
     for c in read_table(results / "claims.csv"):
-        assert matrix_rows[f"claim {c['id']}"]["default"].startswith(
-            "holds" if c["holds"] == "True" else "fails"
-        )
+        word = "holds" if c["holds"] == "True" else "fails"
+        if c["resolved"] == "unresolved":  # a margin inside the claim's resolution: no hold, and said so
+            word = "unresolved"
+        assert matrix_rows[f"claim {c['id']}"]["default"].startswith(word), c["id"]
     comparison = {r["id"]: r for r in read_table(results / "comparison.csv")}
     for ident, r in matrix_rows.items():
         if ident in comparison:
