@@ -73,7 +73,9 @@ def test_the_seed_sweep_reproduces_the_config_seeds_tables_and_judges_each_claim
     judged = {r["id"]: r["holds"] for r in read_table(results / "claims.csv")}
     for c in claims:
         assert at_config[f"holds_{c['id']}"] == judged[c["id"]], c["id"]
-    assert len({r["slack_nn_mean_abs_error_rad"] for r in rows.values()}) == len(rows)  # seeds vary it
+    # seeds vary it (two columns: at the table's four digits one can repeat over thirty seeds)
+    nn = {(r["slack_nn_mean_abs_error_rad"], r["slack_nn_std_abs_error_rad"]) for r in rows.values()}
+    assert len(nn) == len(rows)
 
 
 def test_identification_ablation_holds_the_method_and_shows_eq27s_duplicate(results, repo):
