@@ -9,6 +9,15 @@ from common.robustness import committed_hash
 from common.tables import markdown_table, read_table
 
 
+def _held(claim: dict) -> str:
+    """A claim's cell at the config seed: True / False, 'unresolved' (its margin inside the claim's
+    resolution) or with 'identical runs' (a tie), from claims.csv's ``resolved`` column."""
+    status = claim.get("resolved", "resolved")
+    if status == "unresolved":
+        return "unresolved"
+    return f"{claim['holds']}, identical runs" if status == "tie" else claim["holds"]
+
+
 def _read_if(path: Path) -> list[dict]:
     return read_table(path) if path.exists() else []
 
@@ -61,16 +70,19 @@ def paper_section(name: str, title: str, results_dir: Path, readme: str, figures
     if claims_path.exists():
         claims = read_table(claims_path)
         held = sum(c["holds"] == "True" for c in claims)
+        unresolved = sum(c.get("resolved") == "unresolved" for c in claims)
         robustness = {r["row"]: r for r in _read_if(results_dir / "robustness_claims.csv")}
         swept = "" if robustness else " (robustness: not swept yet)"
-        lines += [f"Claims: {held} of {len(claims)} hold{swept}. *Over seeds*: the verdict from the claim's "
+        inside = f", {unresolved} unresolved (a margin inside the claim's resolution)" if unresolved else ""
+        lines += [f"Claims: {held} of {len(claims)} hold{inside}{swept}. *Over seeds*: the verdict from the "
+                  "claim's "
                   "margin (positive where it holds) over the seed sweep, its median and distribution-free "
                   "95 % interval (a seed where a run it reads diverged or failed counts as minus infinity); "
                   "*held at*: k of n seeds with the exact 95 % interval.", ""]  # fmt: skip
         lines.append(
             markdown_table(
                 ["claim", "holds", "over seeds", "held at", "margin over seeds", "robustness", "text"],
-                [[c["id"], c["holds"], *_over_seeds(robustness.get(c["id"])), c["text"]] for c in claims],
+                [[c["id"], _held(c), *_over_seeds(robustness.get(c["id"])), c["text"]] for c in claims],
             )
         )
     if readings:
