@@ -42,13 +42,13 @@ def variants_of(repo, paper: str) -> list[str]:
     )
 
 
-def readings_of(repo, paper: str) -> list[str]:
-    """A paper's declared readings (published.yaml, ``readings:``)."""
+def readings_of(repo, paper: str, over_seeds: bool = False) -> list[str]:
+    """A paper's declared readings (published.yaml, ``readings:``); ``over_seeds``: those run at every
+    seed of its sweep."""
     import yaml
 
-    return [
-        r["id"] for r in yaml.safe_load((repo / "papers" / paper / "published.yaml").read_text())["readings"]
-    ]
+    readings = yaml.safe_load((repo / "papers" / paper / "published.yaml").read_text())["readings"]
+    return [r["id"] for r in readings if r.get("over_seeds", False) or not over_seeds]
 
 
 def dry_run(repo, *args) -> list[dict]:
@@ -121,6 +121,8 @@ def test_changing_p1s_horizon_reruns_exactly_what_reads_the_mpc(repo):
     seeds = {f"seed={s}" for s in p1.SWEEP_SEEDS}
     p1_variants = {("p1_kmpc_variant_row", f"variant={v}") for v in variants_of(repo, "p1_kmpc")}
     p1_variants |= {("p1_kmpc_reading_row", f"variant={r}") for r in readings_of(repo, "p1_kmpc")}
+    over = readings_of(repo, "p1_kmpc", over_seeds=True)
+    p1_variants |= {("p1_kmpc_reading_seed_row", f"variant={r}, {s}") for r in over for s in seeds}
     # rules whose inputs did not change rerun for their params; p1_ablation also reads the MPC, but
     # Snakemake names only its first reason (its input runs are rerun too)
     direct_cross = {(r, w) for r, w in direct if r.startswith("cross_")}
@@ -130,6 +132,7 @@ def test_changing_p1s_horizon_reruns_exactly_what_reads_the_mpc(repo):
     assert {j["rule"] for j in jobs} == {"p1_run", "p1_seed_row", "p1_analysis", "p1_ablation", "p1_tables",
                                          "p1_seeds", "p1_figures", "p1_compare", "p1_kmpc_variant_row",
                                          "p1_kmpc_robustness", "p1_kmpc_reading_row", "p1_kmpc_readings",
+                                         "p1_kmpc_reading_seed_row",
                                          "p1_kmpc_sweep", "report", "all"} | cross_rules  # fmt: skip
     assert "experiment=cosine_method1" not in {j["wildcards"] for j in jobs}
 
@@ -140,7 +143,7 @@ def test_editing_a_library_module_reruns_exactly_the_rules_that_import_it(repo):
     importers |= {
         f"{p}_{kind}_row"
         for p in SWEPT
-        for kind in ("variant", "reading")
+        for kind in ("variant", "reading", "reading_seed")
         if "common/koopman.py" in code_inputs(module_path(p), root=repo)
     }
     assert {"p1_identify", "p3_identify"} <= importers

@@ -139,11 +139,13 @@ def run_task(plant: SisoPlant, controller, reference: np.ndarray, stream: str) -
 
 
 def task_stream(plant: SisoPlant, method: str) -> str:
-    """The noise stream of a task run, named as the plant's paper names its own runs, with the method's own
-    name: so a method on its own paper's plant runs exactly that paper's run."""
+    """The noise stream of a task run, named as the plant's paper names its own runs (``p1.run_stream``,
+    ``p3.mpc_stream``: by default one stream for every method, the paper's one rig; with the method's name
+    under the papers' ``own_draws`` reading): so a method on its own paper's plant runs exactly that
+    paper's run, and every method on a plant meets the same draw."""
     if plant.task == "cosine":
-        return f"cosine_{method}_slack"
-    return f"mpc_{plant.cfg['mpc']['paper_controller']}_{method}"
+        return p1.run_stream(plant.cfg["cosine"], "cosine_slack", method)
+    return p3.mpc_stream(plant.cfg, plant.cfg["mpc"]["paper_controller"], method)
 
 
 def own_metrics(plant: SisoPlant, traj: Trajectory) -> dict[str, float]:
