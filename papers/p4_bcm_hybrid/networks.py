@@ -168,7 +168,15 @@ def train_mlp_momentum(
     T_val=None,
 ) -> tuple[SigmoidNet, dict]:
     """The plain multilayer-perceptron baseline: full-batch back-propagation with momentum (p4 Sec. V-A:
-    learning rate 0.01 and momentum 0.5 from its grid search) on the same network and normalisation."""
+    learning rate 0.01 and momentum 0.5 from its grid search) on the same network and normalisation.
+
+    The products are numpy's; the logistic and its derivative H (1 - H) times the back-propagated error
+    are torch's vectorised kernels (``torch.sigmoid``, ``sigmoid_backward``) on the same arrays, which
+    numpy's scalar exp made half of the training's time (benchmarks/trainers.py). Torch's exp differs from
+    libm's by at most one unit in the last place on a few values; the weights after 1000 epochs agree to
+    about 1e-15 relative."""
+    import torch  # here: the networks' predictions (every path run) need no torch
+
     X, T = np.atleast_2d(np.asarray(X, float)), np.atleast_2d(np.asarray(T, float))
     x_map, y_map = MinMax.fit(X), MinMax.fit(T)
     Xn, Tn = x_map.forward(X), y_map.forward(T)
@@ -178,16 +186,18 @@ def train_mlp_momentum(
     v1, v2 = np.zeros_like(W1), np.zeros_like(W2)
     n = len(Xn)
     Ha = np.ones((n, n_hidden + 1))  # [H 1], H written into it each epoch
-    for epoch in range(1, epochs + 1):  # the arithmetic as written, in place: same roundings, fewer copies
-        H = _sigmoid_inplace(Xa @ W1)
+    H, Z, back = (np.empty((n, n_hidden)) for _ in range(3))  # torch writes into these arrays' memory
+    H_t, Z_t, back_t = (torch.from_numpy(a) for a in (H, Z, back))
+    for epoch in range(1, epochs + 1):  # in place: the same arithmetic with fewer copies
+        np.matmul(Xa, W1, out=Z)
+        torch.sigmoid(Z_t, out=H_t)
         Ha[:, :-1] = H
         err = Ha @ W2
         err -= Tn
         g2 = Ha.T @ err
         g2 /= n
-        back = err @ W2[:-1].T
-        back *= H
-        back *= 1 - H
+        np.matmul(err, W2[:-1].T, out=Z)  # the error back-propagated to the hidden outputs
+        torch.ops.aten.sigmoid_backward.grad_input(Z_t, H_t, grad_input=back_t)  # times H (1 - H)
         g1 = Xa.T @ back
         g1 /= n
         v2 *= momentum

@@ -1,0 +1,63 @@
+"""How many points p4's P0 searches (Sec. IV-B, ``control.least_variation_pressures``) visit before they
+end, per path run, split by how they end: the measurement behind ``controller.p0_evaluations``.
+
+    python benchmarks/p4_p0_searches.py [--budget N]
+
+Runs the ten path runs of the seed row (``registry.RUNS``) on the networks and factorial data the workflow
+saved under ``results/p4_bcm_hybrid`` (run ``snakemake p4_all`` first), the search unbounded (or at
+``--budget``), and prints per run its time, its searches, and per exit of SLSQP (0 found, 8 a positive
+directional derivative in the line search, 9 the iteration limit) their count and the least and most
+points (distinct x evaluated) one visited.
+"""
+
+from __future__ import annotations
+
+import argparse
+import collections
+import os
+import time
+
+os.environ.setdefault("OMP_NUM_THREADS", "1")
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--budget", type=int, default=None, help="controller.p0_evaluations (default: none)")
+    args = parser.parse_args()
+
+    import scipy.optimize
+
+    from common.config import load_paper_config
+    from papers.p4_bcm_hybrid import campaign, path_plans, tracking, training
+    from papers.p4_bcm_hybrid.registry import RUNS
+
+    cfg = load_paper_config("papers/p4_bcm_hybrid", {"controller": {"p0_evaluations": args.budget}})
+    nets = training.load_networks("results/p4_bcm_hybrid/models")
+    tips = campaign.factorial_data(cfg)["tip"]
+    searches = []
+    solve = scipy.optimize.minimize
+
+    def counted(*a, **k):  # the search's result: its exit and its points (nfev: one per distinct x here)
+        result = solve(*a, **k)
+        searches.append((int(result.status), int(result.nfev)))
+        return result
+
+    scipy.optimize.minimize = counted
+    print(f"budget {args.budget}")
+    for name, (path_name, loop, hz) in RUNS.items():
+        path = path_plans.PATHS[path_name](cfg, tips)
+        searches.clear()
+        start = time.perf_counter()
+        out, _ = tracking.run_path(cfg, nets, path, hz, loop == "closed", f"{path_name}_{loop}_{hz}")
+        by_exit = collections.defaultdict(list)
+        for status, points in searches:
+            by_exit[status].append(points)
+        exits = "; ".join(f"exit {status}: {len(points)} ({min(points)}-{max(points)} points)"
+                          for status, points in sorted(by_exit.items()))  # fmt: skip
+        print(f"{name:22s} {time.perf_counter() - start:5.1f} s  {len(searches):3d} searches  {exits}; "
+              f"stopped at the budget {int(out['p0_at_budget'].sum())}")  # fmt: skip
+
+
+if __name__ == "__main__":
+    main()
