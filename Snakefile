@@ -47,7 +47,7 @@ from papers.robustness_registry import REFRESH_COMMAND, SWEPT as ROBUSTNESS, mod
 from papers.robustness_registry import robustness_outputs as _robustness_outputs
 from papers.robustness_registry import sweep_hash_function as _sweep_hash_function
 from papers.robustness_registry import readings_outputs as _readings_outputs, sweep_outputs as _sweep_outputs
-from papers.robustness_registry import sweep_seeds as _sweep_seeds
+from papers.robustness_registry import row_chunks as _row_chunks, sweep_seeds as _sweep_seeds
 
 _PUBLISHED = {p: _yaml.safe_load(open(f"papers/{p}/published.yaml")) for p in ROBUSTNESS}
 VARIANTS = {p: _variants(_PUBLISHED[p]["assumptions"]) for p in ROBUSTNESS}
@@ -131,56 +131,30 @@ for _paper, _spec in ROBUSTNESS.items():
         input:
             _sweep_outputs(_paper),
 
-    # one seed row per overlay: each assumption's ends (variant rows) and each declared reading (reading rows)
-    for _kind, _overlays, _dir in (("variant", VARIANTS, "variants"), ("reading", READINGS, "readings")):
+    # the sweep's rows (the seed rows, each assumption's ends, each declared reading at the config seed and
+    # the readings marked over_seeds at every sweep seed) in chunks of `rows_per_job`, one job each
+    for _k, _chunk in enumerate(_row_chunks(_paper, VARIANTS[_paper], READINGS[_paper], SEED_READINGS[_paper],
+                                            CFG[_paper]["seed"])):
 
         rule:
             name:
-                f"{_paper}_{_kind}_row"
+                f"{_paper}_rows_{_k}"
             input:
-                code=rule_code("scripts/variant_row.py", _module_path(_paper)),
+                code=rule_code("scripts/rows.py", _module_path(_paper)),
             output:
-                row=f"results/{_dir}/{_paper}/{{variant}}.json",
-            wildcard_constraints:
-                variant="|".join(_overlays[_paper]),
+                [r["output"] for r in _chunk],
             params:
                 cfg=sections(CFG[_paper], *_spec["sections"]),
                 module=_spec["module"],
-                seed=CFG[_paper]["seed"],
-                variant=lambda wc, p=_paper, o=_overlays: o[p][wc.variant],
+                rows=[{k: r[k] for k in ("label", "seed", "changes", "extra")} for r in _chunk],
             log:
-                f"results/{_dir}/{_paper}/logs/{{variant}}.log",
+                f"results/rows/{_paper}/logs/rows_{_k}.log",
             benchmark:
-                f"results/{_dir}/{_paper}/benchmarks/{{variant}}.tsv"
+                f"results/rows/{_paper}/benchmarks/rows_{_k}.tsv"
             conda:
                 "environment.yml"
             script:
-                "scripts/variant_row.py"
-
-    # the readings marked over_seeds, at every seed of the paper's sweep
-    rule:
-        name:
-            f"{_paper}_reading_seed_row"
-        input:
-            code=rule_code("scripts/variant_row.py", _module_path(_paper)),
-        output:
-            row=f"results/readings/{_paper}/seeds/{{variant}}/seed_{{seed}}.json",
-        wildcard_constraints:
-            variant="|".join(SEED_READINGS[_paper]) or "(?!)",
-            seed=r"\d+",
-        params:
-            cfg=sections(CFG[_paper], *_spec["sections"]),
-            module=_spec["module"],
-            seed=lambda wc: int(wc.seed),
-            variant=lambda wc, p=_paper: READINGS[p][wc.variant],
-        log:
-            f"results/readings/{_paper}/seeds/{{variant}}/logs/seed_{{seed}}.log",
-        benchmark:
-            f"results/readings/{_paper}/seeds/{{variant}}/benchmarks/seed_{{seed}}.tsv"
-        conda:
-            "environment.yml"
-        script:
-            "scripts/variant_row.py"
+                "scripts/rows.py"
 
     rule:
         name:

@@ -111,16 +111,3 @@ def sections(cfg: dict, *keys: str) -> dict:
     config does not rerun it, and a section its code reads but the rule did not declare is a KeyError."""
     return {k: cfg[k] for k in keys}
 
-
-def write_seed_row(smk, seed_row, what: str) -> None:
-    """The body of a pN_seed_row rule: ``seed_row(cfg, seed)`` for the rule's seed, logged and saved as
-    JSON (``what`` names the steps for the log)."""
-    import json
-
-    log = rule_logger(smk)
-    seed = int(smk.wildcards.seed)
-    with stage(log, f"seed {seed}: {what}"):
-        row = seed_row(smk.params.cfg, seed)
-    log.info("%s", {k: v for k, v in row.items() if k != "tables"})
-    with open(smk.output.row, "w") as f:
-        json.dump(row, f, indent=1)

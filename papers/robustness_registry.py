@@ -1,7 +1,9 @@
 """The papers the robustness sweep covers (docs/ARCHITECTURE.md, "Robustness"), named once: the Snakefile
 builds their seed, variant and robustness rules from this, the tests and the staleness check read it. Per
 paper: the module holding its ``seed_row(cfg, seed)``, the config sections that row reads, the headline
-numbers of its tornado chart, and whether the test command regenerates its sweep (``rebuilt_by_test``).
+numbers of its tornado chart, whether the test command regenerates its sweep (``rebuilt_by_test``), and how
+many rows one job computes (``rows_per_job``: about a minute of one core, so that the libraries a row
+imports are loaded once per chunk, not once per row).
 
 Every sweep is built by its own target (``pN_sweep``; ``robustness`` builds all four), not by ``snakemake
 all``, and committed with the hash of its inputs (``sweep_hash``), which ``scripts/sweep_hash.py check``
@@ -20,30 +22,34 @@ SWEPT = {
         "sections": ("plant", "method1", "identification", "nn", "mpc", "verification", "cosine", "targets",
                      "validation_tight"),
         "headline": ["table2.slack_kmpc.mean", "table2.slack_nn.mean", "fig11.kmpc.max_angle_error"],
-        "rebuilt_by_test": True,  # 37 rows of a few seconds
+        "rebuilt_by_test": True,
+        "rows_per_job": 24,  # rows of about 2 s
     },
     "p2_narx_fuzzy": {
         "module": "papers.p2_narx_fuzzy.experiments",
         "sections": ("plant", "excitation", "narx", "control"),
         "headline": ["narx.error_scale_x", "narx.error_scale_y", "narx.error_scale_z"],
-        "rebuilt_by_test": False,  # 65 rows of about 10 s: about 6 minutes of 2 cores
+        "rebuilt_by_test": False,
+        "rows_per_job": 6,  # rows of about 8 s
     },
     "p3_dc_motor": {
         "module": "papers.p3_dc_motor.experiments",
         "sections": ("plant", "collect", "predictors", "validation", "mpc", "stepinfo"),
         "headline": ["open_loop.koopman_1.rmse", "table2.koopman_1.rmse", "table2.koopman_1.overshoot"],
-        "rebuilt_by_test": True,  # 39 rows of a few seconds
+        "rebuilt_by_test": True,
+        "rows_per_job": 60,  # rows of about 0.5 s
     },
-    "p4_bcm_hybrid": {  # a seed row trains 101 networks and runs ten paths: about 3 min of one core
+    "p4_bcm_hybrid": {  # a seed row trains 101 networks and runs ten paths: about 90 s of one core
         "module": "papers.p4_bcm_hybrid.sweep",
         "sections": ("plant", "data", "networks", "controller", "paths", "table2_cited"),
         "headline": ["table2.ik", "circle.0.33.e_mean", "lissajous.0.33.mean"],
-        "rebuilt_by_test": False,  # 55 rows of about 3 minutes: about 100 minutes of 2 cores
+        "rebuilt_by_test": False,
+        "rows_per_job": 1,
     },
 }  # fmt: skip
 
-#: the shared scripts every paper's sweep runs through (rules pN_seeds, pN_variant_row, pN_robustness)
-SWEEP_SCRIPTS = ("scripts/seeds.py", "scripts/variant_row.py", "scripts/robustness.py", "scripts/readings.py")
+#: the shared scripts every paper's sweep runs through (pN_rows_<k>, pN_seeds, pN_robustness, pN_readings)
+SWEEP_SCRIPTS = ("scripts/rows.py", "scripts/seeds.py", "scripts/robustness.py", "scripts/readings.py")
 
 #: the one command that regenerates the committed sweeps and the report that shows them
 REFRESH_COMMAND = "bash run.sh robustness"
@@ -85,6 +91,37 @@ def readings_outputs(paper: str) -> list[str]:
             + [f"{r}/readings_over_seeds.{e}" for e in ("csv", "md")])  # fmt: skip
 
 
+def sweep_rows(paper: str, variants: dict, readings: dict, seed_readings, seed: int) -> list[dict]:
+    """Every row of a paper's sweep, in the order its jobs compute them: the seed row at each sweep seed,
+    each variant (``common.robustness.variants``) and each reading (``common.readings.reading_variants``)
+    at the config ``seed``, each reading of ``seed_readings`` at each sweep seed. Per row: the JSON file
+    the sweep's tables read (``output``), a label for the log, its seed, its overlay of dotted config keys
+    (``changes``) and the fields its JSON carries beside the seed row's (``extra``: an overlay row's name as
+    ``variant`` and its declaration)."""
+    seeds = sweep_seeds(paper)
+
+    def overlay(output, kind, name, decl, at):
+        return {"output": output, "label": f"{kind} {name}", "seed": at, "changes": decl["changes"],
+                "extra": {"variant": name, **decl}}  # fmt: skip
+
+    rows = [{"output": f"results/{paper}/runs/seeds/seed_{s}.json", "label": f"seed {s}", "seed": s,
+             "changes": {}, "extra": {}} for s in seeds]  # fmt: skip
+    rows += [overlay(f"results/variants/{paper}/{n}.json", "variant", n, v, seed)
+             for n, v in variants.items()]  # fmt: skip
+    rows += [overlay(f"results/readings/{paper}/{n}.json", "reading", n, r, seed)
+             for n, r in readings.items()]  # fmt: skip
+    rows += [overlay(f"results/readings/{paper}/seeds/{n}/seed_{s}.json", "reading", n, readings[n], s)
+             for n in seed_readings for s in seeds]  # fmt: skip
+    return rows
+
+
+def row_chunks(paper: str, variants: dict, readings: dict, seed_readings, seed: int) -> list[list[dict]]:
+    """``sweep_rows`` in consecutive chunks of the paper's ``rows_per_job``: one job each."""
+    rows = sweep_rows(paper, variants, readings, seed_readings, seed)
+    k = SWEPT[paper]["rows_per_job"]
+    return [rows[i : i + k] for i in range(0, len(rows), k)]
+
+
 def sweep_outputs(paper: str) -> list[str]:
     """Every file a paper's seed, robustness and readings sweep writes under results/ (committed)."""
     seed_tables = [f"results/{paper}/tables/{t}.{e}" for t in SEED_TABLES for e in ("csv", "md")]
@@ -99,7 +136,7 @@ def sweep_hash(paper: str, cfg: dict) -> str:
     from common.rule_inputs import code_inputs
     from common.workflow import sections
 
-    files = code_inputs(*SWEEP_SCRIPTS, f"papers/{paper}/scripts/seed_row.py", module_path(paper))
+    files = code_inputs(*SWEEP_SCRIPTS, module_path(paper))
     files += [f"papers/{paper}/published.yaml", "requirements.lock"]
     settings = {"sections": sections(cfg, *SWEPT[paper]["sections"]), "seed": cfg["seed"],
                 "sweep_seeds": list(sweep_seeds(paper))}  # fmt: skip

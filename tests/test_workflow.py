@@ -51,6 +51,16 @@ def readings_of(repo, paper: str, over_seeds: bool = False) -> list[str]:
     return [r["id"] for r in readings if r.get("over_seeds", False) or not over_seeds]
 
 
+def row_jobs(repo, paper: str) -> set[str]:
+    """The names of the jobs computing a paper's sweep rows: every row (seed rows, the readings over seeds
+    at every seed, variants, readings) in chunks of its ``rows_per_job``."""
+    from papers.robustness_registry import sweep_seeds
+
+    seeds, over = sweep_seeds(paper), readings_of(repo, paper, over_seeds=True)
+    rows = len(seeds) * (1 + len(over)) + len(variants_of(repo, paper)) + len(readings_of(repo, paper))
+    return {f"{paper}_rows_{k}" for k in range(-(-rows // SWEPT[paper]["rows_per_job"]))}
+
+
 def dry_run(repo, *args) -> list[dict]:
     """The jobs `snakemake -n all` would run: rule, wildcards and reason of each."""
     out = subprocess.run(
@@ -118,40 +128,30 @@ def test_changing_p1s_horizon_reruns_exactly_what_reads_the_mpc(repo):
     jobs = dry_run(repo, "p1_kmpc_sweep", "--config", "p1_kmpc={mpc: {horizon: 21}}")
     direct = {(j["rule"], j["wildcards"]) for j in jobs if "params" in j["reason"].lower()}
     mpc_runs = {f"experiment={name}" for name, run in p1.RUNS.items() if "mpc" in run.sections}
-    seeds = {f"seed={s}" for s in p1.SWEEP_SEEDS}
-    p1_variants = {("p1_kmpc_variant_row", f"variant={v}") for v in variants_of(repo, "p1_kmpc")}
-    p1_variants |= {("p1_kmpc_reading_row", f"variant={r}") for r in readings_of(repo, "p1_kmpc")}
-    over = readings_of(repo, "p1_kmpc", over_seeds=True)
-    p1_variants |= {("p1_kmpc_reading_seed_row", f"variant={r}, {s}") for r in over for s in seeds}
-    # rules whose inputs did not change rerun for their params; p1_ablation also reads the MPC, but
-    # Snakemake names only its first reason (its input runs are rerun too)
+    chunks = {(r, "") for r in row_jobs(repo, "p1_kmpc")}
+    # rules whose inputs did not change rerun for their params (every chunk of the sweep's rows: each reads
+    # the mpc section); p1_ablation also reads the MPC, but Snakemake names only its first reason
     direct_cross = {(r, w) for r, w in direct if r.startswith("cross_")}
     assert {w for r, w in direct_cross if r == "cross_cell"} == cross_cells
-    assert direct - direct_cross == ({("p1_run", w) for w in mpc_runs} | {("p1_seed_row", w) for w in seeds}
-                                     | {("p1_analysis", "")} | p1_variants)  # fmt: skip
-    assert {j["rule"] for j in jobs} == {"p1_run", "p1_seed_row", "p1_analysis", "p1_ablation", "p1_tables",
-                                         "p1_seeds", "p1_figures", "p1_compare", "p1_kmpc_variant_row",
-                                         "p1_kmpc_robustness", "p1_kmpc_reading_row", "p1_kmpc_readings",
-                                         "p1_kmpc_reading_seed_row",
-                                         "p1_kmpc_sweep", "report", "all"} | cross_rules  # fmt: skip
+    assert direct - direct_cross == {("p1_run", w) for w in mpc_runs} | {("p1_analysis", "")} | chunks
+    assert {j["rule"] for j in jobs} == {"p1_run", "p1_analysis", "p1_ablation", "p1_tables", "p1_seeds",
+                                         "p1_figures", "p1_compare", "p1_kmpc_robustness", "p1_kmpc_readings",
+                                         "p1_kmpc_sweep", "report", "all"} | {r for r, _ in chunks} \
+        | cross_rules  # fmt: skip
     assert "experiment=cosine_method1" not in {j["wildcards"] for j in jobs}
 
 
 def test_editing_a_library_module_reruns_exactly_the_rules_that_import_it(repo):
     scripts = rule_scripts(repo)
     importers = {rule for rule, s in scripts.items() if "common/koopman.py" in code_inputs(s, root=repo)}
-    importers |= {
-        f"{p}_{kind}_row"
-        for p in SWEPT
-        for kind in ("variant", "reading", "reading_seed")
-        if "common/koopman.py" in code_inputs(module_path(p), root=repo)
-    }
+    assert {p for p in SWEPT if "common/koopman.py" in code_inputs(module_path(p), root=repo)} == {"p1_kmpc",
+                                                                                                  "p3_dc_motor"}
     assert {"p1_identify", "p3_identify"} <= importers
     assert not any(r.startswith(("p2_", "p4_")) for r in importers)
-    assert {"p1_kmpc_variant_row", "p3_dc_motor_variant_row", "p1_kmpc_reading_row"} <= importers
     with edited(repo / "common" / "koopman.py"):
         jobs = dry_run(repo, "p1_kmpc_sweep", "p3_dc_motor_sweep", "cross_sweep")
     rules = {j["rule"] for j in jobs}
+    importers |= row_jobs(repo, "p1_kmpc") | row_jobs(repo, "p3_dc_motor")  # every chunk of the sweeps' rows
     assert importers <= rules
     assert {j["wildcards"] for j in jobs if j["rule"] == "p1_run"} == {f"experiment={e}" for e in p1.RUNS}
     for j in jobs:  # Snakemake names one reason: the edit where nothing upstream reruns, else upstream

@@ -121,26 +121,6 @@ rule p1_tables:
         "scripts/tables.py"
 
 
-rule p1_seed_row:
-    input:
-        code=rule_code("papers/p1_kmpc/scripts/seed_row.py"),
-    output:
-        row=f"{P1R}/runs/seeds/seed_{{seed}}.json",
-    wildcard_constraints:
-        seed=r"\d+",
-    params:
-        cfg=sections(P1, "plant", "method1", "identification", "nn", "mpc", "verification", "cosine", "targets",
-                     "validation_tight"),
-    log:
-        f"{P1R}/logs/seed_{{seed}}.log",
-    benchmark:
-        f"{P1R}/benchmarks/seed_{{seed}}.tsv"
-    conda:
-        "../../environment.yml"
-    script:
-        "scripts/seed_row.py"
-
-
 rule p1_seeds:
     input:
         rows=[f"{P1R}/runs/seeds/seed_{s}.json" for s in p1.SWEEP_SEEDS],

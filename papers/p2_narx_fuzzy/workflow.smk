@@ -83,25 +83,6 @@ rule p2_narx_ablation:
         "scripts/narx_ablation.py"
 
 
-rule p2_seed_row:
-    input:
-        code=rule_code("papers/p2_narx_fuzzy/scripts/seed_row.py"),
-    output:
-        row=f"{P2R}/runs/seeds/seed_{{seed}}.json",
-    wildcard_constraints:
-        seed=r"\d+",
-    params:
-        cfg=sections(P2, "plant", "excitation", "narx", "control"),
-    log:
-        f"{P2R}/logs/seeds/seed_{{seed}}.log",
-    benchmark:
-        f"{P2R}/benchmarks/seeds/seed_{{seed}}.tsv"
-    conda:
-        "../../environment.yml"
-    script:
-        "scripts/seed_row.py"
-
-
 rule p2_seeds:
     input:
         rows=[f"{P2R}/runs/seeds/seed_{s}.json" for s in p2.SWEEP_SEEDS],

@@ -102,25 +102,6 @@ rule p3_spread:
         "scripts/spread.py"
 
 
-rule p3_seed_row:
-    input:
-        code=rule_code("papers/p3_dc_motor/scripts/seed_row.py"),
-    output:
-        row=f"{P3R}/runs/seeds/seed_{{seed}}.json",
-    wildcard_constraints:
-        seed=r"\d+",
-    params:
-        cfg=sections(P3, "plant", "collect", "predictors", "validation", "mpc", "stepinfo"),
-    log:
-        f"{P3R}/logs/seeds/seed_{{seed}}.log",
-    benchmark:
-        f"{P3R}/benchmarks/seeds/seed_{{seed}}.tsv"
-    conda:
-        "../../environment.yml"
-    script:
-        "scripts/seed_row.py"
-
-
 rule p3_seeds:
     input:
         rows=[f"{P3R}/runs/seeds/seed_{s}.json" for s in p3.SWEEP_SEEDS],

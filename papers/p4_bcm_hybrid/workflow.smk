@@ -269,25 +269,6 @@ rule p4_compare:
 
 # The seed sweep (papers/p4_bcm_hybrid/sweep.py): about 4 min of one core per seed, so it is built by
 # `snakemake p4_robustness` (not by p4_all), committed, and checked by its inputs' hash (Snakefile).
-rule p4_seed_row:
-    input:
-        code=rule_code("papers/p4_bcm_hybrid/scripts/seed_row.py"),
-    output:
-        row=f"{P4R}/runs/seeds/seed_{{seed}}.json",
-    wildcard_constraints:
-        seed=r"\d+",
-    params:
-        cfg=sections(P4, "plant", "data", "networks", "controller", "paths", "table2_cited"),
-    log:
-        f"{P4R}/logs/seeds/seed_{{seed}}.log",
-    benchmark:
-        f"{P4R}/benchmarks/seeds/seed_{{seed}}.tsv"
-    conda:
-        "../../environment.yml"
-    script:
-        "scripts/seed_row.py"
-
-
 rule p4_seeds:
     input:
         rows=[f"{P4R}/runs/seeds/seed_{s}.json" for s in p4.SWEEP_SEEDS],
