@@ -21,6 +21,22 @@ def test_table1_has_all_96_trainings(results):
     assert sorted({int(r["hidden"]) for r in rows}) == list(range(2, 33, 2))
 
 
+def test_the_mlp_budget_ablations_first_rows_are_table_1s_own_trainings_and_the_longer_ones_train_further(
+    results,
+):
+    """The ablation's rows at Table 1's epoch budget are Table 1's MLPs at their chosen sizes (read from
+    Table 1's trainings, not trained again: the same stream and budget give the same network), and the
+    longer budget, from the same start, fits the training record better."""
+    table1 = {r["row"]: r for r in read_table(results / "tables" / "table1_networks.csv")}
+    budget = {r["row"]: r for r in read_table(results / "tables" / "ablation_mlp_budget.csv")}
+    for name in ("NN1", "NN2", "NN3"):
+        chosen, short, longer = table1[f"{name}_MLP"], budget[f"{name}_MLP_1000"], budget[f"{name}_MLP_30000"]
+        assert short["hidden"] == longer["hidden"] == chosen["hidden"]
+        for column in ("train_mse_1e5", "val_mse_1e5"):
+            assert short[column] == chosen[column]
+        assert float(longer["train_mse_1e5"]) < float(short["train_mse_1e5"])
+
+
 def test_pressures_stay_in_range_and_the_circle_has_37_points(results):
     run = dict(np.load(results / "runs" / "circle_closed_0.33.npz"))
     assert len(run["tips"]) == 37

@@ -111,26 +111,35 @@ def gains(cfg: dict, nets: dict, main: dict) -> list[dict]:
     return rows
 
 
-def mlp_budget(cfg: dict, factorial: dict, table1: list[dict]) -> list[dict]:
-    """Table 1's momentum MLPs at their chosen sizes with the workflow's epoch budget (``mlp_epochs``, as in
-    Table 1) and with ``mlp_budget_epochs`` (the paper gives its MLPs' times, 85-137 s, not epochs), each
-    from Table 1's own random stream for that size, beside the SL network Table 1 chose (no times: the
-    table is committed and compared, and times are the machine's; the rule's benchmark has them)."""
+def mlp_budget_training(cfg: dict, factorial: dict, name: str, size: int) -> dict:
+    """Table 1's momentum MLP of network ``name`` at its chosen ``size`` trained for ``mlp_budget_epochs``
+    (the paper gives its MLPs' times, 85-137 s, not epochs), from Table 1's own random stream for that
+    size: its MSEs (no time: the rule's benchmark has it)."""
     train, val = campaign.factorial_split(factorial)
+    epochs = int(cfg["networks"]["mlp_budget_epochs"])
+    c = {**cfg, "networks": {**cfg["networks"], "mlp_epochs": epochs, "hidden_min": size, "hidden_max": size}}
+    row = training.table1_trainings(c, train, val, name, "MLP")[0]
+    return {"network": name, "hidden": size, "epochs": epochs, "train_mse": row["train_mse"],
+            "val_mse": row["val_mse"]}  # fmt: skip
+
+
+def mlp_budget(cfg: dict, table1: list[dict], trainings: dict[str, list[dict]], longer: dict[str, dict]):
+    """Table 1's momentum MLPs at their chosen sizes with the workflow's epoch budget (``mlp_epochs``: Table
+    1's own training at that size, ``trainings``: each network's Table 1 MLP rows) and with
+    ``mlp_budget_epochs`` (``longer``: ``mlp_budget_training`` per network), beside the SL network Table 1
+    chose (no times: the table is committed and compared, and times are the machine's)."""
     chosen = {(r["network"], r["algorithm"]): r for r in table1}
     rows = []
     for name in NETWORKS:
         size = int(chosen[(name, "MLP")]["hidden"])
-        for epochs in (cfg["networks"]["mlp_epochs"], cfg["networks"]["mlp_budget_epochs"]):
-            c = {**cfg, "networks": {**cfg["networks"], "mlp_epochs": int(epochs), "hidden_min": size,
-                                     "hidden_max": size}}  # fmt: skip
-            mlp = training.table1_trainings(c, train, val, name, "MLP")[0]
-            sl = float(chosen[(name, "SL")]["train_mse_1e5"])
+        table1_run = next(r for r in trainings[name] if int(r["hidden"]) == size)
+        sl = float(chosen[(name, "SL")]["train_mse_1e5"])
+        runs = ((cfg["networks"]["mlp_epochs"], table1_run), (longer[name]["epochs"], longer[name]))
+        for epochs, run in runs:
             rows.append({"row": f"{name}_MLP_{int(epochs)}", "network": name, "hidden": size,
-                         "epochs": int(epochs), "train_mse_1e5": 1e5 * mlp["train_mse"],
-                         "val_mse_1e5": 1e5 * mlp["val_mse"],
-                         "sl_train_mse_1e5": sl,
-                         "sl_beats_mlp": bool(sl < 1e5 * mlp["train_mse"])})  # fmt: skip
+                         "epochs": int(epochs), "train_mse_1e5": 1e5 * run["train_mse"],
+                         "val_mse_1e5": 1e5 * run["val_mse"], "sl_train_mse_1e5": sl,
+                         "sl_beats_mlp": bool(sl < 1e5 * run["train_mse"])})  # fmt: skip
     return rows
 
 

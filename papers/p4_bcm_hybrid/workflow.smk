@@ -211,7 +211,7 @@ rule p4_ablation:
         table=f"{P4R}/tables/ablation_{{ablation}}.csv",
         table_md=f"{P4R}/tables/ablation_{{ablation}}.md",
     wildcard_constraints:
-        ablation="|".join(p4.ABLATIONS),
+        ablation="|".join(a for a in p4.ABLATIONS if a != "mlp_budget"),  # its own rules below
     params:
         cfg=sections(P4, "seed", "plant", "data", "networks", "controller", "paths"),
     log:
@@ -223,6 +223,47 @@ rule p4_ablation:
         "../../environment.yml"
     script:
         "scripts/ablation.py"
+
+
+rule p4_mlp_budget_training:
+    input:
+        factorial=rules.p4_data.output.factorial,
+        table1=rules.p4_table1.output.table1,
+        code=rule_code("papers/p4_bcm_hybrid/scripts/mlp_budget.py"),
+    output:
+        row=f"{P4R}/runs/mlp_budget/{{network}}.json",
+    wildcard_constraints:
+        network="|".join(p4.NETWORKS),
+    params:
+        cfg=sections(P4, "seed", "plant", "networks"),
+    log:
+        f"{P4R}/logs/mlp_budget_{{network}}.log",
+    benchmark:
+        f"{P4R}/benchmarks/mlp_budget_{{network}}.tsv"
+    priority: P4_CHAIN
+    conda:
+        "../../environment.yml"
+    script:
+        "scripts/mlp_budget.py"
+
+
+rule p4_ablation_mlp_budget:
+    input:
+        table1=rules.p4_table1.output.table1,
+        trainings=expand(f"{P4R}/runs/table1/{{n}}_MLP.json", n=p4.NETWORKS),
+        longer=expand(f"{P4R}/runs/mlp_budget/{{n}}.json", n=p4.NETWORKS),
+        code=rule_code("papers/p4_bcm_hybrid/scripts/mlp_budget.py"),
+    output:
+        table=f"{P4R}/tables/ablation_mlp_budget.csv",
+        table_md=f"{P4R}/tables/ablation_mlp_budget.md",
+    params:
+        cfg=sections(P4, "networks"),
+    log:
+        f"{P4R}/logs/ablation_mlp_budget.log",
+    conda:
+        "../../environment.yml"
+    script:
+        "scripts/mlp_budget.py"
 
 
 rule p4_figures:

@@ -1,4 +1,5 @@
-"""Rule p4_ablation: one ablation table (the ``ablation`` wildcard; ``papers.p4_bcm_hybrid.ablations``)."""
+"""Rule p4_ablation: one ablation table (the ``ablation`` wildcard; ``papers.p4_bcm_hybrid.ablations``);
+the MLP budget's is rule p4_ablation_mlp_budget's (``scripts/mlp_budget.py``)."""
 
 import json
 from pathlib import Path
@@ -22,10 +23,6 @@ def rows_for(smk, name: str, cfg: dict, nets: dict) -> list[dict]:
         return ablations.gains(cfg, nets, main)
     if name == "base_motion":
         return ablations.base_motion(cfg, main)
-    if name == "mlp_budget":
-        table1 = [{k: number(v) if k not in ("row", "network", "algorithm") else v for k, v in r.items()}
-                  for r in read_table(smk.input.table1)]  # fmt: skip
-        return ablations.mlp_budget(cfg, dict(np.load(smk.input.factorial)), table1)
     paths = {
         r["row"]: {k: number(v) for k, v in r.items() if k not in ("row", "path", "part", "loop")}
         for r in read_table(smk.input.path_errors)
