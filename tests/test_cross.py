@@ -11,7 +11,7 @@ from common.robustness import committed_hash
 from common.tables import format_value, read_table
 from papers.cross import siso, sweep, task_cells, task_space
 from papers.cross.configs import SECTIONS, checked, configs_under
-from papers.cross.registry import CELLS, FAMILIES, NOT_APPLICABLE, OWN_RIG, OWN_RUN, PAIRS, PLANTS
+from papers.cross.registry import CELLS, FAMILIES, OWN_RIG, OWN_RUN, PLANTS
 
 
 @pytest.fixture(scope="module")
@@ -39,11 +39,21 @@ def test_the_registrys_plants_are_the_ones_each_family_builds_from_its_paper():
     assert set(FAMILIES["task_space"]["plants"]) == set(task_space.PLANT_BUILDERS)
 
 
-def test_every_method_runs_on_every_plant_of_its_family_or_says_why_not():
-    assert len(PAIRS) == sum(len(f["plants"]) * len(f["methods"]) for f in FAMILIES.values())
-    assert sorted([*CELLS, *NOT_APPLICABLE]) == sorted(PAIRS)
-    assert list(NOT_APPLICABLE) == ["p1_method1@p3_dc_motor"]
-    assert "kinematic model" in NOT_APPLICABLE["p1_method1@p3_dc_motor"]
+def test_every_method_runs_on_every_plant_of_its_family():
+    pairs = sum(len(f["plants"]) * len(f["methods"]) for f in FAMILIES.values())
+    assert len(CELLS) == len(set(CELLS)) == pairs
+
+
+def test_method_1_on_the_motor_is_its_nameplate_inverse(cfgs):
+    """Known answers: the bottom, the middle and the top of the speed range ask for 0, 6 and 12 V; a speed
+    above the range asks for the top of the input range (the command is clipped)."""
+    from papers.cross.controllers import NameplateInverse
+
+    motor = siso.build_plant("p3_dc_motor", cfgs, 1)
+    inverse = NameplateInverse(motor)
+    (u_lo, u_hi), (y_lo, y_hi) = motor.u_range, motor.y_range
+    for r, u in ((y_lo, u_lo), ((y_lo + y_hi) / 2, (u_lo + u_hi) / 2), (y_hi, u_hi), (2 * y_hi, u_hi)):
+        np.testing.assert_allclose(inverse.step([0.0], [r]), [u], rtol=1e-12)
 
 
 def test_p1s_sweep_on_the_motor_spans_its_input_range_and_holds_each_command(cfgs):
@@ -79,7 +89,7 @@ def test_a_variant_cannot_set_a_key_its_paper_does_not_have_nor_name_a_cell_that
     no_cell = {
         "v": {
             "changes": {"cross": {"recipes": {"sweep_hold_samples": 1}}},
-            "cells": ["p1_method1@p3_dc_motor"],
+            "cells": ["p4_hybrid_pi@p3_dc_motor"],  # p4's method is not in the motor's family
         }
     }
     with pytest.raises(ConfigError, match="no such cell"):
@@ -100,17 +110,13 @@ def test_a_method_on_its_own_papers_plant_runs_that_papers_own_run(repo, cross_r
         assert rows[(method, plant, metric)]["value"] == theirs, (method, plant, metric)
 
 
-def test_every_cell_is_tabled_and_swept_over_ten_seeds_and_the_inapplicable_one_has_its_reason(
-    cross_results,
-):
+def test_every_cell_is_tabled_and_swept_over_ten_seeds(cross_results):
     rows, summary = (read_table(cross_results / f"{t}.csv") for t in ("method_by_plant", "seed_summary"))
     for cell in CELLS:
         method, plant = cell.split("@")
         assert [r for r in rows if (r["method"], r["plant"]) == (method, plant)], cell
         swept = [r for r in summary if (r["method"], r["plant"]) == (method, plant)]
         assert swept and all(r["seeds"] == "10" for r in swept), cell
-    (na,) = [r for r in rows if r["metric"] == "(not applicable)"]
-    assert na["note"] == NOT_APPLICABLE[f"{na['method']}@{na['plant']}"]
 
 
 def test_the_committed_seed_sweep_at_each_config_seed_is_what_all_computes_today(cross_results):

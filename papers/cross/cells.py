@@ -16,7 +16,8 @@ import numpy as np
 from common.finite import SolverFailure
 from common.simulate import Trajectory
 from papers.cross import p2_siso, siso, task_cells
-from papers.cross.registry import METHODS, Method, family_of, not_applicable
+from papers.cross.controllers import DoNothing, NameplateInverse, OffsetFree, rest_input
+from papers.cross.registry import METHODS, Method, family_of
 from papers.p1_kmpc import experiments as p1
 from papers.p1_kmpc.methods import NNInverse, NoStableRidge
 from papers.p3_dc_motor import experiments as p3
@@ -24,9 +25,10 @@ from papers.p3_dc_motor.predictors import fit_koopman, fit_tf, predictor_parts
 
 
 def p1_controller(method: Method, plant: siso.SisoPlant, p1cfg: dict, hold_samples: int):
-    """p1's Method 1, NN inverse or K-MPC, identified from the sweep on ``plant`` (Secs. III, IV-C, IV-D)."""
+    """p1's Method 1 (eq. 6 on p1's wire, ``NameplateInverse`` on a plant without its geometry), NN inverse
+    or K-MPC, identified from the sweep on ``plant`` (Secs. III, IV-C, IV-D)."""
     if method.own_name == "method1":
-        return p1.method1(p1cfg), {}
+        return (p1.method1(p1cfg) if plant.paper == method.paper else NameplateInverse(plant)), {}
     sweep = siso.sweep_record(plant, p1cfg, hold_samples)
     if method.own_name == "nn":
         return NNInverse(p1.fit_nn(p1cfg, sweep)), {}
@@ -34,9 +36,16 @@ def p1_controller(method: Method, plant: siso.SisoPlant, p1cfg: dict, hold_sampl
     mpc = p1cfg["mpc"] if plant.paper == method.paper else {**p1cfg["mpc"], "input_range": plant.u_range}
     cfg = {**p1cfg, "mpc": mpc}
     probe = p1.kmpc(cfg, model)  # its own solver, so the run's warm starts are not touched
-    notes = {"model_spectral_radius": float(np.abs(model.eigenvalues).max()),
-             "command_per_measured_output": measurement_sensitivity(probe, plant)}  # fmt: skip
+    notes = spectral(np.abs(model.eigenvalues).max()) | {
+        "command_per_measured_output": measurement_sensitivity(probe, plant)}  # fmt: skip
     return p1.kmpc(cfg, model), notes
+
+
+def spectral(radius: float) -> dict[str, float]:
+    """The identified model's spectral radius, and its distance below 1 (``model_spectral_gap``, negative
+    above): a radius of 1 - 1e-10 prints as 1 to the table's digits, and whether a model is stable, or
+    how slowly its slowest mode decays, is in the gap."""
+    return {"model_spectral_radius": float(radius), "model_spectral_gap": 1.0 - float(radius)}
 
 
 def measurement_sensitivity(ctl, plant: siso.SisoPlant) -> float:
@@ -63,16 +72,19 @@ def p3_controller(method: Method, plant: siso.SisoPlant, p3cfg: dict):
         (u_lo, u_hi), (y_lo, y_hi) = plant.u_range, plant.y_range
         mpc = {**mpc, "u_min_v": u_lo, "u_max_v": u_hi, "x_min_rpm": y_lo, "x_max_rpm": y_hi}
     parts = predictor_parts(model)
-    spectral = float(np.abs(np.linalg.eigvals(parts[0])).max())
-    return p3.build_controller(mpc, mpc["paper_controller"], parts), {"model_spectral_radius": spectral}
+    radius = np.abs(np.linalg.eigvals(parts[0])).max()
+    return p3.build_controller(mpc, mpc["paper_controller"], parts), spectral(radius)
 
 
 def controller_on(method_name: str, plant: siso.SisoPlant, paper_cfgs: dict, cross: dict):
     """The method's controller identified on ``plant``, and what the identification reports."""
     method = METHODS[method_name]
+    if method.recipe == "none":
+        return DoNothing(rest_input(plant)), {}
     cfg = {**paper_cfgs[method.paper], "seed": plant.cfg["seed"]}
     if method.paper == "p1_kmpc":
-        return p1_controller(method, plant, cfg, cross["recipes"]["sweep_hold_samples"])
+        ctl, notes = p1_controller(method, plant, cfg, cross["recipes"]["sweep_hold_samples"])
+        return (OffsetFree(ctl) if method.offset_free else ctl), notes
     if method.paper == "p2_narx_fuzzy":
         return p2_siso.controller(plant, cfg, cross["p2"])
     return p3_controller(method, plant, cfg)
@@ -87,9 +99,6 @@ def run_cell(method_name: str, plant_name: str, paper_cfgs: dict, cross: dict, s
     if family_of(plant_name) == "task_space":
         return task_cells.run_cell(method_name, plant_name, paper_cfgs, cross, seed, models)
     plant = siso.build_plant(plant_name, paper_cfgs, seed)
-    reason = not_applicable(method_name, plant_name)
-    if reason:
-        raise ValueError(f"{method_name} does not apply to {plant_name}: {reason}")
     own = METHODS[method_name].own_name
     try:
         ctl, notes = controller_on(method_name, plant, paper_cfgs, cross)
@@ -98,7 +107,8 @@ def run_cell(method_name: str, plant_name: str, paper_cfgs: dict, cross: dict, s
         return {"metrics": measured, "runs": {}, "failure": f"identification: {e}"}
     stairs = cross["staircase"]
     tasks = {plant.task: (siso.own_reference(plant), siso.task_stream(plant, own)),
-             "staircase": (siso.staircase_reference(plant, stairs), f"staircase_{own}")}  # fmt: skip
+             "staircase": (siso.staircase_reference(plant, stairs),
+                           siso.staircase_stream(stairs, own))}  # fmt: skip
     runs: dict[str, Trajectory] = {}
     failures = []
     for task, (reference, stream) in tasks.items():

@@ -26,13 +26,14 @@ properties:
   staircase:
     type: object
     additionalProperties: false
-    required: [levels, hold_samples]
+    required: [levels, hold_samples, draws]
     properties:
       levels:
         type: array
         minItems: 1
         items: {type: number, minimum: 0, maximum: 1}
       hold_samples: {type: integer, minimum: 1}
+      draws: {enum: [shared, own]}
   task_staircase:
     type: object
     additionalProperties: false

@@ -19,6 +19,8 @@ p2:                       # p2's SISO form: what p2 states in its rig's units, s
 staircase:                # the task both SISO plants run, in each plant's own units (assumption)
   levels: [0.25, 0.75, 0.5]  # fractions of the plant's output range (p1 +-pi/6 rad, p3 0..260 RPM)
   hold_samples: 30        # samples each level is held (p1: 30 commands; p3: 3 s, six times its settling)
+  draws: shared           # one noise stream per plant and seed for every method's staircase (common random
+                          # numbers: a difference between two methods is theirs, not the draws'); own: one per method
 
 task_staircase:           # the task both task-space plants run (assumption): tip targets each plant reaches
   inputs:                 # per target, the six actuators' inputs as fractions of their range (p2: 0-100 deg,
@@ -36,13 +38,24 @@ p4_on_arm:                # p4's method on p2's arm, fitted with p4's sensors (p
   near_update_hz: 0.33    # update rate on p2's near target: p4's own circle's (Sec. VI-A), a new IK and P0 and
                           # the gains adjusted every 3 s (60 samples) of p2's 300 iterations (assumption, 0.2-0.5)
 
-variants:                 # one factor each, run through the cells it names at their config seeds (variants.md)
+variants:                 # one factor each, run through the cells it names at their config seeds (variants.md):
+                          # every cell a claim compares under it, so each row sets like beside like
+  staircase_own_draws:    # each method's staircase on a noise draw of its own (the study's design before common
+    changes: {cross: {staircase: {draws: own}}}  # random numbers): how much of a staircase difference is the draw
+    cells: [p1_kmpc@p1_slack_wire, p1_nn@p1_slack_wire, p1_method1@p1_slack_wire, p3_koopman_1@p1_slack_wire,
+            p3_koopman_2@p1_slack_wire, p3_koopman_3@p1_slack_wire, p3_tf@p1_slack_wire, p2_fuzzy_pid@p1_slack_wire,
+            do_nothing@p1_slack_wire, p1_kmpc_offset_free@p1_slack_wire, p1_nn_offset_free@p1_slack_wire,
+            p1_method1_offset_free@p1_slack_wire,
+            p1_kmpc@p3_dc_motor, p1_nn@p3_dc_motor, p1_method1@p3_dc_motor, p3_koopman_1@p3_dc_motor,
+            p3_koopman_2@p3_dc_motor, p3_koopman_3@p3_dc_motor, p3_tf@p3_dc_motor, p2_fuzzy_pid@p3_dc_motor,
+            do_nothing@p3_dc_motor, p1_kmpc_offset_free@p3_dc_motor, p1_nn_offset_free@p3_dc_motor,
+            p1_method1_offset_free@p3_dc_motor]
   sweep_hold_1:           # the low end of recipes.sweep_hold_samples: p1's sweep one command per motor sample
     changes: {cross: {recipes: {sweep_hold_samples: 1}}}
-    cells: [p1_kmpc@p3_dc_motor, p1_nn@p3_dc_motor]
+    cells: [p1_kmpc@p3_dc_motor, p1_nn@p3_dc_motor, p1_kmpc_offset_free@p3_dc_motor, p1_nn_offset_free@p3_dc_motor]
   kmpc_first_input:       # p1's K-MPC sending the first input of one solve from the lifted measurement (p1's
     changes: {p1_kmpc: {mpc: {command: first_input}}}  # reading of Sec. III-B 2), not Fig. 9's receding steps
-    cells: [p1_kmpc@p1_slack_wire, p1_kmpc@p3_dc_motor]
+    cells: [p1_kmpc@p1_slack_wire, p1_kmpc@p3_dc_motor, p1_kmpc_offset_free@p1_slack_wire, p1_kmpc_offset_free@p3_dc_motor]
   p2_band_in_hertz:       # eq. (1)'s band in p2's hertz as they are, not at p2's fractions of the sample rate
     changes: {cross: {p2: {band_scaled: false}}}
     cells: [p2_fuzzy_pid@p1_slack_wire, p2_fuzzy_pid@p3_dc_motor]
@@ -55,17 +68,19 @@ variants:                 # one factor each, run through the cells it names at t
             p3_koopman_1@p3_dc_motor, p3_koopman_2@p3_dc_motor, p3_koopman_3@p3_dc_motor, p3_tf@p3_dc_motor]
   p2_relay_20mm:          # p2's relay at four times its +-5 mm (its 1 mm hysteresis kept) on the trunk, where the
     changes: {p2_narx_fuzzy: {control: {relay_amplitude_mm: 20.0}}}  # mm of p2's arm are used as they are
-    cells: [p2_fuzzy_pid@p4_trunk]
+    cells: [p2_fuzzy_pid@p4_trunk, p2_fuzzy_pid@p2_tendon_arm]
   task_staircase_hold_100:  # the shared task at p4's 0.2 Hz update step, 5 s a target, not p2's 300 iterations
     changes: {cross: {task_staircase: {hold_samples: 100}}}
-    cells: [p2_fuzzy_pid@p2_tendon_arm, p4_hybrid_pi@p4_trunk]
+    cells: [p2_fuzzy_pid@p2_tendon_arm, p4_hybrid_pi@p2_tendon_arm, do_nothing@p2_tendon_arm, p2_fuzzy_pid@p4_trunk,
+            p4_hybrid_pi@p4_trunk, do_nothing@p4_trunk]
   task_staircase_near_home:  # the low end of task_staircase_spread: 0.45 / 0.55 of each range, targets a few
     changes:                 # tens of mm from home (a list is replaced whole)
       cross:
         task_staircase:
           inputs: [[0.55, 0.45, 0.45, 0.55, 0.45, 0.45], [0.45, 0.55, 0.45, 0.45, 0.55, 0.45],
                    [0.45, 0.45, 0.55, 0.5, 0.5, 0.5]]
-    cells: [p2_fuzzy_pid@p2_tendon_arm, p4_hybrid_pi@p4_trunk]
+    cells: [p2_fuzzy_pid@p2_tendon_arm, p4_hybrid_pi@p2_tendon_arm, do_nothing@p2_tendon_arm, p2_fuzzy_pid@p4_trunk,
+            p4_hybrid_pi@p4_trunk, do_nothing@p4_trunk]
   p2_arm_mode_damped:     # p2's arm with its first bending mode damped four times as much (0.08 -> 0.32): does the
     changes: {p2_narx_fuzzy: {plant: {mode_damping: 0.32}}}  # arm's ringing make p4's method overshoot the near target?
-    cells: [p4_hybrid_pi@p2_tendon_arm]
+    cells: [p2_fuzzy_pid@p2_tendon_arm, p4_hybrid_pi@p2_tendon_arm, do_nothing@p2_tendon_arm]

@@ -22,7 +22,7 @@ SECTIONS = {
 def cell_configs(method: str, plant: str, paper_cfgs: dict) -> dict:
     """The configs of the method's paper and of the plant's paper (``paper_cfgs``: paper -> its whole
     config), only the sections a cell reads: a change anywhere else reruns no cell."""
-    papers = {METHODS[method].paper, PLANTS[plant]}
+    papers = {METHODS[method].paper, PLANTS[plant]} - {""}  # the do-nothing baseline has no paper
     return {p: sections(paper_cfgs[p], *SECTIONS[p]) for p in sorted(papers)}
 
 

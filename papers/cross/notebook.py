@@ -30,18 +30,17 @@ from common.notebook import results_dir, show_figure, show_table
 from common.recording import read_scalars
 from common.simulate import Trajectory
 from common.tables import read_table
-from papers.cross.registry import CELLS, NOT_APPLICABLE
+from papers.cross.registry import CELLS
 
 RES = results_dir("cross")
 
 # %% [markdown]
 # ## The cells
-# Every method runs on every plant of its family, except where it needs a model the plant does not have:
+# Every method runs on every plant of its family (p1's Method 1, a static inverse from the rig's design
+# data, is the motor's nameplate inverse there):
 
 # %%
 print(len(CELLS), "cells:", ", ".join(CELLS))
-for cell, reason in NOT_APPLICABLE.items():
-    print(f"not applicable: {cell}: {reason}")
 
 # %% [markdown]
 # ## Every method's response (config seeds)

@@ -87,6 +87,40 @@ claims:
       method1: {table: method_by_plant, row: p1_method1@p1_slack_wire, column: mean_abs_error_rad}
     holds_if: "min(koopman_1, koopman_2, koopman_3) < method1"
     margin: "method1 - min(koopman_1, koopman_2, koopman_3)"
+  - id: p3_koopman_beats_method1_offset_free_on_slack_wire
+    text: "The same comparison with the structures matched: p3's best Koopman MPC, which corrects its output every step, against p1's Method 1 behind the study's offset-free correction (mean |angle error| of the cosine)"
+    uses:
+      koopman_1: {table: method_by_plant, row: p3_koopman_1@p1_slack_wire, column: mean_abs_error_rad}
+      koopman_2: {table: method_by_plant, row: p3_koopman_2@p1_slack_wire, column: mean_abs_error_rad}
+      koopman_3: {table: method_by_plant, row: p3_koopman_3@p1_slack_wire, column: mean_abs_error_rad}
+      method1: {table: method_by_plant, row: p1_method1_offset_free@p1_slack_wire, column: mean_abs_error_rad}
+    holds_if: "min(koopman_1, koopman_2, koopman_3) < method1"
+    margin: "method1 - min(koopman_1, koopman_2, koopman_3)"
+  - id: offset_free_helps_p1_methods_on_slack_wire
+    text: "Feedback against none, the models kept: does each of p1's three static inverses (Method 1, NN, K-MPC) track the wire's cosine better behind the offset-free correction? (mean |angle error|; the margin is the least of the three gains)"
+    uses:
+      kmpc: {table: method_by_plant, row: p1_kmpc@p1_slack_wire, column: mean_abs_error_rad}
+      kmpc_corrected: {table: method_by_plant, row: p1_kmpc_offset_free@p1_slack_wire, column: mean_abs_error_rad}
+      nn: {table: method_by_plant, row: p1_nn@p1_slack_wire, column: mean_abs_error_rad}
+      nn_corrected: {table: method_by_plant, row: p1_nn_offset_free@p1_slack_wire, column: mean_abs_error_rad}
+      method1: {table: method_by_plant, row: p1_method1@p1_slack_wire, column: mean_abs_error_rad}
+      method1_corrected: {table: method_by_plant, row: p1_method1_offset_free@p1_slack_wire, column: mean_abs_error_rad}
+    holds_if: "min(kmpc - kmpc_corrected, nn - nn_corrected, method1 - method1_corrected) > 0"
+    margin: "min(kmpc - kmpc_corrected, nn - nn_corrected, method1 - method1_corrected)"
+  - id: offset_free_helps_kmpc_on_motor
+    text: "Does the same correction help p1's K-MPC on the motor, a plant with dynamics? (RMSE of p3's 50 RPM step)"
+    uses:
+      kmpc: {table: method_by_plant, row: p1_kmpc@p3_dc_motor, column: rmse_rpm}
+      kmpc_corrected: {table: method_by_plant, row: p1_kmpc_offset_free@p3_dc_motor, column: rmse_rpm}
+    holds_if: "kmpc_corrected < kmpc"
+    margin: "kmpc - kmpc_corrected"
+  - id: p3_koopman_2_beats_do_nothing_on_slack_wire
+    text: "Does p3's Koopman_2 MPC do more on the wire than holding the motor at rest? Its mean |angle error| of the cosine at least 5 % below the do-nothing baseline's"
+    uses:
+      koopman_2: {table: method_by_plant, row: p3_koopman_2@p1_slack_wire, column: mean_abs_error_rad}
+      rest: {table: method_by_plant, row: do_nothing@p1_slack_wire, column: mean_abs_error_rad}
+    holds_if: "koopman_2 < 0.95 * rest"
+    margin: "0.95 * rest - koopman_2"
   - id: p1_kmpc_beats_p3_koopman_on_slack_wire
     text: "Does the Legendre lift beat p3's observables on the wire they were designed for? p1's K-MPC against p3's best Koopman MPC (mean |angle error| of the cosine)"
     uses:
@@ -110,6 +144,13 @@ claims:
       hybrid: {table: method_by_plant, row: p4_hybrid_pi@p4_trunk, column: tip_error_mean_mm}
     holds_if: "fuzzy_pid < hybrid"
     margin: "hybrid - fuzzy_pid"
+  - id: p2_fuzzy_pid_beats_do_nothing_on_trunk
+    text: "Does p2's fuzzy PID do more on the trunk than leaving it at rest? Its mean tip error on p4's 0.33 Hz circle at least 5 % below the do-nothing baseline's (a cell whose relay test gives no tuning has no run: it fails)"
+    uses:
+      fuzzy_pid: {table: method_by_plant, row: p2_fuzzy_pid@p4_trunk, column: tip_error_mean_mm}
+      rest: {table: method_by_plant, row: do_nothing@p4_trunk, column: tip_error_mean_mm}
+    holds_if: "fuzzy_pid < 0.95 * rest"
+    margin: "0.95 * rest - fuzzy_pid"
   - id: p2_fuzzy_pid_reaches_the_staircase_on_its_arm
     text: "Does p2's fuzzy PID, tuned at its arm's home, reach other targets of its arm? The staircase's tips within p2's settle band (2 mm) at the end of each hold, on average"
     uses:

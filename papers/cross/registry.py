@@ -12,32 +12,39 @@ PLANTS = {"p1_slack_wire": "p1_kmpc", "p3_dc_motor": "p3_dc_motor",
 
 @dataclass(frozen=True)
 class Method:
-    """A method of the study: its paper, its name there (the name its runs carry) and its recipe."""
+    """A method of the study: its paper, its name there (the name its runs carry) and its recipe; the
+    do-nothing baseline belongs to no paper (``paper`` empty) and identifies nothing (recipe ``none``)."""
 
     paper: str
     own_name: str
     recipe: str  # "sweep" (p1 eq. 29), "step" (p3 III-A), "multisine" (p2 eq. 1), "factorial" (p4 Sec. V)
-    needs_kinematics: bool = False  # Method 1 is eq. (6), the geometry of a constant-curvature tube
+    offset_free: bool = False  # behind the study's offset-free correction (cells.OffsetFree)
 
 
 METHODS = {
     "p1_kmpc": Method("p1_kmpc", "kmpc", "sweep"),
     "p1_nn": Method("p1_kmpc", "nn", "sweep"),
-    "p1_method1": Method("p1_kmpc", "method1", "sweep", needs_kinematics=True),
+    "p1_method1": Method("p1_kmpc", "method1", "sweep"),  # no identification: the rig's design data
+    "p1_kmpc_offset_free": Method("p1_kmpc", "kmpc", "sweep", offset_free=True),
+    "p1_nn_offset_free": Method("p1_kmpc", "nn", "sweep", offset_free=True),
+    "p1_method1_offset_free": Method("p1_kmpc", "method1", "sweep", offset_free=True),
     "p3_koopman_1": Method("p3_dc_motor", "Koopman_1", "step"),
     "p3_koopman_2": Method("p3_dc_motor", "Koopman_2", "step"),
     "p3_koopman_3": Method("p3_dc_motor", "Koopman_3", "step"),
     "p3_tf": Method("p3_dc_motor", "TF", "step"),
     "p2_fuzzy_pid": Method("p2_narx_fuzzy", "fuzzy_pid", "multisine"),
     "p4_hybrid_pi": Method("p4_bcm_hybrid", "hybrid_pi", "factorial"),
+    "do_nothing": Method("", "do_nothing", "none"),  # the baseline: the input held at rest, no paper's
 }
 
 #: the two families: their plants and the methods that run on them (a method may be in both)
 FAMILIES = {
     "siso": {"plants": ("p1_slack_wire", "p3_dc_motor"),
              "methods": ("p1_kmpc", "p1_nn", "p1_method1", "p3_koopman_1", "p3_koopman_2", "p3_koopman_3",
-                         "p3_tf", "p2_fuzzy_pid")},
-    "task_space": {"plants": ("p2_tendon_arm", "p4_trunk"), "methods": ("p2_fuzzy_pid", "p4_hybrid_pi")},
+                         "p3_tf", "p2_fuzzy_pid", "do_nothing", "p1_kmpc_offset_free", "p1_nn_offset_free",
+                         "p1_method1_offset_free")},
+    "task_space": {"plants": ("p2_tendon_arm", "p4_trunk"), "methods": ("p2_fuzzy_pid", "p4_hybrid_pi",
+                                                                       "do_nothing")},
 }  # fmt: skip
 
 
@@ -46,23 +53,8 @@ def family_of(plant: str) -> str:
     return next(f for f, spec in FAMILIES.items() if plant in spec["plants"])
 
 
-#: plants with the model a method needs, where not every plant has it
-KINEMATIC_PLANTS = ("p1_slack_wire",)
-
-
-def not_applicable(method: str, plant: str) -> str:
-    """Why ``method`` cannot run on ``plant`` ('' where it can)."""
-    if METHODS[method].needs_kinematics and plant not in KINEMATIC_PLANTS:
-        return ("Method 1 is eq. (6), the motor angle from the wire geometry r / R1 of a constant-curvature "
-                "tube; a DC motor has no kinematic model of that kind")  # fmt: skip
-    return ""
-
-
-#: each family's (method, plant) pairs, "method@plant"
-PAIRS = tuple(f"{m}@{p}" for spec in FAMILIES.values() for p in spec["plants"] for m in spec["methods"])
-#: every pair that runs; the others are in NOT_APPLICABLE with the reason
-CELLS = tuple(c for c in PAIRS if not not_applicable(*c.split("@")))
-NOT_APPLICABLE = {c: not_applicable(*c.split("@")) for c in PAIRS if not_applicable(*c.split("@"))}
+#: each family's (method, plant) pairs, "method@plant": every method runs on every plant of its family
+CELLS = tuple(f"{m}@{p}" for spec in FAMILIES.values() for p in spec["plants"] for m in spec["methods"])
 #: each family's cells
 FAMILY_CELLS = {f: tuple(c for c in CELLS if c.split("@")[1] in spec["plants"])
                 for f, spec in FAMILIES.items()}  # fmt: skip

@@ -148,6 +148,13 @@ def task_stream(plant: SisoPlant, method: str) -> str:
     return p3.mpc_stream(plant.cfg, plant.cfg["mpc"]["paper_controller"], method)
 
 
+def staircase_stream(stairs: dict, method: str) -> str:
+    """The noise stream of a staircase run: one per plant and seed, every method's run meeting the same
+    draw (``stairs["draws"]`` ``shared``, the study's default: common random numbers), or one per method
+    (``own``, a declared variant)."""
+    return "staircase" if stairs["draws"] == "shared" else f"staircase_{method}"
+
+
 def own_metrics(plant: SisoPlant, traj: Trajectory) -> dict[str, float]:
     """The plant's paper's metrics of its own task: p1 Table II's mean and std of |angle error| (the
     settled angle after each command against its reference), p3 Table II's rise, settling, overshoot and

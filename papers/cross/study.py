@@ -20,7 +20,7 @@ from common.seeds import (
     median_interval,
     over_seeds,
 )
-from papers.cross.registry import NOT_APPLICABLE, OWN_RIG, PLANTS
+from papers.cross.registry import OWN_RIG, PLANTS
 
 
 def cell_name(method: str, plant: str) -> str:
@@ -103,25 +103,25 @@ def _metrics(c: dict) -> list[str]:
 
 
 def metric_rows(cells: dict[str, dict], published: dict, config_seeds: dict[str, int]) -> list[dict]:
-    """One row per cell and metric at the plant's config seed, beside the own-rig number where it exists;
-    then each cell that does not apply, with its reason."""
+    """One row per cell and metric at the plant's config seed, beside the own-rig number where it exists
+    and the do-nothing baseline's value of the same metric on the same plant (``do_nothing``, the input held
+    at rest; empty for a metric it has none of, a model's diagnostics)."""
     rows, nan = [], math.nan
     for name, c in cells.items():
         method, plant = name.split("@")
-        at_config = c["seeds"][str(config_seeds[plant])]
+        seed = str(config_seeds[plant])
+        at_config = c["seeds"][seed]
+        baseline = cells.get(cell_name("do_nothing", plant), {"seeds": {seed: {"metrics": {}}}})
         for metric in _metrics(c) or ["(none)"]:
             own = OWN_RIG.get((method, plant, metric))
+            rest = baseline["seeds"][seed]["metrics"].get(metric)
             rows.append({
                 "plant": plant, "method": method, "metric": metric, "config_seed": config_seeds[plant],
                 "value": cell(at_config["metrics"].get(metric, nan)),
                 "own_paper_on_own_rig": published_value(published, *own) if own else "",
+                "do_nothing": "" if rest is None else cell(rest, "no value (no response)"),
                 "note": at_config["failure"],
             })  # fmt: skip
-    for name, reason in NOT_APPLICABLE.items():
-        method, plant = name.split("@")
-        rows.append({"plant": plant, "method": method, "metric": "(not applicable)",
-                     "config_seed": config_seeds[plant], "value": "not applicable",
-                     "own_paper_on_own_rig": "", "note": reason})  # fmt: skip
     return _by_plant(rows)
 
 
@@ -170,6 +170,7 @@ def _by_plant(rows: list[dict]) -> list[dict]:
 #: metrics that describe the identified model or controller rather than a task, tabled after the tasks'
 DIAGNOSTICS = (
     "model_spectral_radius",
+    "model_spectral_gap",
     "command_per_measured_output",
     "ultimate_gain",
     "ultimate_period_s",

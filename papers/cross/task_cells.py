@@ -13,6 +13,7 @@ import numpy as np
 from common.simulate import Trajectory
 from common.workflow import rng_for
 from papers.cross import p2_task, p4_arm, p4_task, siso, task_space
+from papers.cross.controllers import DoNothing
 from papers.cross.registry import METHODS
 from papers.p2_narx_fuzzy import experiments as p2
 from papers.p4_bcm_hybrid import measures as p4_measures
@@ -101,6 +102,38 @@ def p4_runs(plant: task_space.TaskPlant, p4cfg: dict, cross: dict, targets: np.n
                       "staircase": (stairs_traj, task_space.staircase_metrics(tips, targets))}  # fmt: skip
 
 
+def rest_input(plant: task_space.TaskPlant) -> np.ndarray:
+    """Where the plant's own paper leaves it at rest: p2's home goals on the arm (its closed loops start
+    there), zero gauge pressure on the trunk (p4's paths start from it)."""
+    if plant.paper == "p2_narx_fuzzy":
+        return p2_task.home_input(plant, plant.cfg)
+    return np.zeros(plant.inputs)
+
+
+def do_nothing_runs(plant: task_space.TaskPlant, targets: np.ndarray, stairs: dict) -> dict:
+    """The do-nothing baseline on ``plant``: the inputs held at rest (``rest_input``) through the plant's
+    own task and the staircase, each scored by the task's metrics; {task: (run, metrics)}."""
+    u = rest_input(plant)
+    ctl = DoNothing(u)
+    if plant.task == "near":  # p2's near target, from the arm settled at home as p2's loops start
+        c = plant.cfg["control"]
+        reference = np.tile(p2.target_of(plant.cfg, "near"), (c["iterations"] + 1, 1))
+        traj = task_space.run_task(task_space.AtHome(plant.make(), u), ctl, reference,
+                                   rng_for(plant.cfg["seed"], "near_do_nothing"))  # fmt: skip
+        own = (traj, p2.response_metrics(traj, c["settle_band_mm"]))
+    else:
+        reference, n, pre = circle_reference(plant.cfg)
+        traj = task_space.run_task(plant.make(), ctl, reference,
+                                   rng_for(plant.cfg["seed"], "circle_do_nothing"))  # fmt: skip
+        points = len(p4_path_plans.circle_path(plant.cfg)["targets"])
+        own = (traj, circle_metrics(plant.cfg, timed_tips(traj, n, pre, points)))
+    reference, hold, pre = staircase_schedule(targets, stairs)
+    start = task_space.AtHome(plant.make(), u) if plant.task == "near" else plant.make()
+    traj = task_space.run_task(start, ctl, reference, rng_for(plant.cfg["seed"], "staircase_do_nothing"))
+    stairs_run = (traj, task_space.staircase_metrics(timed_tips(traj, hold, pre, len(targets)), targets))
+    return {plant.task: own, "staircase": stairs_run}
+
+
 def run_cell(method_name: str, plant_name: str, paper_cfgs: dict, cross: dict, seed: int,
              models=None) -> dict:  # fmt: skip
     """The cell at ``seed``: {"metrics": {...}, "runs": {task: Trajectory}, "failure": ''} (as
@@ -111,6 +144,10 @@ def run_cell(method_name: str, plant_name: str, paper_cfgs: dict, cross: dict, s
     stairs = cross["task_staircase"]
     targets = task_space.staircase_targets(plant, stairs)
     method = METHODS[method_name]
+    if method.recipe == "none":
+        runs = do_nothing_runs(plant, targets, stairs)
+        return {"metrics": {k: v for _, m in runs.values() for k, v in m.items()},
+                "runs": {task: traj for task, (traj, _) in runs.items()}, "failure": ""}  # fmt: skip
     cfg = {**paper_cfgs[method.paper], "seed": plant.cfg["seed"]}  # the method's config at the plant's seed
     try:
         if method.paper == "p2_narx_fuzzy":

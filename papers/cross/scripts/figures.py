@@ -10,7 +10,7 @@ from common.simulate import Trajectory
 from common.workflow import rule_logger
 from papers.cross.registry import FAMILIES, METHODS
 
-COLORS = {m: f"C{i}" for i, m in enumerate(METHODS)}
+COLORS = {m: f"C{i}" for i, m in enumerate(m for m in METHODS if m != "do_nothing")} | {"do_nothing": "0.2"}
 TASKS = {"p1_slack_wire": "p1 eq. (30) cosine", "p3_dc_motor": "p3 Sec. IV, 50 RPM step"}
 UNITS = {"p1_slack_wire": ("command", "bending angle [rad]"), "p3_dc_motor": ("time [s]", "speed [RPM]")}
 
