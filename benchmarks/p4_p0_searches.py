@@ -1,13 +1,12 @@
 """How many points p4's P0 searches (Sec. IV-B, ``control.least_variation_pressures``) visit before they
-end, per path run, split by how they end: the measurement behind ``controller.p0_evaluations``.
+end, per path run, split by how they end: where a seed row's path time goes.
 
-    python benchmarks/p4_p0_searches.py [--budget N]
+    python benchmarks/p4_p0_searches.py
 
 Runs the ten path runs of the seed row (``registry.RUNS``) on the networks and factorial data the workflow
-saved under ``results/p4_bcm_hybrid`` (run ``snakemake p4_all`` first), the search unbounded (or at
-``--budget``), and prints per run its time, its searches, and per exit of SLSQP (0 found, 8 a positive
-directional derivative in the line search, 9 the iteration limit) their count and the least and most
-points (distinct x evaluated) one visited.
+saved under ``results/p4_bcm_hybrid`` (run ``snakemake p4_all`` first) and prints per run its time, its
+searches, and per exit of SLSQP (0 found, 8 a positive directional derivative in the line search, 9 the
+iteration limit) their count and the least and most points (objective evaluations) one visited.
 """
 
 from __future__ import annotations
@@ -22,9 +21,7 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--budget", type=int, default=None, help="controller.p0_evaluations (default: none)")
-    args = parser.parse_args()
+    argparse.ArgumentParser(description=__doc__.splitlines()[0]).parse_args()
 
     import scipy.optimize
 
@@ -32,7 +29,7 @@ def main() -> None:
     from papers.p4_bcm_hybrid import campaign, path_plans, tracking, training
     from papers.p4_bcm_hybrid.registry import RUNS
 
-    cfg = load_paper_config("papers/p4_bcm_hybrid", {"controller": {"p0_evaluations": args.budget}})
+    cfg = load_paper_config("papers/p4_bcm_hybrid")
     nets = training.load_networks("results/p4_bcm_hybrid/models")
     tips = campaign.factorial_data(cfg)["tip"]
     searches = []
@@ -44,19 +41,17 @@ def main() -> None:
         return result
 
     scipy.optimize.minimize = counted
-    print(f"budget {args.budget}")
     for name, (path_name, loop, hz) in RUNS.items():
         path = path_plans.PATHS[path_name](cfg, tips)
         searches.clear()
         start = time.perf_counter()
-        out, _ = tracking.run_path(cfg, nets, path, hz, loop == "closed", f"{path_name}_{loop}_{hz}")
+        tracking.run_path(cfg, nets, path, hz, loop == "closed", f"{path_name}_{loop}_{hz}")
         by_exit = collections.defaultdict(list)
         for status, points in searches:
             by_exit[status].append(points)
         exits = "; ".join(f"exit {status}: {len(points)} ({min(points)}-{max(points)} points)"
                           for status, points in sorted(by_exit.items()))  # fmt: skip
-        print(f"{name:22s} {time.perf_counter() - start:5.1f} s  {len(searches):3d} searches  {exits}; "
-              f"stopped at the budget {int(out['p0_at_budget'].sum())}")  # fmt: skip
+        print(f"{name:22s} {time.perf_counter() - start:5.1f} s  {len(searches):3d} searches  {exits}")
 
 
 if __name__ == "__main__":

@@ -268,30 +268,6 @@ def test_p0_selection_returns_the_in_range_solution_of_least_pressure_variation(
     assert np.max(A @ free.value + b) > 2.0  # the range is what moved the answer
 
 
-def test_p0_search_budget_changes_only_searches_that_reach_it():
-    """The same known-answer problem: with a budget above the points the search needs, the answer is the
-    unbounded search's, bit for bit; with a budget of one point the search stops at it, as one that found
-    no set (x0 and its pressures, not feasible, ``at_budget``); an unreachable target (C x = d with no x
-    in range) is not found either way."""
-    from papers.p4_bcm_hybrid.control import least_variation_pressures
-
-    A = np.array([[1.0, 0.0, 0.5], [0.0, 1.0, 0.5], [1.0, 1.0, 0.0], [0.5, 0.0, 1.0]])
-    b = np.array([0.2, -0.1, 0.0, 0.3])
-    C, x0, reference = np.array([[1.0, -1.0, 0.5]]), np.array([0.4, 0.0, 0.0]), np.array([3.5, 0.0, 1.0, 3.5])
-
-    def select(d, budget):
-        return least_variation_pressures(lambda X: X @ A.T + b, lambda X: X @ C.T - d, x0, reference, 2.0,
-                                         bounds=[(-5.0, 5.0)] * 3, max_evaluations=budget)  # fmt: skip
-
-    free, ample, one = select(np.array([0.4]), None), select(np.array([0.4]), 500), select(np.array([0.4]), 1)
-    assert free.feasible and not free.at_budget
-    np.testing.assert_array_equal(ample.pressures, free.pressures)
-    assert not one.feasible and one.at_budget
-    np.testing.assert_array_equal(one.parameters, x0)
-    np.testing.assert_array_equal(one.pressures, A @ x0 + b)
-    assert not select(np.array([40.0]), None).feasible  # no x in [-5, 5]^3 has x1 - x2 + x3 / 2 = 40
-
-
 def test_batched_arcs_take_the_same_values_with_or_without_a_straight_row(rng):
     """arcs_to_points and segment_frames compute only the bent case when no row is straight: a bent row's
     arc and frame are the same, bit for bit, in a batch that has a straight row (the general case)."""

@@ -83,14 +83,13 @@ properties:
   controller:
     type: object
     additionalProperties: false
-    required: [eta, w_p, w_i, block_diagonal_jacobian, gain_rule, integral, anti_windup, saturation, p0_selection, p0_evaluations, pressure_estimate, k0]
+    required: [eta, w_p, w_i, block_diagonal_jacobian, gain_rule, integral, anti_windup, saturation, p0_selection, pressure_estimate, k0]
     properties:
       gain_rule: {enum: [accumulating, reset]}
       integral: {enum: [run_long, per_update_step]}
       anti_windup: {type: boolean}
       saturation: {enum: [eq11, per_channel]}
       p0_selection: {enum: [least_variation, least_norm, network]}
-      p0_evaluations: {type: [integer, "null"], minimum: 1, maximum: 100000}
       pressure_estimate: {enum: [running, restart]}
       eta: {$ref: "#/$defs/pos"}
       w_p: {$ref: "#/$defs/nonneg"}

@@ -61,8 +61,6 @@ controller:                          # Sec. IV-B, V-B
   anti_windup: true                  # e_I held while the pressures are saturated (not in the text; a reading)
   saturation: eq11                   # Sec. IV-A: P_hat scaled by eq. (11) in the valves; per_channel (a reading)
   p0_selection: least_variation      # Sec. IV-B: P0 of least pressure variation from the held pressures, in range
-  p0_evaluations: 150                # P0's SLSQP search stopped after this many points as one that found none
-                                     # (ours: successes take at most 83, failures up to 1816); null: unbounded
   pressure_estimate: running         # eq. (12): P_hat one recursion over the run, each step's P0 plus the PI's
                                      # correction so far; restart: P_hat = each step's P0 (a reading)
   k0: 0.02                           # base gains K_P0 = k0 J^+ and K_I0 = 0 (not in the text): critical damping with the lag

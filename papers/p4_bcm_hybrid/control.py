@@ -86,8 +86,7 @@ class HybridIK:
         return np.column_stack([compose_arcs(arc1, arc2) - tip, length])
 
     def nominal_pressures(
-        self, tip, posture, pressure_net, common_mode, reference, p_max: float,
-        max_evaluations: int | None = None,
+        self, tip, posture, pressure_net, common_mode, reference, p_max: float
     ) -> NominalPressures:
         """Sec. IV-B's P0 of least pressure variation from ``reference`` among the solutions for ``tip``: the
         postures reaching it (within NN_1's output range), each with the pressure network's set for its
@@ -102,7 +101,7 @@ class HybridIK:
         x0 = np.r_[np.clip(posture, lo, hi), 0.0]
         bounds = [*zip(lo, hi, strict=True), (-p_max, p_max)]  # the common mode: less than the range
         reach = lambda X: self.reach_residuals(X[:, :6], tip)  # noqa: E731
-        return least_variation_pressures(pressure_of, reach, x0, reference, p_max, bounds, max_evaluations)
+        return least_variation_pressures(pressure_of, reach, x0, reference, p_max, bounds)
 
     def lengths_of(self, postures) -> np.ndarray:
         """The six bellow lengths of postures (n, 6) by NN_2, NN_3 and eq. (2) inverted, total length L."""
@@ -142,16 +141,9 @@ class NominalPressures:
     pressures: np.ndarray
     parameters: np.ndarray
     feasible: bool
-    at_budget: bool = False  # the search was stopped at its evaluation budget (and so counts as not found)
 
 
-class _EvaluationBudget(Exception):
-    """Raised inside SLSQP's callbacks when its search has used its budget of points."""
-
-
-def least_variation_pressures(
-    pressure_of, reach_of, x0, reference, p_max: float, bounds, max_evaluations: int | None = None
-) -> NominalPressures:
+def least_variation_pressures(pressure_of, reach_of, x0, reference, p_max: float, bounds) -> NominalPressures:
     """Sec. IV-B's selection of P0: "Since multiple solutions may exist for the desired tip pose, a penalty
     regularization is performed to select an optimal actuation pressure set ... [the] Euclidian norm ... the
     minimum pressure variation required to reach a target position".
@@ -160,13 +152,7 @@ def least_variation_pressures(
     sets, ``reach_of(X)`` residuals zero where they reach the target; ``bounds`` a (low, high) per
     parameter), from ``x0``: min ||P(x) - reference||^2 s.t. reach(x) = 0 and 0 <= P(x) <= p_max (Sec.
     IV-A's range), by SLSQP, the derivatives by forward differences in one batch. Where it finds none, x0
-    and its pressures, ``feasible`` False.
-
-    ``max_evaluations`` (None: no bound) stops a search after that many distinct points as one that found
-    none (``at_budget`` True), with the same x0. On the default trunk at the config seed every search that
-    succeeds does so within 83 points, while 120 of the double circle's 153 end on a positive directional
-    derivative in the line search (SLSQP's exit 8) or the iteration limit (exit 9) after up to 1816, most
-    after several hundred: the double circle's time (``benchmarks/p4_p0_searches.py``)."""
+    and its pressures, ``feasible`` False."""
     x0 = np.asarray(x0, float)
     reference = np.asarray(reference, float)
     cache: dict[bytes, tuple[np.ndarray, ...]] = {}
@@ -174,8 +160,6 @@ def least_variation_pressures(
     def at(x):  # P(x), dP/dx, reach(x), dreach/dx: one batch per point for the objective and constraints
         key = np.asarray(x, float).tobytes()
         if key not in cache:
-            if max_evaluations is not None and len(cache) >= max_evaluations:
-                raise _EvaluationBudget
             h = 1e-7 * np.maximum(1.0, np.abs(x))
             X = np.vstack([x, x + np.diag(h)])
             P, R = pressure_of(X), reach_of(X)
@@ -194,11 +178,8 @@ def least_variation_pressures(
                 "jac": lambda x: np.vstack([at(x)[1], -at(x)[1]])}  # fmt: skip
     from scipy.optimize import minimize  # here: most rules import this module without solving
 
-    try:
-        result = minimize(variation, x0, jac=variation_gradient, method="SLSQP", bounds=bounds,
-                          constraints=[reach, in_range], options={"maxiter": 200, "ftol": 1e-10})  # fmt: skip
-    except _EvaluationBudget:
-        return NominalPressures(pressure_of(x0[None, :])[0], x0, False, at_budget=True)
+    result = minimize(variation, x0, jac=variation_gradient, method="SLSQP", bounds=bounds,
+                      constraints=[reach, in_range], options={"maxiter": 200, "ftol": 1e-10})  # fmt: skip
     if not result.success:
         return NominalPressures(pressure_of(x0[None, :])[0], x0, False)
     return NominalPressures(pressure_of(result.x[None, :])[0], result.x, True)

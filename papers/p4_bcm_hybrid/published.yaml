@@ -621,16 +621,6 @@ readings:
     why: '"minimum pressure variation" read as the least pressure from zero gauge, the energy argument of the same
       paragraph taken from the atmosphere, rather than the least change from the pressures the valves hold as the
       update step starts (the default, "the minimum pressure variation required to reach a target position").'
-  - id: p0_search_unbounded
-    changes:
-      controller.p0_evaluations: null
-    quote: Since multiple solutions may exist for the desired tip pose, a penalty regularization is performed to
-      select an optimal actuation pressure set
-    section: Sec. IV-B
-    why: 'The text gives no solver for the selection. Ours (SLSQP) stops a search after 150 points as one that found
-      no set in range (the default): at the config seed the successful searches take at most 83, while a search the
-      double circle cannot satisfy wanders up to 1816 points before SLSQP gives up to the same start. This reading
-      lifts the bound: where a number moves, a search that would have succeeded after 150 points was stopped.'
   - id: double_circle_second_inside
     changes:
       paths.double_circle.second_inset_mm: 15.0

@@ -58,16 +58,13 @@ class PathTracker:
     runs the cascaded PI. ``pressure_estimate``: ``"running"`` (eq. 12, the method: P_hat(t) = P_hat(t-1)
     + Delta P_hat(t) is one recursion over the run, so a new step's P_hat is its P0 plus the correction the
     PI has built on the previous step's P0, P_hat - P0) or ``"restart"`` (a reading: P_hat set to each
-    step's P0, the correction dropped). ``p0_evaluations`` bounds each selection's search
-    (``least_variation_pressures``). The base is commanded to the reference's position. ``desired``,
-    ``postures``, ``p0_feasible`` and ``p0_at_budget`` keep each step's lengths, posture, whether its P0 is
-    in range and whether its search was stopped at the budget."""
+    step's P0, the correction dropped). The base is commanded to the reference's position. ``desired``,
+    ``postures`` and ``p0_feasible`` keep each step's lengths, posture and whether its P0 is in range."""
 
     references = ("target_x_mm", "target_y_mm", "target_z_mm", "base_target_x_mm", "base_target_y_mm")
 
     def __init__(self, ik: HybridIK, pressure_net, forward_net, pi: CascadedPI | None, n: int, p_max: float,
-                 p0_selection: str = "least_variation", pressure_estimate: str = "running",
-                 p0_evaluations: int | None = None):  # fmt: skip
+                 p0_selection: str = "least_variation", pressure_estimate: str = "running"):  # fmt: skip
         if p0_selection not in P0_SELECTIONS:
             raise ValueError(f"unknown P0 selection {p0_selection!r}; allowed: {P0_SELECTIONS}")
         if pressure_estimate not in PRESSURE_ESTIMATES:
@@ -75,11 +72,10 @@ class PathTracker:
             raise ValueError(f"unknown pressure estimate {pressure_estimate!r}; allowed: {allowed}")
         self.ik, self.pressure_net, self.forward_net, self.pi = ik, pressure_net, forward_net, pi
         self.n, self.p_max, self.p0_selection = int(n), p_max, p0_selection
-        self.pressure_estimate, self.p0_evaluations = pressure_estimate, p0_evaluations
+        self.pressure_estimate = pressure_estimate
 
     def reset(self) -> None:
-        self.k, self.epsilon, self.desired, self.postures = 0, 1.0, [], []
-        self.p0_feasible, self.p0_at_budget = [], []
+        self.k, self.epsilon, self.desired, self.postures, self.p0_feasible = 0, 1.0, [], [], []
         self.p_hat, self.p0 = np.zeros(6), None
 
     def nominal_pressures(self, target, l_d: np.ndarray, posture: np.ndarray) -> tuple[np.ndarray, ...]:
@@ -90,15 +86,12 @@ class PathTracker:
         p_net = self.pressure_net.predict(l_d[None, :])[0]
         if self.p0_selection == "network":
             self.p0_feasible.append(bool(np.all((p_net >= 0.0) & (p_net <= self.p_max))))
-            self.p0_at_budget.append(False)
             return p_net, l_d, posture
         held = saturate(self.p_hat, self.p_max)[0] if self.p0_selection == "least_variation" else np.zeros(6)
         _, sv, Vt = np.linalg.svd(length_jacobian(self.forward_net, p_net, block_diagonal=False))
         common_mode = Vt[-1] if sv[-1] < 1e-2 * sv[0] else np.zeros(6)
-        chosen = self.ik.nominal_pressures(target, posture, self.pressure_net, common_mode, held, self.p_max,
-                                           self.p0_evaluations)  # fmt: skip
+        chosen = self.ik.nominal_pressures(target, posture, self.pressure_net, common_mode, held, self.p_max)
         self.p0_feasible.append(chosen.feasible)
-        self.p0_at_budget.append(chosen.at_budget)
         q = chosen.parameters[:6]
         return chosen.pressures, self.ik.lengths_of(q)[0], q
 
@@ -160,7 +153,7 @@ def run_path(
     pi = cascaded_pi(cfg, nets) if closed_loop else None
     c = cfg["controller"]
     tracker = PathTracker(hybrid_ik(cfg, nets), nets["pressure"], nets["forward"], pi, n, p_max,
-                          c["p0_selection"], c["pressure_estimate"], c["p0_evaluations"])  # fmt: skip
+                          c["p0_selection"], c["pressure_estimate"])  # fmt: skip
     pre = cfg["paths"]["preposition_steps"]
     points = np.hstack([path["targets"], path["base"]])
     points = np.vstack([np.repeat(points[:1], pre, axis=0), points])
@@ -178,7 +171,6 @@ def run_path(
         "desired": np.array(tracker.desired)[timed],
         "postures": np.array(tracker.postures)[timed],
         "p0_feasible": np.array(tracker.p0_feasible)[timed],
-        "p0_at_budget": np.array(tracker.p0_at_budget)[timed],
         "step_s": np.array(n * dt),
         "preposition_steps": np.array(pre),
         **{k: v for k, v in path.items() if k in ("circle", "centres", "radii", "touch_x_mm", "z_mm")},
