@@ -129,7 +129,7 @@ def test_the_committed_seed_sweep_at_each_config_seed_is_what_all_computes_today
     today = {key(r): r for r in read_table(cross_results / "method_by_plant.csv")}
     swept = read_table(cross_results / "seed_sweep.csv")
     at_config = [r for r in swept if r["seed"] == today[key(r)]["config_seed"]]
-    assert {key(r) for r in at_config} == {k for k in today if k[2] != "(not applicable)"}
+    assert {key(r) for r in at_config} == set(today)
     for r in at_config:
         assert (r["value"], r["failure"]) == (today[key(r)]["value"], today[key(r)]["note"]), r
 
