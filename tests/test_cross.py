@@ -121,16 +121,21 @@ def test_every_cell_is_tabled_and_swept_over_ten_seeds(cross_results):
 
 def test_the_committed_seed_sweep_at_each_config_seed_is_what_all_computes_today(cross_results):
     """The seed sweep is committed and checked by its inputs' hash; `all` reruns every cell at its plant's
-    config seed, and that row of the sweep must be the same numbers, metric for metric."""
+    config seed, and that row of the sweep must be the same numbers, metric for metric (a metric the cell
+    reports at other seeds, of a task that failed at this one, says "no value" and the failure)."""
 
     def key(r):
         return r["plant"], r["method"], r["metric"]
 
     today = {key(r): r for r in read_table(cross_results / "method_by_plant.csv")}
+    config_seed = {(r["plant"], r["method"]): r["config_seed"] for r in today.values()}
     swept = read_table(cross_results / "seed_sweep.csv")
-    at_config = [r for r in swept if r["seed"] == today[key(r)]["config_seed"]]
-    assert {key(r) for r in at_config} == set(today)
+    at_config = [r for r in swept if r["seed"] == config_seed[r["plant"], r["method"]]]
+    assert set(today) <= {key(r) for r in at_config}
     for r in at_config:
+        if key(r) not in today:  # a metric of a task that ran at other seeds and failed at this one
+            assert r["value"] == "no value" and r["failure"], r
+            continue
         assert (r["value"], r["failure"]) == (today[key(r)]["value"], today[key(r)]["note"]), r
 
 
