@@ -138,10 +138,12 @@ def cross_section(results_dir: Path, readme: str, figures: list[str], sweep_hash
              status, "",
              "What generalises: each claim's verdict from its margin over the seeds (positive where it "
              "holds; median and distribution-free 95 % interval), held at k of n seeds (exact 95 % "
-             "interval):", ""]  # fmt: skip
+             "interval), and the verdict after Holm's adjustment of the margins' sign tests over all the "
+             f"study's {len(claims)} claims (family-wise 5 %):", ""]  # fmt: skip
     for c in claims:
-        lines.append(f"- **{c['over_seeds']}** (held at {c['held_at_seeds']}; margin {c['seed_margin']}): "
-                     f"{c['text']}")  # fmt: skip
+        holm = f"after Holm: {c['over_seeds_holm']}, p {float(c['holm_p']):.3g}"
+        lines.append(f"- **{c['over_seeds']}** (held at {c['held_at_seeds']}; margin {c['seed_margin']}; "
+                     f"{holm}): {c['text']}")  # fmt: skip
     lines += [
         "",
         "Each cell's headline number at its plant's config seed, its median [distribution-free 95 % "
@@ -164,8 +166,28 @@ def cross_section(results_dir: Path, readme: str, figures: list[str], sweep_hash
         "[cross/seed_summary.md](cross/seed_summary.md) (over the seeds).",
         "",
     ]
+    lines += family_lines(results_dir)
     lines += figure_links(results_dir, figures)
     return "\n".join(lines)
+
+
+def family_lines(results_dir: Path) -> list[str]:
+    """Each family's methods over all its plants and seeds: the interquartile mean of the staircase error
+    normalised by doing nothing, with its stratified bootstrap interval (the committed sweep's
+    ``family_scores``)."""
+    rows = _read_if(results_dir / "family_scores.csv")
+    if not rows:
+        return []
+    cells = [[r["family"], r["method"], r["iqm_failed_as_do_nothing"],
+              f"[{r['iqm_failed_as_do_nothing_ci95_low']}, {r['iqm_failed_as_do_nothing_ci95_high']}]",
+              r["iqm_failed_as_worst"], f"{r['failed_runs']} of {r['runs']}"] for r in rows]  # fmt: skip
+    header = ["family", "method", "IQM (failed run = rest)", "95 % interval", "IQM (failed run = worst)",
+              "failed runs"]  # fmt: skip
+    return ["Each family's methods over its plants and seeds: interquartile mean of the staircase error over "
+            "the do-nothing baseline's on the same draw (0 perfect, 1 no better than rest; stratified "
+            "bootstrap interval):", "", markdown_table(header, cells),
+            "Pairs of methods: [cross/improvement.md](cross/improvement.md) (probability of improvement).",
+            ""]  # fmt: skip
 
 
 def write_report(papers: list[dict], out: str | Path, cross: dict | None = None) -> None:

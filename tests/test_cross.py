@@ -151,6 +151,37 @@ def test_a_claim_holds_exactly_where_its_margin_is_positive(cross_results):
         assert (c["holds"] == "True") == (margin > 0), c["id"]
 
 
+def test_holms_adjustment_only_raises_each_claims_p_value_and_its_verdict_follows_it(cross_results):
+    claims = read_table(cross_results / "claims.csv")
+    digits = 1 + 1e-3  # the table's four significant digits
+    for c in claims:
+        p, adjusted = float(c["sign_test_p"]), float(c["holm_p"])
+        assert p <= adjusted * digits and adjusted <= min(1.0, len(claims) * p) * digits, c["id"]
+        if c["over_seeds_holm"] in ("holds", "fails"):
+            assert adjusted <= 0.05 and c["over_seeds"] == c["over_seeds_holm"], c["id"]
+        else:
+            assert c["over_seeds_holm"] == f"not resolved after Holm over {len(claims)} claims", c["id"]
+
+
+def test_the_family_scores_are_normalised_by_doing_nothing_on_the_same_draw(cross_results):
+    """Doing nothing scores exactly 1 at every resample; every method's runs are every plant of its family
+    at every seed; each probability of improvement lies in its interval, within [0, 1]."""
+    seeds = len(load_paper_config("papers/cross")["seeds"])
+    scores = read_table(cross_results / "family_scores.csv")
+    methods = {(f, m) for f, spec in FAMILIES.items() for m in spec["methods"]}
+    assert {(r["family"], r["method"]) for r in scores} == methods
+    for r in scores:
+        assert int(r["runs"]) == seeds * len(FAMILIES[r["family"]]["plants"])
+        assert 0 <= int(r["failed_runs"]) <= int(r["runs"])
+        if r["method"] == "do_nothing":
+            columns = ("iqm_failed_as_do_nothing", "iqm_failed_as_do_nothing_ci95_low",
+                       "iqm_failed_as_do_nothing_ci95_high")  # fmt: skip
+            assert [float(r[c]) for c in columns] == [1.0, 1.0, 1.0]
+    for r in read_table(cross_results / "improvement.csv"):
+        low, p, high = (float(r[c]) for c in ("ci95_low", "p_x_below_y", "ci95_high"))
+        assert 0 <= low <= p <= high <= 1, r
+
+
 def test_every_cell_is_recorded_on_the_two_timelines_with_a_blueprint_or_says_why_it_has_no_run(
     cross_results,
 ):
@@ -172,8 +203,11 @@ def test_the_report_states_every_claim_with_its_verdict_and_links_the_figure(rep
     report = (repo / "results" / "REPORT.md").read_text()
     section = report[report.index("## Method by plant") :]
     for c in read_table(cross_results / "claims.csv"):
-        stated = f"**{c['over_seeds']}** (held at {c['held_at_seeds']}; margin {c['seed_margin']})"
+        stated = (f"**{c['over_seeds']}** (held at {c['held_at_seeds']}; margin {c['seed_margin']}; "
+                  f"after Holm: {c['over_seeds_holm']}, p {float(c['holm_p']):.3g})")  # fmt: skip
         assert stated in section, c["id"]
+    for r in read_table(cross_results / "family_scores.csv"):
+        assert f"| {r['family']} | {r['method']} | {r['iqm_failed_as_do_nothing']} |" in section
     assert "[siso_responses](cross/figures/siso_responses.png)" in section
     assert "[task_space_responses](cross/figures/task_space_responses.png)" in section
 

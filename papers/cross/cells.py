@@ -15,8 +15,9 @@ import numpy as np
 
 from common.finite import SolverFailure
 from common.simulate import Trajectory
-from papers.cross import p2_siso, siso, task_cells
+from papers.cross import p2_siso, simc, siso, task_cells
 from papers.cross.controllers import DoNothing, NameplateInverse, OffsetFree, rest_input
+from papers.cross.effort import effort_metrics
 from papers.cross.registry import METHODS, Method, family_of
 from papers.p1_kmpc import experiments as p1
 from papers.p1_kmpc.methods import NNInverse, NoStableRidge
@@ -76,11 +77,28 @@ def p3_controller(method: Method, plant: siso.SisoPlant, p3cfg: dict):
     return p3.build_controller(mpc, mpc["paper_controller"], parts), spectral(radius)
 
 
+def simc_controller(plant: siso.SisoPlant, p3cfg: dict):
+    """The study's textbook PI (``simc``): a first-order-plus-dead-time model fitted to p3's step record on
+    ``plant`` (the budget p3's methods identify on), tuned by SIMC; with the model and the gains."""
+    record = siso.step_record(plant, p3cfg)
+    u_rest = float(rest_input(plant)[0])
+    try:
+        model = simc.fopdt_step_fit(record.t, record.y[:, 0], float(record.u[0, 0]) - u_rest)
+    except simc.StepFitFailure as e:
+        raise siso.IdentificationFailure(f"the step test gives no first-order model: {e}", {}) from e
+    kc, tau_i = simc.simc_gains(model, plant.dt)
+    notes = {"fopdt_gain": model.gain, "fopdt_tau_s": model.tau_s, "fopdt_theta_s": model.theta_s,
+             "pi_kc": kc, "pi_tau_i_s": tau_i}  # fmt: skip
+    return simc.SimcPI(kc, tau_i, plant.dt, u_rest, plant.u_range), notes
+
+
 def controller_on(method_name: str, plant: siso.SisoPlant, paper_cfgs: dict, cross: dict):
     """The method's controller identified on ``plant``, and what the identification reports."""
     method = METHODS[method_name]
     if method.recipe == "none":
         return DoNothing(rest_input(plant)), {}
+    if method_name == "simc_pi":
+        return simc_controller(plant, {**paper_cfgs["p3_dc_motor"], "seed": plant.cfg["seed"]})
     cfg = {**paper_cfgs[method.paper], "seed": plant.cfg["seed"]}
     if method.paper == "p1_kmpc":
         ctl, notes = p1_controller(method, plant, cfg, cross["recipes"]["sweep_hold_samples"])
@@ -94,7 +112,8 @@ def run_cell(method_name: str, plant_name: str, paper_cfgs: dict, cross: dict, s
              models=None) -> dict:  # fmt: skip
     """The cell at ``seed``: {"metrics": {...}, "runs": {task: Trajectory}, "failure": ''}. ``failure`` says
     why a method could not be identified on the plant (no runs then) or why its MPC found no input in a
-    task (that task has no run and no metrics); a metric a cell lacks at a seed is NaN in the tables. A
+    task (that task has no run and no metrics); each run's metrics and its commands' effort
+    (``effort.effort_metrics``); a metric a cell lacks at a seed is NaN in the tables. A
     task-space plant's cell is ``task_cells.run_cell``'s (``models``: p4's own networks, there)."""
     if family_of(plant_name) == "task_space":
         return task_cells.run_cell(method_name, plant_name, paper_cfgs, cross, seed, models)
@@ -117,8 +136,11 @@ def run_cell(method_name: str, plant_name: str, paper_cfgs: dict, cross: dict, s
         except SolverFailure as e:  # the method's MPC has no input to send on this plant: the cell's result
             failures.append(f"{task}: {e}")
     metrics = dict(notes)
+    rest = rest_input(plant)
     if plant.task in runs:
         metrics |= siso.own_metrics(plant, runs[plant.task])
+        metrics |= effort_metrics(runs[plant.task].u, plant.u_range, rest)
     if "staircase" in runs:
         metrics |= siso.staircase_metrics(plant, runs["staircase"], stairs)
+        metrics |= effort_metrics(runs["staircase"].u, plant.u_range, rest, "stairs_")
     return {"metrics": metrics, "runs": runs, "failure": "; ".join(failures)}

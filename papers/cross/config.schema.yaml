@@ -2,13 +2,22 @@ $schema: https://json-schema.org/draft/2020-12/schema
 title: cross (method-by-plant) config
 type: object
 additionalProperties: false
-required: [seeds, recipes, p2, staircase, task_staircase, p4_on_arm, variants]
+required: [seeds, recipes, p2, staircase, task_staircase, task_space_draws, p4_on_arm, statistics, variants]
 properties:
   seeds:
     type: array
     minItems: 2
     uniqueItems: true
     items: {type: integer, minimum: 0, maximum: 4294967295}  # numpy seeds: [0, 2^32)
+  task_space_draws: {enum: [shared, own]}
+  statistics:
+    type: object
+    additionalProperties: false
+    required: [bootstrap_resamples, bootstrap_seed, failed_runs]
+    properties:
+      bootstrap_resamples: {type: integer, minimum: 100}
+      bootstrap_seed: {type: integer, minimum: 0, maximum: 4294967295}
+      failed_runs: {enum: [do_nothing, worst]}
   recipes:
     type: object
     additionalProperties: false

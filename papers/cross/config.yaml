@@ -34,9 +34,20 @@ task_staircase:           # the task both task-space plants run (assumption): ti
                           # the targets are held to be measured (100: p4's 0.2 Hz step, which p2's loop cannot settle in)
   preposition_holds: 2    # untimed holds of the first target before the timed ones (p4's paths.preposition_steps)
 
+task_space_draws: shared  # every task-space method's runs of a task on a plant and seed meet one noise stream, the
+                          # one the plant's own paper names its run of the task (common random numbers); own: one
+                          # per method (the study's design before; the variant task_space_own_draws)
+
 p4_on_arm:                # p4's method on p2's arm, fitted with p4's sensors (p4's noise and marker triangles)
   near_update_hz: 0.33    # update rate on p2's near target: p4's own circle's (Sec. VI-A), a new IK and P0 and
                           # the gains adjusted every 3 s (60 samples) of p2's 300 iterations (assumption, 0.2-0.5)
+
+statistics:               # the sweep's family aggregates (papers.cross.family_scores, after rliable)
+  bootstrap_resamples: 2000  # stratified bootstrap resamples per interval (rliable's examples: 2000 and more)
+  bootstrap_seed: 20211206   # the resamples' stream (each row's own, named by family and method)
+  failed_runs: do_nothing # a run without a staircase error scores as the plant left at rest (1); worst: as
+                          # plus infinity (both interquartile means are tabled; this one sets the order and
+                          # the probabilities of improvement)
 
 variants:                 # one factor each, run through the cells it names at their config seeds (variants.md):
                           # every cell a claim compares under it, so each row sets like beside like
@@ -50,6 +61,10 @@ variants:                 # one factor each, run through the cells it names at t
             p3_koopman_2@p3_dc_motor, p3_koopman_3@p3_dc_motor, p3_tf@p3_dc_motor, p2_fuzzy_pid@p3_dc_motor,
             do_nothing@p3_dc_motor, p1_kmpc_offset_free@p3_dc_motor, p1_nn_offset_free@p3_dc_motor,
             p1_method1_offset_free@p3_dc_motor]
+  task_space_own_draws:   # each task-space method's runs on noise draws of their own: how much of a difference
+    changes: {cross: {task_space_draws: own}}  # between two methods on a plant is the draws'
+    cells: [p2_fuzzy_pid@p2_tendon_arm, p4_hybrid_pi@p2_tendon_arm, do_nothing@p2_tendon_arm, p2_fuzzy_pid@p4_trunk,
+            p4_hybrid_pi@p4_trunk, do_nothing@p4_trunk]
   sweep_hold_1:           # the low end of recipes.sweep_hold_samples: p1's sweep one command per motor sample
     changes: {cross: {recipes: {sweep_hold_samples: 1}}}
     cells: [p1_kmpc@p3_dc_motor, p1_nn@p3_dc_motor, p1_kmpc_offset_free@p3_dc_motor, p1_nn_offset_free@p3_dc_motor]

@@ -8,7 +8,7 @@ from pathlib import Path
 
 from common.config import ConfigError, deep_merge, load_yaml, validate
 from common.workflow import sections
-from papers.cross.registry import CELLS, METHODS, PLANTS
+from papers.cross.registry import CELLS, METHODS, PLANTS, RECIPE_PAPER
 
 #: the config sections a cell reads, per paper (as a method's paper, or as a plant's)
 SECTIONS = {
@@ -20,9 +20,10 @@ SECTIONS = {
 
 
 def cell_configs(method: str, plant: str, paper_cfgs: dict) -> dict:
-    """The configs of the method's paper and of the plant's paper (``paper_cfgs``: paper -> its whole
-    config), only the sections a cell reads: a change anywhere else reruns no cell."""
-    papers = {METHODS[method].paper, PLANTS[plant]} - {""}  # the do-nothing baseline has no paper
+    """The configs of the method's paper, of its recipe's paper and of the plant's paper (``paper_cfgs``:
+    paper -> its whole config), only the sections a cell reads: a change anywhere else reruns no cell."""
+    m = METHODS[method]
+    papers = {m.paper, RECIPE_PAPER.get(m.recipe, ""), PLANTS[plant]} - {""}  # a baseline has no paper
     return {p: sections(paper_cfgs[p], *SECTIONS[p]) for p in sorted(papers)}
 
 

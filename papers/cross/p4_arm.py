@@ -267,9 +267,10 @@ def tracker(plant: TaskPlant, p4cfg: dict, nets: dict, n: int) -> InBaseFrame:
     return InBaseFrame(inner, base)
 
 
-def near(plant: TaskPlant, p4cfg: dict, nets: dict, n: int):
+def near(plant: TaskPlant, p4cfg: dict, nets: dict, n: int, stream: str):
     """p2's own task (Fig. 13): the near target held for p2's ``iterations`` samples from the arm at rest
-    (p2's home goals, all equal, leave it as straight), a new update step every ``n`` samples; p2's metrics
+    (p2's home goals, all equal, leave it as straight), a new update step every ``n`` samples, noise from
+    ``stream``; p2's metrics
     of the measured tip (``experiments.response_metrics``), and the tip error split in two: the arm's tip
     at the last step's desired lengths (its constant-curvature model, ``tendon_arcs``) from the target,
     the IK's share, and the largest gap between the true and the desired lengths at the end, the PI's;
@@ -279,7 +280,7 @@ def near(plant: TaskPlant, p4cfg: dict, nets: dict, n: int):
     target = p2.target_of(plant.cfg, "near")
     ctl = tracker(plant, p4cfg, nets, n)
     traj = run_closed_loop(instrumented(plant, p4cfg), ctl, np.tile(target, (c["iterations"] + 1, 1)),
-                           c["iterations"], rng_for(plant.cfg["seed"], "near_hybrid_pi"))  # fmt: skip
+                           c["iterations"], rng_for(plant.cfg["seed"], stream))  # fmt: skip
     desired = ctl.tracker.desired[-1]
     arc1, arc2 = tendon_arcs(desired, ctl.tracker.ik.d)
     ik_tip = arm_tips(arc1[None], arc2[None])[0] + ctl.base
@@ -289,10 +290,12 @@ def near(plant: TaskPlant, p4cfg: dict, nets: dict, n: int):
     return p2.response_metrics(replace(traj, y=traj.y[:, -3:]), c["settle_band_mm"]) | split, traj
 
 
-def staircase(plant: TaskPlant, p4cfg: dict, nets: dict, targets: np.ndarray, hold: int, pre: int):
+def staircase(plant: TaskPlant, p4cfg: dict, nets: dict, targets: np.ndarray, hold: int, pre: int,
+              stream: str):  # fmt: skip
     """The shared task as p4 runs a path: each target one update step of ``hold`` samples after ``pre``
-    untimed steps at the first; the measured tips at the end of each timed step and the run."""
+    untimed steps at the first, noise from ``stream``; the measured tips at the end of each timed step and
+    the run."""
     reference = staircase_reference(targets, hold, pre)
     traj = run_closed_loop(instrumented(plant, p4cfg), tracker(plant, p4cfg, nets, hold), reference,
-                           len(reference) - 1, rng_for(plant.cfg["seed"], "staircase_hybrid_pi"))  # fmt: skip
+                           len(reference) - 1, rng_for(plant.cfg["seed"], stream))  # fmt: skip
     return traj.y[hold::hold, -3:][pre : pre + len(targets)], traj

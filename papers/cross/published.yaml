@@ -137,6 +137,19 @@ claims:
       tf: {table: method_by_plant, row: p3_tf@p1_slack_wire, column: mean_abs_error_rad}
     holds_if: "abs(tf - koopman_3) <= 0.25 * koopman_3"
     margin: "0.25 * koopman_3 - abs(tf - koopman_3)"
+  - id: p3_koopman_beats_simc_pi_on_both_plants
+    text: "Lift against the textbook, same data: does p3's best Koopman MPC track the staircase better than a PI tuned by Skogestad's SIMC rule from the same step record, on the wire and on the motor? (mean |error| of the staircase, % of the output range; the margin is the smaller of the two gains)"
+    uses:
+      k1_wire: {table: method_by_plant, row: p3_koopman_1@p1_slack_wire, column: stairs_mean_abs_error_pct}
+      k2_wire: {table: method_by_plant, row: p3_koopman_2@p1_slack_wire, column: stairs_mean_abs_error_pct}
+      k3_wire: {table: method_by_plant, row: p3_koopman_3@p1_slack_wire, column: stairs_mean_abs_error_pct}
+      pi_wire: {table: method_by_plant, row: simc_pi@p1_slack_wire, column: stairs_mean_abs_error_pct}
+      k1_motor: {table: method_by_plant, row: p3_koopman_1@p3_dc_motor, column: stairs_mean_abs_error_pct}
+      k2_motor: {table: method_by_plant, row: p3_koopman_2@p3_dc_motor, column: stairs_mean_abs_error_pct}
+      k3_motor: {table: method_by_plant, row: p3_koopman_3@p3_dc_motor, column: stairs_mean_abs_error_pct}
+      pi_motor: {table: method_by_plant, row: simc_pi@p3_dc_motor, column: stairs_mean_abs_error_pct}
+    holds_if: "min(pi_wire - min(k1_wire, k2_wire, k3_wire), pi_motor - min(k1_motor, k2_motor, k3_motor)) > 0"
+    margin: "min(pi_wire - min(k1_wire, k2_wire, k3_wire), pi_motor - min(k1_motor, k2_motor, k3_motor))"
   - id: p2_fuzzy_pid_settles_the_trunk
     text: "Does a fuzzy-scheduled PID settle a pneumatic trunk? p2's NARX model and fuzzy PID, tuned by its relay test on the trunk, against p4's hybrid IK and cascaded PI on p4's 0.33 Hz circle (mean tip error)"
     uses:

@@ -13,7 +13,8 @@ PLANTS = {"p1_slack_wire": "p1_kmpc", "p3_dc_motor": "p3_dc_motor",
 @dataclass(frozen=True)
 class Method:
     """A method of the study: its paper, its name there (the name its runs carry) and its recipe; the
-    do-nothing baseline belongs to no paper (``paper`` empty) and identifies nothing (recipe ``none``)."""
+    study's own baselines belong to no paper (``paper`` empty): the do-nothing baseline identifies nothing
+    (recipe ``none``), the SIMC PI identifies on p3's step record (``RECIPE_PAPER``)."""
 
     paper: str
     own_name: str
@@ -34,6 +35,7 @@ METHODS = {
     "p3_tf": Method("p3_dc_motor", "TF", "step"),
     "p2_fuzzy_pid": Method("p2_narx_fuzzy", "fuzzy_pid", "multisine"),
     "p4_hybrid_pi": Method("p4_bcm_hybrid", "hybrid_pi", "factorial"),
+    "simc_pi": Method("", "simc_pi", "step"),  # the study's textbook PI, tuned on p3's step record (simc.py)
     "do_nothing": Method("", "do_nothing", "none"),  # the baseline: the input held at rest, no paper's
 }
 
@@ -42,10 +44,15 @@ FAMILIES = {
     "siso": {"plants": ("p1_slack_wire", "p3_dc_motor"),
              "methods": ("p1_kmpc", "p1_nn", "p1_method1", "p3_koopman_1", "p3_koopman_2", "p3_koopman_3",
                          "p3_tf", "p2_fuzzy_pid", "do_nothing", "p1_kmpc_offset_free", "p1_nn_offset_free",
-                         "p1_method1_offset_free")},
+                         "p1_method1_offset_free", "simc_pi")},
     "task_space": {"plants": ("p2_tendon_arm", "p4_trunk"), "methods": ("p2_fuzzy_pid", "p4_hybrid_pi",
                                                                        "do_nothing")},
 }  # fmt: skip
+
+
+#: the paper whose recipe each recipe name is (its config says how long the record is and how it is sampled)
+RECIPE_PAPER = {"sweep": "p1_kmpc", "step": "p3_dc_motor", "multisine": "p2_narx_fuzzy",
+                "factorial": "p4_bcm_hybrid"}  # fmt: skip
 
 
 def family_of(plant: str) -> str:

@@ -9,6 +9,7 @@ import json
 import math
 from pathlib import Path
 
+from common.multiple_testing import holm, holm_verdict, sign_test_p
 from common.outcomes import FAILED, outcome
 from common.seeds import (
     cell,
@@ -169,6 +170,11 @@ def _by_plant(rows: list[dict]) -> list[dict]:
 
 #: metrics that describe the identified model or controller rather than a task, tabled after the tasks'
 DIAGNOSTICS = (
+    "fopdt_gain",
+    "fopdt_tau_s",
+    "fopdt_theta_s",
+    "pi_kc",
+    "pi_tau_i_s",
     "model_spectral_radius",
     "model_spectral_gap",
     "command_per_measured_output",
@@ -201,14 +207,21 @@ def claim_rows(
 ) -> list[dict]:
     """Each claim at the config seeds (each cell at its plant's) and over the seeds: k of n with the exact
     interval and the seeds without numbers, the margin's median with its order-statistic interval and the
-    verdict from it (``common.seeds.over_seeds``)."""
+    verdict from it (``common.seeds.over_seeds``); beside it the margins' sign test and its p-value after
+    Holm's adjustment over every claim of the study, with the verdict from that
+    (``common.multiple_testing``)."""
     at_config = config_row(cells, config_seeds)
     rows_at = [seed_row(cells, s) for s in seeds]
+    p_values = {c["id"]: sign_test_p([judge_claim(c, r)["margin"] for r in rows_at]) for c in claims}
+    adjusted = holm(p_values)
     rows = []
     for claim in claims:
         judged, s = judge_claim(claim, at_config), over_seeds(claim, rows_at)
+        holm_p = adjusted[claim["id"]]
         rows.append({"id": claim["id"], "holds": judged["holds"], "margin": margin_cell(judged),
                      "held_at_seeds": hold_text(s), "seed_margin": margin_text(s), "over_seeds": s["verdict"],
+                     "sign_test_p": p_values[claim["id"]], "holm_p": holm_p,
+                     "over_seeds_holm": holm_verdict(holm_p, s["median"], len(claims)),
                      "text": claim["text"]})  # fmt: skip
     return rows
 

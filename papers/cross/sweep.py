@@ -11,7 +11,16 @@ from papers.cross.configs import cell_configs
 from papers.cross.registry import CELLS
 
 #: the committed tables of the sweep, in results/cross/
-SEED_TABLES = ("seed_sweep", "seed_summary", "claims", "variants")
+SEED_TABLES = ("seed_sweep", "seed_summary", "claims", "variants", "family_scores", "improvement")
+
+#: the titles of the sweep's tables that only the sweep writes (the others': ``papers.cross.registry.TABLES``)
+SEED_TABLE_TITLES = {
+    "family_scores": "Each family's methods over its plants and seeds: interquartile mean of the staircase "
+    "error normalised by doing nothing (0 perfect, 1 no better than rest), stratified bootstrap 95 % "
+    "interval",
+    "improvement": "Each family's pairs of methods: the probability that X's normalised staircase error is "
+    "below Y's over the family's plants and seeds, stratified bootstrap 95 % interval",
+}
 
 #: the rule scripts the sweep runs
 SCRIPTS = ("papers/cross/scripts/cell.py", "papers/cross/scripts/seed_tables.py")

@@ -14,6 +14,7 @@ from common.simulate import Trajectory
 from common.workflow import rng_for
 from papers.cross import p2_task, p4_arm, p4_task, siso, task_space
 from papers.cross.controllers import DoNothing
+from papers.cross.effort import effort_metrics
 from papers.cross.registry import METHODS
 from papers.p2_narx_fuzzy import experiments as p2
 from papers.p4_bcm_hybrid import measures as p4_measures
@@ -59,34 +60,68 @@ def timed_tips(traj: Trajectory, step: int, pre: int, count: int) -> np.ndarray:
     return traj.y[step::step, -3:][pre : pre + count]
 
 
-def p2_runs(plant: task_space.TaskPlant, p2cfg: dict, targets: np.ndarray, stairs: dict, models=None):
+#: the noise stream of each task-space task when every method meets the same draw (``draws: shared``, common
+#: random numbers): the name its plant's own paper gives its run of the task (p4's circle and paths through
+#: ``run_path``, p2's near target through ``run_control``); the staircase's is p4's name for a path
+SHARED_STREAMS = {"circle": f"path_{p4_task.OWN_RUN[0]}", "near": "arm_near_fuzzy",
+                  "staircase": "path_staircase"}  # fmt: skip
+
+
+def task_stream(task: str, method: str, draws: str) -> str:
+    """The noise stream of a task-space run: the plant's own for every method (``shared``, the study's
+    default: a difference between two methods on a plant and seed is theirs, not the draws'), or one per
+    method (``own``, a declared variant: the study's design before common random numbers)."""
+    return SHARED_STREAMS[task] if draws == "shared" else f"{task}_{METHODS[method].own_name}"
+
+
+def task_rng(plant: task_space.TaskPlant, task: str, method: str, draws: str) -> np.random.Generator:
+    """The generator of a task-space run at the plant's seed (``task_stream``)."""
+    return rng_for(plant.cfg["seed"], task_stream(task, method, draws))
+
+
+def tip_tracker_runs(plant: task_space.TaskPlant, ctl_for, start_for, targets: np.ndarray, stairs: dict,
+                     method: str, draws: str) -> dict:  # fmt: skip
+    """A tip tracker away from p4's method (p2's fuzzy PID, the do-nothing baseline) on p4's circle (the
+    trunk's own task) and on the staircase: {task: (run, metrics)}; ``ctl_for()`` and ``start_for()`` give
+    a fresh controller and a fresh plant where the tracker starts for each run."""
+    runs = {}
+    if plant.task == "circle":
+        reference, n, pre = circle_reference(plant.cfg)
+        rng = task_rng(plant, "circle", method, draws)
+        traj = task_space.run_task(start_for(), ctl_for(), reference, rng)
+        points = len(p4_path_plans.circle_path(plant.cfg)["targets"])
+        runs["circle"] = (traj, circle_metrics(plant.cfg, timed_tips(traj, n, pre, points)))
+    reference, hold, pre = staircase_schedule(targets, stairs)
+    traj = task_space.run_task(start_for(), ctl_for(), reference, task_rng(plant, "staircase", method, draws))
+    tips = timed_tips(traj, hold, pre, len(targets))
+    runs["staircase"] = (traj, task_space.staircase_metrics(tips, targets))
+    return runs
+
+
+def p2_runs(plant: task_space.TaskPlant, p2cfg: dict, targets: np.ndarray, stairs: dict, draws: str,
+            models=None):  # fmt: skip
     """p2's NARX + fuzzy PID on ``plant``: (what the identification measured, {task: (run, metrics)}).
     ``models``: the directory of p2's own NARX network, read on p2's arm at p2's config seed."""
     cfg, net, ku_tu, measured = p2_task.identified(plant, p2cfg, models)
-    own_name = METHODS["p2_fuzzy_pid"].own_name
-    if plant.task == "near":  # p2's own closed loop on its own arm (rule p2_control's run)
+    def controller():
+        return p2_task.controller(plant, cfg, net, ku_tu)
+
+    def start():
+        return p2_task.at_home(plant, cfg)
+
+    runs = {}
+    if plant.task == "near":  # p2's own closed loop on its own arm (rule p2_control's run: its own stream)
         traj = p2.run_control(cfg, net, "arm", "near", "fuzzy", ku_tu)
-        own = (traj, p2.response_metrics(traj, cfg["control"]["settle_band_mm"]))
-    else:
-        reference, n, pre = circle_reference(plant.cfg)
-        ctl = p2_task.controller(plant, cfg, net, ku_tu)
-        traj = task_space.run_task(p2_task.at_home(plant, cfg), ctl, reference,
-                                   rng_for(plant.cfg["seed"], f"circle_{own_name}"))  # fmt: skip
-        points = len(p4_path_plans.circle_path(plant.cfg)["targets"])
-        own = (traj, circle_metrics(plant.cfg, timed_tips(traj, n, pre, points)))
-    reference, hold, pre = staircase_schedule(targets, stairs)
-    ctl = p2_task.controller(plant, cfg, net, ku_tu)
-    traj = task_space.run_task(p2_task.at_home(plant, cfg), ctl, reference,
-                               rng_for(plant.cfg["seed"], f"staircase_{own_name}"))  # fmt: skip
-    stairs_run = (traj, task_space.staircase_metrics(timed_tips(traj, hold, pre, len(targets)), targets))
-    return measured, {plant.task: own, "staircase": stairs_run}
+        runs["near"] = (traj, p2.response_metrics(traj, cfg["control"]["settle_band_mm"]))
+    return measured, runs | tip_tracker_runs(plant, controller, start, targets, stairs, "p2_fuzzy_pid", draws)
 
 
 def p4_runs(plant: task_space.TaskPlant, p4cfg: dict, cross: dict, targets: np.ndarray, models=None):
     """p4's hybrid IK and cascaded PI on ``plant``: (what the identification measured, {task: (run,
-    metrics)}). On its trunk p4's own networks (``models``, at p4's config seed) or trained by p4's recipe;
-    on p2's arm with p4's sensors, trained by p4's recipe on the arm (``p4_arm``)."""
-    stairs = cross["task_staircase"]
+    metrics)}). On its trunk p4's own networks (``models``, at p4's config seed) or trained by p4's recipe,
+    run as p4 runs its paths (its own streams); on p2's arm with p4's sensors, trained by p4's recipe on
+    the arm (``p4_arm``)."""
+    stairs, draws = cross["task_staircase"], cross["task_space_draws"]
     hold, pre = int(stairs["hold_samples"]), int(stairs["preposition_holds"])
     if plant.paper == "p4_bcm_hybrid":
         nets = p4_task.networks(plant.cfg, models)
@@ -96,8 +131,9 @@ def p4_runs(plant: task_space.TaskPlant, p4cfg: dict, cross: dict, targets: np.n
     else:
         nets, measured = p4_arm.networks(plant, p4cfg)
         n = samples_per_step(cross["p4_on_arm"]["near_update_hz"], plant.dt)
-        metrics, traj = p4_arm.near(plant, p4cfg, nets, n)
-        tips, stairs_traj = p4_arm.staircase(plant, p4cfg, nets, targets, hold, pre)
+        streams = {task: task_stream(task, "p4_hybrid_pi", draws) for task in ("near", "staircase")}
+        metrics, traj = p4_arm.near(plant, p4cfg, nets, n, streams["near"])
+        tips, stairs_traj = p4_arm.staircase(plant, p4cfg, nets, targets, hold, pre, streams["staircase"])
     return measured, {plant.task: (traj, metrics),
                       "staircase": (stairs_traj, task_space.staircase_metrics(tips, targets))}  # fmt: skip
 
@@ -110,53 +146,50 @@ def rest_input(plant: task_space.TaskPlant) -> np.ndarray:
     return np.zeros(plant.inputs)
 
 
-def do_nothing_runs(plant: task_space.TaskPlant, targets: np.ndarray, stairs: dict) -> dict:
+def do_nothing_runs(plant: task_space.TaskPlant, targets: np.ndarray, stairs: dict, draws: str) -> dict:
     """The do-nothing baseline on ``plant``: the inputs held at rest (``rest_input``) through the plant's
-    own task and the staircase, each scored by the task's metrics; {task: (run, metrics)}."""
+    own task and the staircase, each scored by the task's metrics; {task: (run, metrics)}. On the arm it
+    starts settled at home, as p2's loops start."""
     u = rest_input(plant)
-    ctl = DoNothing(u)
-    if plant.task == "near":  # p2's near target, from the arm settled at home as p2's loops start
+    on_arm = plant.task == "near"
+
+    def start():
+        return task_space.AtHome(plant.make(), u) if on_arm else plant.make()
+
+    runs = {}
+    if on_arm:  # p2's near target
         c = plant.cfg["control"]
         reference = np.tile(p2.target_of(plant.cfg, "near"), (c["iterations"] + 1, 1))
-        traj = task_space.run_task(task_space.AtHome(plant.make(), u), ctl, reference,
-                                   rng_for(plant.cfg["seed"], "near_do_nothing"))  # fmt: skip
-        own = (traj, p2.response_metrics(traj, c["settle_band_mm"]))
-    else:
-        reference, n, pre = circle_reference(plant.cfg)
-        traj = task_space.run_task(plant.make(), ctl, reference,
-                                   rng_for(plant.cfg["seed"], "circle_do_nothing"))  # fmt: skip
-        points = len(p4_path_plans.circle_path(plant.cfg)["targets"])
-        own = (traj, circle_metrics(plant.cfg, timed_tips(traj, n, pre, points)))
-    reference, hold, pre = staircase_schedule(targets, stairs)
-    start = task_space.AtHome(plant.make(), u) if plant.task == "near" else plant.make()
-    traj = task_space.run_task(start, ctl, reference, rng_for(plant.cfg["seed"], "staircase_do_nothing"))
-    stairs_run = (traj, task_space.staircase_metrics(timed_tips(traj, hold, pre, len(targets)), targets))
-    return {plant.task: own, "staircase": stairs_run}
+        rng = task_rng(plant, "near", "do_nothing", draws)
+        traj = task_space.run_task(start(), DoNothing(u), reference, rng)
+        runs["near"] = (traj, p2.response_metrics(traj, c["settle_band_mm"]))
+    return runs | tip_tracker_runs(plant, lambda: DoNothing(u), start, targets, stairs, "do_nothing", draws)
 
 
 def run_cell(method_name: str, plant_name: str, paper_cfgs: dict, cross: dict, seed: int,
              models=None) -> dict:  # fmt: skip
     """The cell at ``seed``: {"metrics": {...}, "runs": {task: Trajectory}, "failure": ''} (as
-    ``cells.run_cell``); ``models``: the directory of the method's paper's own trained models, for its
+    ``cells.run_cell``, with each run's effort: ``effort.effort_metrics``); ``models``: the directory of
+    the method's paper's own trained models, for its
     method on its own plant at the config seed (p2's NARX network on p2's arm, p4's networks on its
     trunk)."""
     plant = task_space.build_plant(plant_name, paper_cfgs, seed)
     stairs = cross["task_staircase"]
     targets = task_space.staircase_targets(plant, stairs)
-    method = METHODS[method_name]
+    method, draws = METHODS[method_name], cross["task_space_draws"]
+    measured = {}
     if method.recipe == "none":
-        runs = do_nothing_runs(plant, targets, stairs)
-        return {"metrics": {k: v for _, m in runs.values() for k, v in m.items()},
-                "runs": {task: traj for task, (traj, _) in runs.items()}, "failure": ""}  # fmt: skip
-    cfg = {**paper_cfgs[method.paper], "seed": plant.cfg["seed"]}  # the method's config at the plant's seed
-    try:
-        if method.paper == "p2_narx_fuzzy":
-            measured, runs = p2_runs(plant, cfg, targets, stairs, models)
-        else:
-            measured, runs = p4_runs(plant, cfg, cross, targets, models)
-    except siso.IdentificationFailure as e:
-        return {"metrics": e.measured, "runs": {}, "failure": f"identification: {e}"}
-    metrics = dict(measured)
-    for _, m in runs.values():
-        metrics |= m
+        runs = do_nothing_runs(plant, targets, stairs, draws)
+    else:
+        cfg = {**paper_cfgs[method.paper], "seed": plant.cfg["seed"]}  # its config at the plant's seed
+        try:
+            if method.paper == "p2_narx_fuzzy":
+                measured, runs = p2_runs(plant, cfg, targets, stairs, draws, models)
+            else:
+                measured, runs = p4_runs(plant, cfg, cross, targets, models)
+        except siso.IdentificationFailure as e:
+            return {"metrics": e.measured, "runs": {}, "failure": f"identification: {e}"}
+    metrics, rest = dict(measured), rest_input(plant)
+    for task, (traj, m) in runs.items():
+        metrics |= m | effort_metrics(traj.u, plant.u_range, rest, "stairs_" if task == "staircase" else "")
     return {"metrics": metrics, "runs": {task: traj for task, (traj, _) in runs.items()}, "failure": ""}

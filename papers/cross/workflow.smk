@@ -14,8 +14,9 @@ CROSS_CFG = load_paper_config("papers/cross", typed(config.get("cross")))
 CROSS_VARIANTS = _checked_variants(CROSS_CFG["variants"], CFG, CROSS_CFG)
 CROSS_VARIANT_CELLS = [f"{v}/{c}" for v, spec in CROSS_VARIANTS.items() for c in spec["cells"]]
 CROSS_CONFIG_SEEDS = {plant: CFG[paper]["seed"] for plant, paper in cross.PLANTS.items()}
-# what a cell reads of the study's config: all but the variants (adding one reruns only its own cells)
-CROSS_CELL_CFG = {k: v for k, v in CROSS_CFG.items() if k != "variants"}
+# what a cell reads of the study's config: all but the variants (adding one reruns only its own cells) and the
+# statistics over the cells (the sweep's tables read them)
+CROSS_CELL_CFG = {k: v for k, v in CROSS_CFG.items() if k not in ("variants", "statistics")}
 cross_sweep_hash = _functools.cache(lambda: cross_sweep.sweep_hash(CFG, CROSS_CFG))  # asked for when needed
 
 
@@ -95,6 +96,7 @@ rule cross_seed_tables:
     params:
         config_seeds=CROSS_CONFIG_SEEDS,
         seeds=CROSS_CFG["seeds"],
+        statistics=CROSS_CFG["statistics"],
         variant_cells=CROSS_VARIANT_CELLS,
         inputs_hash=lambda wildcards: cross_sweep_hash(),
         refresh=cross_sweep.REFRESH_COMMAND,

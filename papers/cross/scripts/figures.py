@@ -18,7 +18,7 @@ COLORS = ({m: f"tab:{c}" for m, c in zip(_HUES, ("blue", "orange", "green", "red
                                                    "olive", "cyan"), strict=True)}
           | {f"{m}_offset_free": c for m, c in (("p1_kmpc", "#aec7e8"), ("p1_nn", "#ffbb78"),
                                                ("p1_method1", "#98df8a"))}
-          | {"do_nothing": "black"})  # fmt: skip
+          | {"do_nothing": "black", "simc_pi": "tab:gray"})  # fmt: skip
 assert set(COLORS) == set(METHODS), "every method of the study needs its colour"
 TASKS = {"p1_slack_wire": "p1 eq. (30) cosine", "p3_dc_motor": "p3 Sec. IV, 50 RPM step"}
 UNITS = {"p1_slack_wire": ("command", "bending angle [rad]"), "p3_dc_motor": ("time [s]", "speed [RPM]")}

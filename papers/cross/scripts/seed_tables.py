@@ -1,6 +1,8 @@
 """Rule cross_seed_tables: the study's sweep (``papers.cross.sweep``): every cell's metrics per seed, their
-mean and 95 % t interval, the claims over the seeds, and each declared variant's cells and claims beside
-the default at the config seeds; each Markdown table ends with the hash of the sweep's inputs, which the
+mean and 95 % t interval, the claims over the seeds (with Holm's adjustment), each declared variant's cells
+and claims beside the default at the config seeds, and each family's methods over its plants and seeds
+(interquartile mean of the normalised staircase error, probability of improvement:
+``papers.cross.family_scores``); each Markdown table ends with the hash of the sweep's inputs, which the
 staleness check reads back."""
 
 import json
@@ -11,8 +13,9 @@ import yaml
 from common.robustness import HASH_LINE
 from common.tables import write_table
 from common.workflow import rule_logger
-from papers.cross import study
+from papers.cross import family_scores, study
 from papers.cross.registry import TABLES
+from papers.cross.sweep import SEED_TABLE_TITLES
 
 
 def main(smk):
@@ -30,15 +33,18 @@ def main(smk):
         "seed_summary": study.summary_rows(cells),
         "claims": study.claim_rows(cells, claims, config_seeds, smk.params.seeds),
         "variants": study.variant_rows(cells, variants, claims, config_seeds),
+        "family_scores": family_scores.score_rows(cells, smk.params.seeds, smk.params.statistics),
+        "improvement": family_scores.improvement_rows(cells, smk.params.seeds, smk.params.statistics),
     }
     stamp = HASH_LINE.format(digest=smk.params.inputs_hash, command=smk.params.refresh)
     for name, rows in tables.items():
         stem = Path(smk.output[name]).with_suffix("")
-        write_table(rows, stem, title=TABLES[name])
+        write_table(rows, stem, title={**TABLES, **SEED_TABLE_TITLES}[name])
         md = stem.with_suffix(".md")
         md.write_text(md.read_text() + "\n" + stamp + "\n")
     for c in tables["claims"]:
-        log.info("%s: holds %s, over seeds %s", c["id"], c["holds"], c["over_seeds"])
+        log.info("%s: holds %s, over seeds %s, after Holm %s", c["id"], c["holds"], c["over_seeds"],
+                 c["over_seeds_holm"])
 
 
 if "snakemake" in globals():
