@@ -7,11 +7,13 @@ import pytest
 from rerun.chunk import RrdReader
 
 from common.config import ConfigError, load_paper_config
+from common.relay import RelayCycle
 from common.robustness import committed_hash
 from common.tables import format_value, read_table
 from papers.cross import siso, sweep, task_cells, task_space
 from papers.cross.configs import SECTIONS, checked, configs_under
 from papers.cross.registry import CELLS, FAMILIES, OWN_RIG, OWN_RUN, PLANTS
+from papers.cross.relay_acceptance import accepted, quiet_floor
 
 
 @pytest.fixture(scope="module")
@@ -97,6 +99,30 @@ def test_a_variant_cannot_set_a_key_its_paper_does_not_have_nor_name_a_cell_that
     papers, own = configs_under({"cross": {"recipes": {"sweep_hold_samples": 1}}}, {}, cross)
     assert own["recipes"]["sweep_hold_samples"] == 1 and papers == {}
 
+
+def test_the_studys_acceptance_readings_of_a_relay_cycle():
+    """p2's rule wants twice the hysteresis; the noise-floor reading an amplitude above the quiet record's
+    half peak-to-peak (after the relay's transient share); both want three cycles and a finite Ku."""
+    quiet = np.r_[np.full(25, 9.0), np.zeros(70), [0.4, -0.2, 0.1, 0.0, -0.6]]  # the first quarter skipped
+    assert quiet_floor(quiet) == pytest.approx(0.5)
+    swing = RelayCycle(ku=2.0, tu_s=1.0, amplitude=1.2, cycles=30, hysteresis=1.0)
+    assert not accepted(swing, "hysteresis", 0.5) and accepted(swing, "noise_floor", 0.5)
+    assert not accepted(swing, "noise_floor", 1.2)  # no larger than the noise alone
+    assert not accepted(RelayCycle(2.0, 1.0, 5.0, 2, 1.0), "noise_floor", 0.5)  # two cycles are not three
+    assert accepted(RelayCycle(2.0, 1.0, 2.5, 3, 1.0), "hysteresis", 9.0)
+    with pytest.raises(ValueError):
+        accepted(swing, "twice", 0.5)
+
+
+def test_a_relay_that_never_switched_reports_its_cycles_not_an_amplitude(cross_results):
+    """On an axis where the relay never switched twice the cell says so (0 cycles) and has no amplitude:
+    a placeholder 0 would read as a measured swing."""
+    table = read_table(cross_results / "method_by_plant.csv")
+    rows = {(r["plant"], r["method"], r["metric"]): r["value"] for r in table}
+    silent = [k for k, v in rows.items() if k[2].startswith("relay_cycles_") and float(v) == 0]
+    assert ("p4_trunk", "p2_fuzzy_pid", "relay_cycles_z") in silent  # the trunk's z never switches
+    for plant, method, metric in silent:
+        assert (plant, method, f"relay_amplitude_{metric[-1]}_mm") not in rows
 
 def test_a_method_on_its_own_papers_plant_runs_that_papers_own_run(repo, cross_results):
     """Known answer: the cell of a paper's method on its own plant, at its config seed, is that paper's own

@@ -80,3 +80,4 @@ def test_a_sine_test_finds_the_phase_crossover_python_control_finds():
     assert found.detected
     assert found.ku == pytest.approx(gm, rel=0.01)
     assert found.tu_s == pytest.approx(2 * np.pi / wcg, rel=0.01)
+

@@ -104,7 +104,7 @@ def controller_on(method_name: str, plant: siso.SisoPlant, paper_cfgs: dict, cro
         ctl, notes = p1_controller(method, plant, cfg, cross["recipes"]["sweep_hold_samples"])
         return (OffsetFree(ctl) if method.offset_free else ctl), notes
     if method.paper == "p2_narx_fuzzy":
-        return p2_siso.controller(plant, cfg, cross["p2"])
+        return p2_siso.controller(plant, cfg, cross["p2"], cross["relay_acceptance"])
     return p3_controller(method, plant, cfg)
 
 

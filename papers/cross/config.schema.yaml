@@ -2,13 +2,15 @@ $schema: https://json-schema.org/draft/2020-12/schema
 title: cross (method-by-plant) config
 type: object
 additionalProperties: false
-required: [seeds, recipes, p2, staircase, task_staircase, task_space_draws, p4_on_arm, statistics, variants]
+required: [seeds, recipes, p2, staircase, task_staircase, relay_acceptance, task_space_draws, p4_on_arm, statistics,
+           variants]
 properties:
   seeds:
     type: array
     minItems: 2
     uniqueItems: true
     items: {type: integer, minimum: 0, maximum: 4294967295}  # numpy seeds: [0, 2^32)
+  relay_acceptance: {enum: [hysteresis, noise_floor]}
   task_space_draws: {enum: [shared, own]}
   statistics:
     type: object

@@ -34,6 +34,10 @@ task_staircase:           # the task both task-space plants run (assumption): ti
                           # the targets are held to be measured (100: p4's 0.2 Hz step, which p2's loop cannot settle in)
   preposition_holds: 2    # untimed holds of the first target before the timed ones (p4's paths.preposition_steps)
 
+relay_acceptance: hysteresis  # when p2's relay test on another plant than p2's arm has found a cycle: hysteresis,
+                          # p2's rule (three cycles, an amplitude at least twice the hysteresis); noise_floor: three
+                          # cycles and an amplitude above the output's on a quiet record at home (the variant
+                          # relay_acceptance_noise_floor). On p2's arm its own run keeps p2's rule
 task_space_draws: shared  # every task-space method's runs of a task on a plant and seed meet one noise stream, the
                           # one the plant's own paper names its run of the task (common random numbers); own: one
                           # per method (the study's design before; the variant task_space_own_draws)
@@ -65,6 +69,9 @@ variants:                 # one factor each, run through the cells it names at t
     changes: {cross: {task_space_draws: own}}  # between two methods on a plant is the draws'
     cells: [p2_fuzzy_pid@p2_tendon_arm, p4_hybrid_pi@p2_tendon_arm, do_nothing@p2_tendon_arm, p2_fuzzy_pid@p4_trunk,
             p4_hybrid_pi@p4_trunk, do_nothing@p4_trunk]
+  relay_acceptance_noise_floor:  # a relay cycle accepted where it stands above the quiet output's noise, not
+    changes: {cross: {relay_acceptance: noise_floor}}  # twice the hysteresis: p2's method on the three other plants
+    cells: [p2_fuzzy_pid@p1_slack_wire, p2_fuzzy_pid@p3_dc_motor, p2_fuzzy_pid@p4_trunk]
   sweep_hold_1:           # the low end of recipes.sweep_hold_samples: p1's sweep one command per motor sample
     changes: {cross: {recipes: {sweep_hold_samples: 1}}}
     cells: [p1_kmpc@p3_dc_motor, p1_nn@p3_dc_motor, p1_kmpc_offset_free@p3_dc_motor, p1_nn_offset_free@p3_dc_motor]

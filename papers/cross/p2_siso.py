@@ -20,7 +20,7 @@ import numpy as np
 
 from common.relay import relay_experiment
 from common.workflow import rng_for
-from papers.cross import siso
+from papers.cross import relay_acceptance, siso
 from papers.p2_narx_fuzzy.experiments import damped_pinv, gain_ranges, multisine, open_loop_record, train
 from papers.p2_narx_fuzzy.fuzzy import TaskSpacePID
 from papers.p2_narx_fuzzy.narx import static_gain
@@ -74,6 +74,12 @@ def home(plant: siso.SisoPlant, settle: int = 40):
     return q_home, p, float(y[0])
 
 
+def quiet_record(plant: siso.SisoPlant, samples: int) -> np.ndarray:
+    """The output at home with the relay off, ``samples`` samples on the relay's plant draw and stream."""
+    q_home, p, _ = home(plant)
+    return np.array([p.step(q_home)[0] for _ in range(samples)])
+
+
 def relay_cycle(plant: siso.SisoPlant, net, p2cfg: dict, scaling: dict):
     """The relay experiment on the plant at home, through the controller's damped inverse of the model's
     static gain there (p2's ``relay_cycles`` on one axis): its ``RelayCycle``."""
@@ -89,26 +95,25 @@ def relay_cycle(plant: siso.SisoPlant, net, p2cfg: dict, scaling: dict):
     return relay_experiment(step, y0, y0, d, eps, c["relay_samples"], plant.dt)
 
 
-def controller(plant: siso.SisoPlant, p2cfg: dict, scaling: dict):
+def controller(plant: siso.SisoPlant, p2cfg: dict, scaling: dict, acceptance: str):
     """p2's fuzzy-scheduled PID on one axis: ZTI's ranges from the relay's Ku, Tu; e normalised by the
     training record's output extent, de/dt by that extent per Tu; the input through the damped inverse
     of the model's static gain at the current input and measurement, clipped to the input range. Beside
-    it, what the relay measured (its cycles and its output's amplitude in per cent of the output range)."""
+    it, what the relay measured (its cycles, its output's amplitude where it switched, and the quiet
+    output's noise floor, in per cent of the output range); the cycle accepted by ``acceptance``
+    (``relay_acceptance.RULES``)."""
     c = p2cfg["control"]
     net = fit(plant, p2cfg, scaling)
     cycle = relay_cycle(plant, net, p2cfg, scaling)
     ku, tu = cycle.ku, cycle.tu_s
     span = plant.y_range[1] - plant.y_range[0]
-    measured = {
-        "relay_cycles": float(cycle.cycles),
-        "relay_output_amplitude_pct": 100.0 * cycle.amplitude / span,
-    }
-    if not (cycle.detected and np.isfinite(ku) and np.isfinite(tu)):
-        raise siso.IdentificationFailure(
-            "the relay found no ultimate cycle on the plant (fewer than three "
-            "cycles, or an output amplitude under twice its hysteresis)",
-            measured,
-        )
+    floor = relay_acceptance.quiet_floor(quiet_record(plant, c["relay_samples"]))
+    measured = {"relay_cycles": float(cycle.cycles), "relay_noise_floor_pct": 100.0 * floor / span}
+    if cycle.cycles:  # a relay that never switched twice measured no amplitude
+        measured["relay_output_amplitude_pct"] = 100.0 * cycle.amplitude / span
+    if not relay_acceptance.accepted(cycle, acceptance, floor):
+        why = relay_acceptance.REJECTED[acceptance]
+        raise siso.IdentificationFailure(f"the relay found no ultimate cycle on the plant ({why})", measured)
     kp, kd = gain_ranges(ku, tu)
     e_range = net.y_map.hi - net.y_map.lo
     q_home = home_input(plant)

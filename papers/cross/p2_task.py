@@ -23,6 +23,7 @@ from common.nn import FittedNet
 from common.relay import relay_experiment
 from common.workflow import rng_for
 from papers.cross import p2_siso, siso
+from papers.cross.relay_acceptance import REJECTED, accepted, quiet_floor
 from papers.cross.task_space import AtHome, TaskPlant
 from papers.p2_narx_fuzzy import experiments as p2
 from papers.p2_narx_fuzzy.fuzzy import TaskSpacePID
@@ -66,12 +67,14 @@ def home_input(plant: TaskPlant, cfg: dict) -> np.ndarray:
     return np.full(plant.inputs, cfg["excitation"]["centre_deg"])
 
 
-def ultimate(plant: TaskPlant, net, cfg: dict) -> tuple[np.ndarray, np.ndarray, dict]:
+def ultimate(plant: TaskPlant, net, cfg: dict, acceptance: str) -> tuple[np.ndarray, np.ndarray, dict]:
     """Ku, Tu (arrays of 3) by p2's common rule and what the relay measured per axis. On p2's arm p2's own
-    ``ultimate_gains``; on another plant the same experiment: per axis, the plant settled at home (40
-    samples), the relay's +-d on that axis mapped through the damped inverse of the model's Jacobian at
-    home, about the tip measured there (the Jacobian at the tip measured at home, as p2's ``relay_cycles``
-    takes it at home); the smallest Ku over the axes with a cycle, with its Tu."""
+    ``ultimate_gains`` (p2's acceptance); on another plant the same experiment: per axis, the plant settled
+    at home (40 samples), the relay's +-d on that axis mapped through the damped inverse of the model's
+    Jacobian at home, about the tip measured there (the Jacobian at the tip measured at home, as p2's
+    ``relay_cycles`` takes it at home), a cycle accepted by ``acceptance`` (``relay_acceptance.RULES``,
+    against the axis's quiet record on the same draw); the smallest Ku over the axes with a cycle, with its
+    Tu. Per axis: the relay's cycles, its output's amplitude where it switched, the quiet noise floor."""
     c = cfg["control"]
     if plant.paper == "p2_narx_fuzzy":
         ku, tu = p2.ultimate_gains(cfg, net)
@@ -79,8 +82,11 @@ def ultimate(plant: TaskPlant, net, cfg: dict) -> tuple[np.ndarray, np.ndarray, 
     q_home = home_input(plant, cfg)
     y_home = AtHome(plant.make(), q_home).reset(rng_for(cfg["seed"], "home"))
     Jp = p2.damped_pinv(static_gain(net, q_home, y_home), c["jacobian_damping"])
-    cycles = []
+    cycles, floors = [], []
     for axis in range(3):
+        quiet = AtHome(plant.make(), q_home)
+        quiet.reset(rng_for(cfg["seed"], f"relay_{plant.name}_{axis}"))
+        floors.append(quiet_floor([quiet.step(q_home)[axis] for _ in range(c["relay_samples"])]))
         p = AtHome(plant.make(), q_home)
         y0 = p.reset(rng_for(cfg["seed"], f"relay_{plant.name}_{axis}"))[axis]
 
@@ -89,15 +95,15 @@ def ultimate(plant: TaskPlant, net, cfg: dict) -> tuple[np.ndarray, np.ndarray, 
 
         cycles.append(relay_experiment(step, y0, y0, c["relay_amplitude_mm"], c["relay_hysteresis_mm"],
                                        c["relay_samples"], plant.dt))  # fmt: skip
-    measured = {f"relay_amplitude_{a}_mm": float(r.amplitude) for a, r in zip("xyz", cycles, strict=True)}
-    measured["relay_axes_with_cycle"] = float(sum(r.detected for r in cycles))
-    found = [i for i, r in enumerate(cycles) if r.detected and np.isfinite(r.ku) and np.isfinite(r.tu_s)]
+    found = [i for i, (r, f) in enumerate(zip(cycles, floors, strict=True)) if accepted(r, acceptance, f)]
+    measured = {"relay_axes_with_cycle": float(len(found))}
+    for a, r, f in zip("xyz", cycles, floors, strict=True):
+        measured |= {f"relay_cycles_{a}": float(r.cycles), f"relay_noise_floor_{a}_mm": f}
+        if r.cycles:  # a relay that never switched twice measured no amplitude
+            measured[f"relay_amplitude_{a}_mm"] = float(r.amplitude)
     if not found:
-        raise siso.IdentificationFailure(
-            "the relay found no ultimate cycle on any axis (fewer than three cycles, or an output amplitude "
-            "under twice its hysteresis)",
-            measured,
-        )
+        why = REJECTED[acceptance]
+        raise siso.IdentificationFailure(f"the relay found no ultimate cycle on any axis ({why})", measured)
     axis = min(found, key=lambda i: cycles[i].ku)
     ku, tu = cycles[axis].ku, cycles[axis].tu_s
     measured |= {"ultimate_gain": float(ku), "ultimate_period_s": float(tu)}
@@ -109,12 +115,12 @@ def controller(plant: TaskPlant, cfg: dict, net, ku_tu) -> TaskSpacePID:
     return p2.controller(cfg, net, None, "fuzzy", ku_tu)
 
 
-def identified(plant: TaskPlant, p2cfg: dict, models=None):
+def identified(plant: TaskPlant, p2cfg: dict, acceptance: str, models=None):
     """(the config read on the plant, the NARX network (``fit``), (Ku, Tu), what the identification
-    measured)."""
+    measured); a relay cycle accepted by ``acceptance``."""
     cfg = on_plant_cfg(plant, p2cfg)
     net = fit(plant, cfg, models)
-    ku, tu, measured = ultimate(plant, net, cfg)
+    ku, tu, measured = ultimate(plant, net, cfg, acceptance)
     return cfg, net, (ku, tu), measured
 
 

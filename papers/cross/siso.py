@@ -158,10 +158,15 @@ def staircase_stream(stairs: dict, method: str) -> str:
 def own_metrics(plant: SisoPlant, traj: Trajectory) -> dict[str, float]:
     """The plant's paper's metrics of its own task: p1 Table II's mean and std of |angle error| (the
     settled angle after each command against its reference), p3 Table II's rise, settling, overshoot and
-    RMSE (MATLAB stepinfo, the measured speed)."""
+    RMSE (MATLAB stepinfo, the measured speed), and beside them the settling time with the reference as
+    the final value (``settling_time_to_reference_s``, p3's reading ``stepinfo_yfinal_reference``: with
+    stepinfo's default, the last sample, the 2 % band sits wherever the last count falls, and the settling
+    time is a draw on it, about 0.5 s or 9.9 s)."""
     if plant.task == "cosine":
         return p1.error_stats(p1.tracking_errors(traj))
-    return p3.step_metrics(traj.t, traj.y[:, 0], traj.r[:, 0], plant.cfg["stepinfo"])
+    t, y, r, scfg = traj.t, traj.y[:, 0], traj.r[:, 0], plant.cfg["stepinfo"]
+    to_reference = p3.step_metrics(t, y, r, scfg, yfinal="reference")["settling_time_s"]
+    return p3.step_metrics(t, y, r, scfg) | {"settling_time_to_reference_s": to_reference}
 
 
 def staircase_metrics(plant: SisoPlant, traj: Trajectory, stairs: dict) -> dict[str, float]:

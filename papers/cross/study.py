@@ -186,6 +186,13 @@ DIAGNOSTICS = (
     "relay_amplitude_x_mm",
     "relay_amplitude_y_mm",
     "relay_amplitude_z_mm",
+    "relay_cycles_x",
+    "relay_cycles_y",
+    "relay_cycles_z",
+    "relay_noise_floor_pct",
+    "relay_noise_floor_x_mm",
+    "relay_noise_floor_y_mm",
+    "relay_noise_floor_z_mm",
 )
 
 

@@ -98,11 +98,11 @@ def tip_tracker_runs(plant: task_space.TaskPlant, ctl_for, start_for, targets: n
     return runs
 
 
-def p2_runs(plant: task_space.TaskPlant, p2cfg: dict, targets: np.ndarray, stairs: dict, draws: str,
-            models=None):  # fmt: skip
+def p2_runs(plant: task_space.TaskPlant, p2cfg: dict, cross: dict, targets: np.ndarray, models=None):
     """p2's NARX + fuzzy PID on ``plant``: (what the identification measured, {task: (run, metrics)}).
     ``models``: the directory of p2's own NARX network, read on p2's arm at p2's config seed."""
-    cfg, net, ku_tu, measured = p2_task.identified(plant, p2cfg, models)
+    stairs, draws = cross["task_staircase"], cross["task_space_draws"]
+    cfg, net, ku_tu, measured = p2_task.identified(plant, p2cfg, cross["relay_acceptance"], models)
     def controller():
         return p2_task.controller(plant, cfg, net, ku_tu)
 
@@ -184,7 +184,7 @@ def run_cell(method_name: str, plant_name: str, paper_cfgs: dict, cross: dict, s
         cfg = {**paper_cfgs[method.paper], "seed": plant.cfg["seed"]}  # its config at the plant's seed
         try:
             if method.paper == "p2_narx_fuzzy":
-                measured, runs = p2_runs(plant, cfg, targets, stairs, draws, models)
+                measured, runs = p2_runs(plant, cfg, cross, targets, models)
             else:
                 measured, runs = p4_runs(plant, cfg, cross, targets, models)
         except siso.IdentificationFailure as e:
