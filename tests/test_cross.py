@@ -208,6 +208,24 @@ def test_the_family_scores_are_normalised_by_doing_nothing_on_the_same_draw(cros
         assert 0 <= low <= p <= high <= 1, r
 
 
+
+def test_the_structure_tables_gain_is_the_paired_median_of_the_seed_sweep(cross_results):
+    """Each model x structure row's gain is the median over the seeds of static minus offset-free, as
+    the seed sweep has them (recomputed here from ``seed_sweep.csv``, rows where every seed has both)."""
+    swept = {(r["plant"], r["method"], r["metric"], int(r["seed"])): r["value"]
+             for r in read_table(cross_results / "seed_sweep.csv")}  # fmt: skip
+    checked = 0
+    for r in read_table(cross_results / "structure.csv"):
+        if r["seeds_without_value"] != "none":
+            continue
+        seeds = sorted(s for (p, m, q, s) in swept if (p, m, q) == (r["plant"], r["model"], r["metric"]))
+        static = [float(swept[r["plant"], r["model"], r["metric"], s]) for s in seeds]
+        corrected = [float(swept[r["plant"], f"{r['model']}_offset_free", r["metric"], s]) for s in seeds]
+        gain = float(np.median(np.subtract(static, corrected)))
+        assert float(r["gain_median"]) == pytest.approx(gain, rel=5e-3, abs=2e-3 * max(static)), r  # 4 digits
+        checked += 1
+    assert checked >= 10
+
 def test_every_cell_is_recorded_on_the_two_timelines_with_a_blueprint_or_says_why_it_has_no_run(
     cross_results,
 ):

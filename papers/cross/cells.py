@@ -102,7 +102,12 @@ def controller_on(method_name: str, plant: siso.SisoPlant, paper_cfgs: dict, cro
     cfg = {**paper_cfgs[method.paper], "seed": plant.cfg["seed"]}
     if method.paper == "p1_kmpc":
         ctl, notes = p1_controller(method, plant, cfg, cross["recipes"]["sweep_hold_samples"])
-        return (OffsetFree(ctl) if method.offset_free else ctl), notes
+        if not method.offset_free:
+            return ctl, notes
+        # the probe measured the inner inverse; behind the correction the command moves with the
+        # measurement by construction (one for one through the model's inverse), so it is not tabled
+        notes.pop("command_per_measured_output", None)
+        return OffsetFree(ctl), notes
     if method.paper == "p2_narx_fuzzy":
         return p2_siso.controller(plant, cfg, cross["p2"], cross["relay_acceptance"])
     return p3_controller(method, plant, cfg)

@@ -11,7 +11,8 @@ from papers.cross.configs import cell_configs
 from papers.cross.registry import CELLS
 
 #: the committed tables of the sweep, in results/cross/
-SEED_TABLES = ("seed_sweep", "seed_summary", "claims", "variants", "family_scores", "improvement")
+SEED_TABLES = ("seed_sweep", "seed_summary", "claims", "variants", "family_scores", "improvement",
+               "structure")
 
 #: the titles of the sweep's tables that only the sweep writes (the others': ``papers.cross.registry.TABLES``)
 SEED_TABLE_TITLES = {
@@ -20,6 +21,9 @@ SEED_TABLE_TITLES = {
     "interval",
     "improvement": "Each family's pairs of methods: the probability that X's normalised staircase error is "
     "below Y's over the family's plants and seeds, stratified bootstrap 95 % interval",
+    "structure": "Model x structure on the SISO plants: each of p1's models static and behind the "
+    "offset-free correction, and their paired difference (positive where the correction helps), medians "
+    "over the seeds with distribution-free 95 % intervals",
 }
 
 #: the rule scripts the sweep runs

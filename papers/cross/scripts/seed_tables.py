@@ -13,7 +13,7 @@ import yaml
 from common.robustness import HASH_LINE
 from common.tables import write_table
 from common.workflow import rule_logger
-from papers.cross import family_scores, study
+from papers.cross import family_scores, structure, study
 from papers.cross.registry import TABLES
 from papers.cross.sweep import SEED_TABLE_TITLES
 
@@ -35,6 +35,7 @@ def main(smk):
         "variants": study.variant_rows(cells, variants, claims, config_seeds),
         "family_scores": family_scores.score_rows(cells, smk.params.seeds, smk.params.statistics),
         "improvement": family_scores.improvement_rows(cells, smk.params.seeds, smk.params.statistics),
+        "structure": structure.structure_rows(cells, smk.params.seeds),
     }
     stamp = HASH_LINE.format(digest=smk.params.inputs_hash, command=smk.params.refresh)
     for name, rows in tables.items():
