@@ -48,7 +48,7 @@ p4_on_arm:                # p4's method on p2's arm, fitted with p4's sensors (p
 
 statistics:               # the sweep's family aggregates (papers.cross.family_scores, after rliable)
   bootstrap_resamples: 2000  # stratified bootstrap resamples per interval (rliable's examples: 2000 and more)
-  bootstrap_seed: 20211206   # the resamples' stream (each row's own, named by family and method)
+  bootstrap_seed: 20211206   # the resamples' stream: one per family, every method's interval on the same resamples
   failed_runs: do_nothing # a run without a staircase error scores as the plant left at rest (1); worst: as
                           # plus infinity (both interquartile means are tabled; this one sets the order and
                           # the probabilities of improvement)

@@ -30,6 +30,13 @@ FAMILY_SCORE = {"siso": "stairs_mean_abs_error_pct", "task_space": "stairs_tip_e
 FAILED_SCORE = {"do_nothing": 1.0, "worst": math.inf}
 
 
+def resample_stream(statistics: dict, family: str):
+    """The bootstrap's generator for one of a family's intervals: one stream per family, never per method or
+    pair, so every interval of the family resamples the same seeds in the same order (the methods ran on the
+    same plant draws and noise at a seed; their intervals keep that pairing)."""
+    return rng_for(statistics["bootstrap_seed"], f"bootstrap_{family}")
+
+
 def normalised_scores(cells: dict, family: str, seeds: list[int], failed_runs: str) -> tuple:
     """The family's scores: per plant an array (seeds x methods) of normalised staircase errors, the
     methods in their column order, and per method the runs without a score (``FAILED_SCORE`` in their
@@ -66,7 +73,7 @@ def score_rows(cells: dict, seeds: list[int], statistics: dict) -> list[dict]:
             row = {"family": family, "method": method, "score": FAMILY_SCORE[family]}
             for how, (tasks, _, _) in scored.items():
                 column = [t[:, j] for t in tasks]
-                rng = rng_for(statistics["bootstrap_seed"], f"iqm_{family}_{method}_{how}")
+                rng = resample_stream(statistics, family)
                 low, high = stratified_bootstrap(interquartile_mean, column, resamples, rng)
                 name = f"iqm_failed_as_{how}"
                 row |= {name: interquartile_mean(np.concatenate(column)), f"{name}_ci95_low": low,
@@ -92,7 +99,7 @@ def improvement_rows(cells: dict, seeds: list[int], statistics: dict) -> list[di
                     x_runs, y_runs = [t[:, i] for t in resampled], [t[:, j] for t in resampled]
                     return probability_of_improvement(x_runs, y_runs)
 
-                rng = rng_for(statistics["bootstrap_seed"], f"poi_{family}_{x}_{y}")
+                rng = resample_stream(statistics, family)
                 low, high = stratified_bootstrap(poi, tasks, statistics["bootstrap_resamples"], rng)
                 rows.append({"family": family, "x": x, "y": y, "p_x_below_y": poi(tasks), "ci95_low": low,
                              "ci95_high": high, "x_failed_runs": failed[x], "y_failed_runs": failed[y],
