@@ -329,3 +329,22 @@ def test_the_trunk_never_reaches_past_its_physical_bound_and_comes_within_reach_
     distance = tip_from_base({k: np.array([s[k] for s in states]) for k in ("tip_mm", "base_mm", "sway_mm")})
     limit = reach_bound(trunk.p).limit
     assert np.all(distance <= limit) and distance.max() > limit / 2
+
+
+def test_table1s_sl_and_mlp_of_one_size_start_from_the_same_weights():
+    """Common random numbers in Table 1: by default a size's SL and MLP trainings draw from one stream, and
+    both trainers draw W1 first (SL's first round keeps it; an MLP that does not learn keeps it too);
+    the reading ``own`` gives each algorithm its own stream."""
+    from common.workflow import rng_for
+    from papers.p4_bcm_hybrid.networks import train_mlp_momentum, train_separate_learning
+    from papers.p4_bcm_hybrid.training import initial_stream
+
+    cfg = load_paper_config("papers/p4_bcm_hybrid")
+    assert initial_stream(cfg, "NN2", "SL", 8) == initial_stream(cfg, "NN2", "MLP", 8)
+    own = {**cfg, "networks": {**cfg["networks"], "init_draws": "own"}}
+    assert initial_stream(own, "NN2", "SL", 8) != initial_stream(own, "NN2", "MLP", 8)
+    X, T = np.random.default_rng(0).uniform(size=(40, 3)), np.random.default_rng(1).uniform(size=(40, 3))
+    stream = initial_stream(cfg, "NN2", "SL", 8)
+    sl, _ = train_separate_learning(X, T, 8, rng_for(1, stream), iterations=1, keep="last")
+    mlp, _ = train_mlp_momentum(X, T, 8, rng_for(1, stream), learning_rate=0.0, momentum=0.0, epochs=1)
+    np.testing.assert_array_equal(sl.W1, mlp.W1)

@@ -63,7 +63,8 @@ properties:
     type: object
     additionalProperties: false
     required: [training_poses, posture_selection, hidden_min, hidden_max, hidden_step, sl_lambda, sl_output_change, sl_iterations,
-               sl_keep, mlp_learning_rate, mlp_momentum, mlp_epochs, mlp_budget_epochs, lm_hidden, lm_epochs]
+               sl_keep, mlp_learning_rate, mlp_momentum, mlp_epochs, mlp_budget_epochs, init_draws, lm_hidden,
+               lm_epochs]
     properties:
       training_poses: {enum: [rigid_bodies, pcc_of_lengths]}
       posture_selection: {enum: [network, nearest_network, nearest_previous]}
@@ -77,6 +78,7 @@ properties:
       mlp_momentum: {type: number, minimum: 0, exclusiveMaximum: 1}
       sl_keep: {enum: [best_validation, last]}
       mlp_epochs: {type: integer, minimum: 1, maximum: 10000}  # 10 x the default's 1000
+      init_draws: {enum: [shared, own]}
       mlp_budget_epochs: {type: integer, minimum: 1, maximum: 300000}  # 10 x the ablation's 30000
       lm_hidden: {type: integer, minimum: 1, maximum: 200}  # 10 x the default's 20
       lm_epochs: {type: integer, minimum: 1, maximum: 2000}  # 10 x the default's 200

@@ -46,6 +46,8 @@ networks:                            # Sec. III-B, V-A, Table 1
   mlp_learning_rate: 0.01            # Sec. V-A grid search
   mlp_momentum: 0.5
   mlp_epochs: 1000                   # Table 1's MLP budget (the paper gives times, 85-137 s, not epochs)
+  init_draws: shared                 # Table 1's SL and MLP at one size start from the same initial W1 (common
+                                     # random numbers); own: each algorithm from its own draw (a reading)
   mlp_budget_epochs: 30000           # ablation mlp_budget: the MLPs at Table 1's sizes with 30 times that
   lm_hidden: 20
   lm_epochs: 200

@@ -603,6 +603,16 @@ readings:
     why: 'The text does not say what the Delta in Delta Omega is taken between; the default reads it as the change of
       the network''s output from one training scenario to the next, in the order the factorial campaign applied them
       (the "neighborhood pose on the robot tip trajectory"). This reading drops the term, leaving lambda ||W2||^2 alone.'
+  - id: table1_own_init_draws
+    changes:
+      networks.init_draws: own
+    quote: The best performance (training and validation) with training duration for all three networks are given in
+      Table 1.
+    section: Sec. V-A, Table 1
+    why: 'The text does not say whether Table 1''s SL and MLP trainings of one size start from the same weights. The
+      default gives both the same initial W1 (common random numbers: the difference between an SL and an MLP row of one
+      size is the algorithms'', not their draws''); this reading draws each algorithm''s own, as the workflow did
+      before.'
   - id: p0_network
     changes:
       controller.p0_selection: network

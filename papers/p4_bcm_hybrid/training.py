@@ -51,6 +51,15 @@ def hidden_sizes(cfg: dict) -> range:
     return range(c["hidden_min"], c["hidden_max"] + 1, c["hidden_step"])
 
 
+def initial_stream(cfg: dict, name: str, algo: str, h: int) -> str:
+    """The random stream a Table 1 training at ``h`` hidden neurons draws its initial weights from. By
+    default (``networks.init_draws: shared``) one per network and size, both algorithms starting from the
+    same W1 (both draw it first), so an SL and an MLP row of one size differ by their training alone; its
+    name is the one the SL trainings always had, so the SL rows are what they were. ``own``: one per
+    algorithm as well (a reading)."""
+    return f"{name}_SL_{h}" if cfg["networks"]["init_draws"] == "shared" else f"{name}_{algo}_{h}"
+
+
 def table1_trainings(cfg: dict, train: dict, val: dict, name: str, algo: str, progress=None) -> list[dict]:
     """Table 1 for one network and one algorithm: a training at each hidden size (its own random stream,
     so any split of the 96 trainings into jobs gives the same rows), with its MSEs and its time.
@@ -60,7 +69,7 @@ def table1_trainings(cfg: dict, train: dict, val: dict, name: str, algo: str, pr
     sizes = hidden_sizes(cfg)
     rows = []
     for h in sizes:
-        rng = rng_for(cfg["seed"], f"{name}_{algo}_{h}")
+        rng = rng_for(cfg["seed"], initial_stream(cfg, name, algo, h))
         t0 = time.perf_counter()
         if algo == "SL":
             _, info = train_separate_learning(
