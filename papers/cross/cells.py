@@ -15,7 +15,8 @@ import numpy as np
 
 from common.finite import SolverFailure
 from common.simulate import Trajectory
-from papers.cross import p2_siso, simc, siso, task_cells
+from papers.cross import budgets, p2_siso, simc, siso, task_cells
+from papers.cross import tuning as tuning_rules
 from papers.cross.controllers import DoNothing, NameplateInverse, OffsetFree, rest_input
 from papers.cross.effort import effort_metrics
 from papers.cross.registry import METHODS, Method, family_of
@@ -25,19 +26,20 @@ from papers.p3_dc_motor import experiments as p3
 from papers.p3_dc_motor.predictors import fit_koopman, fit_tf, predictor_parts
 
 
-def p1_controller(method: Method, plant: siso.SisoPlant, p1cfg: dict, hold_samples: int):
+def p1_controller(method: Method, plant: siso.SisoPlant, p1cfg: dict, hold_samples: int, tuning: str):
     """p1's Method 1 (eq. 6 on p1's wire, ``NameplateInverse`` on a plant without its geometry), NN inverse
-    or K-MPC, identified from the sweep on ``plant`` (Secs. III, IV-C, IV-D)."""
+    or K-MPC, identified from the sweep on ``plant`` (Secs. III, IV-C, IV-D); on another plant the K-MPC's
+    weights by ``tuning`` (``tuning.TUNINGS``)."""
     if method.own_name == "method1":
         return (p1.method1(p1cfg) if plant.paper == method.paper else NameplateInverse(plant)), {}
     sweep = siso.sweep_record(plant, p1cfg, hold_samples)
     if method.own_name == "nn":
-        return NNInverse(p1.fit_nn(p1cfg, sweep)), {}
+        return NNInverse(p1.fit_nn(p1cfg, sweep)), excitation_notes(sweep["u"])
     model = p1.fit_model(p1cfg, sweep)
-    mpc = p1cfg["mpc"] if plant.paper == method.paper else {**p1cfg["mpc"], "input_range": plant.u_range}
+    mpc = p1cfg["mpc"] if plant.paper == method.paper else tuning_rules.p1_mpc(p1cfg, plant, tuning)
     cfg = {**p1cfg, "mpc": mpc}
     probe = p1.kmpc(cfg, model)  # its own solver, so the run's warm starts are not touched
-    notes = spectral(np.abs(model.eigenvalues).max()) | {
+    notes = spectral(np.abs(model.eigenvalues).max()) | excitation_notes(sweep["u"]) | {
         "command_per_measured_output": measurement_sensitivity(probe, plant)}  # fmt: skip
     return p1.kmpc(cfg, model), notes
 
@@ -61,20 +63,42 @@ def measurement_sensitivity(ctl, plant: siso.SisoPlant) -> float:
     return round(abs(above - below) / (2 * d) / unit, 6) * unit
 
 
-def p3_controller(method: Method, plant: siso.SisoPlant, p3cfg: dict):
-    """p3's Koopman_1-3 or TF model, fitted on the step record of ``plant``, in the MPC of eq. (4) with the
-    controller p3's Table II uses (MATLAB's defaults) and the plant's input and output bounds."""
-    record = siso.step_record(plant, p3cfg)
-    y, u = record.y[:, 0], record.u[:-1, 0]
+def p3_controller(method: Method, plant: siso.SisoPlant, p3cfg: dict, cross: dict, p2cfg: dict):
+    """p3's Koopman_1-3 or TF model, fitted on the step record of ``plant`` (or, with ``recipes
+    .step_excitation: multisine``, on p2's eq. (1) multi-sine scaled to the plant, as many samples), in the
+    MPC of eq. (4) with the controller p3's Table II uses (MATLAB's defaults) and the plant's input and
+    output bounds; on another plant its weights by ``cross["tuning"]`` (``tuning.TUNINGS``)."""
+    if cross["recipes"]["step_excitation"] == "multisine":
+        y, u = p2_siso.excitation_record(plant, p2cfg, p3cfg, cross["p2"])
+    else:
+        record = siso.step_record(plant, p3cfg)
+        y, u = record.y[:, 0], record.u[:-1, 0]
     name = method.own_name
     model = fit_tf(y, u, plant.dt) if name == "TF" else fit_koopman(y, u, p3cfg["predictors"][name])
-    mpc = p3cfg["mpc"]
-    if plant.paper != method.paper:
-        (u_lo, u_hi), (y_lo, y_hi) = plant.u_range, plant.y_range
-        mpc = {**mpc, "u_min_v": u_lo, "u_max_v": u_hi, "x_min_rpm": y_lo, "x_max_rpm": y_hi}
+    mpc = p3cfg["mpc"] if plant.paper == method.paper else tuning_rules.p3_mpc(p3cfg, plant, cross["tuning"])
     parts = predictor_parts(model)
     radius = np.abs(np.linalg.eigvals(parts[0])).max()
-    return p3.build_controller(mpc, mpc["paper_controller"], parts), spectral(radius)
+    notes = spectral(radius) | excitation_notes(u)
+    if name != "TF":
+        notes |= regressor_notes(model.lift(y[:-1, None]), u[:, None])
+    return p3.build_controller(mpc, mpc["paper_controller"], parts), notes
+
+
+def excitation_notes(u: np.ndarray) -> dict[str, float]:
+    """How many distinct input levels the identification record holds: 1 for p3's step, whose fit then
+    cannot tell the input's effect from a constant (the budget table flags it)."""
+    return {"identification_input_levels": float(len(np.unique(np.asarray(u, float))))}
+
+
+def regressor_notes(lifted: np.ndarray, u: np.ndarray) -> dict[str, float]:
+    """The rank of a Koopman fit's regressors [Psi(x_k) u_k] (p3 eq. 5's G) beside their count, and their
+    condition number with each column scaled to unit norm (units do not enter it): a rank below the count
+    or a condition near 1/eps leaves [A B] undetermined along some direction."""
+    regressors = np.hstack([lifted, u])
+    scaled = regressors / np.maximum(np.linalg.norm(regressors, axis=0), np.finfo(float).tiny)
+    return {"regressor_rank": float(np.linalg.matrix_rank(regressors)),
+            "regressor_columns": float(regressors.shape[1]),
+            "regressor_condition": float(np.linalg.cond(scaled))}  # fmt: skip
 
 
 def simc_controller(plant: siso.SisoPlant, p3cfg: dict):
@@ -87,7 +111,8 @@ def simc_controller(plant: siso.SisoPlant, p3cfg: dict):
     except simc.StepFitFailure as e:
         raise siso.IdentificationFailure(f"the step test gives no first-order model: {e}", {}) from e
     kc, tau_i = simc.simc_gains(model, plant.dt)
-    notes = {"fopdt_gain": model.gain, "fopdt_tau_s": model.tau_s, "fopdt_theta_s": model.theta_s,
+    notes = excitation_notes(record.u[:-1, 0])
+    notes |= {"fopdt_gain": model.gain, "fopdt_tau_s": model.tau_s, "fopdt_theta_s": model.theta_s,
              "pi_kc": kc, "pi_tau_i_s": tau_i}  # fmt: skip
     return simc.SimcPI(kc, tau_i, plant.dt, u_rest, plant.u_range), notes
 
@@ -101,7 +126,8 @@ def controller_on(method_name: str, plant: siso.SisoPlant, paper_cfgs: dict, cro
         return simc_controller(plant, {**paper_cfgs["p3_dc_motor"], "seed": plant.cfg["seed"]})
     cfg = {**paper_cfgs[method.paper], "seed": plant.cfg["seed"]}
     if method.paper == "p1_kmpc":
-        ctl, notes = p1_controller(method, plant, cfg, cross["recipes"]["sweep_hold_samples"])
+        hold = cross["recipes"]["sweep_hold_samples"]
+        ctl, notes = p1_controller(method, plant, cfg, hold, cross["tuning"])
         if not method.offset_free:
             return ctl, notes
         # the probe measured the inner inverse; behind the correction the command moves with the
@@ -110,7 +136,8 @@ def controller_on(method_name: str, plant: siso.SisoPlant, paper_cfgs: dict, cro
         return OffsetFree(ctl), notes
     if method.paper == "p2_narx_fuzzy":
         return p2_siso.controller(plant, cfg, cross["p2"], cross["relay_acceptance"])
-    return p3_controller(method, plant, cfg)
+    p2cfg = {**paper_cfgs["p2_narx_fuzzy"], "seed": plant.cfg["seed"]}  # eq. (1), where it replaces the step
+    return p3_controller(method, plant, cfg, cross, p2cfg)
 
 
 def run_cell(method_name: str, plant_name: str, paper_cfgs: dict, cross: dict, seed: int,
@@ -124,11 +151,13 @@ def run_cell(method_name: str, plant_name: str, paper_cfgs: dict, cross: dict, s
         return task_cells.run_cell(method_name, plant_name, paper_cfgs, cross, seed, models)
     plant = siso.build_plant(plant_name, paper_cfgs, seed)
     own = METHODS[method_name].own_name
+    budget = {"identification_samples": float(budgets.identification_samples(method_name, plant_name,
+                                                                             paper_cfgs, cross))}  # fmt: skip
     try:
         ctl, notes = controller_on(method_name, plant, paper_cfgs, cross)
     except (NoStableRidge, siso.IdentificationFailure) as e:
         measured = e.measured if isinstance(e, siso.IdentificationFailure) else {}
-        return {"metrics": measured, "runs": {}, "failure": f"identification: {e}"}
+        return {"metrics": budget | measured, "runs": {}, "failure": f"identification: {e}"}
     stairs = cross["staircase"]
     tasks = {plant.task: (siso.own_reference(plant), siso.task_stream(plant, own)),
              "staircase": (siso.staircase_reference(plant, stairs),
@@ -140,7 +169,7 @@ def run_cell(method_name: str, plant_name: str, paper_cfgs: dict, cross: dict, s
             runs[task] = siso.run_task(plant, ctl, reference, stream)
         except SolverFailure as e:  # the method's MPC has no input to send on this plant: the cell's result
             failures.append(f"{task}: {e}")
-    metrics = dict(notes)
+    metrics = budget | notes
     rest = rest_input(plant)
     if plant.task in runs:
         metrics |= siso.own_metrics(plant, runs[plant.task])

@@ -3,7 +3,7 @@ title: cross (method-by-plant) config
 type: object
 additionalProperties: false
 required: [seeds, recipes, p2, staircase, task_staircase, relay_acceptance, task_space_draws, p4_on_arm, statistics,
-           variants]
+           budgets, tuning, variants]
 properties:
   seeds:
     type: array
@@ -11,6 +11,17 @@ properties:
     uniqueItems: true
     items: {type: integer, minimum: 0, maximum: 4294967295}  # numpy seeds: [0, 2^32)
   relay_acceptance: {enum: [hysteresis, noise_floor]}
+  tuning: {enum: [paper_weights, range_scaled]}
+  budgets:
+    type: object
+    additionalProperties: false
+    required: [siso]
+    properties:
+      siso:
+        type: array
+        minItems: 5
+        uniqueItems: true
+        items: {type: integer, minimum: 1}
   task_space_draws: {enum: [shared, own]}
   statistics:
     type: object
@@ -23,8 +34,9 @@ properties:
   recipes:
     type: object
     additionalProperties: false
-    required: [sweep_hold_samples]
+    required: [step_excitation, sweep_hold_samples]
     properties:
+      step_excitation: {enum: [step, multisine]}
       sweep_hold_samples: {type: integer, minimum: 1}
   p2:
     type: object

@@ -6,6 +6,8 @@
 seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]  # the sweep runs every cell at each (its plant's paper's seed among them)
 
 recipes:
+  step_excitation: step   # what p3's models identify on: p3's full-input step (one input level); multisine: p2's
+                          # eq. (1) over the plant's input range, as many samples (the variant step_recipe_multisine)
   sweep_hold_samples: 5   # p1's eq. (29) sweep on a plant with dynamics: samples each command is held before
                           # the output is read ("when the manipulator's deformation is stable, the data is
                           # collected", p1 Sec. IV-D); the motor settles in about 0.5 s (assumption, 1..10)
@@ -38,6 +40,9 @@ relay_acceptance: hysteresis  # when p2's relay test on another plant than p2's 
                           # p2's rule (three cycles, an amplitude at least twice the hysteresis); noise_floor: three
                           # cycles and an amplitude above the output's on a quiet record at home (the variant
                           # relay_acceptance_noise_floor). On p2's arm its own run keeps p2's rule
+tuning: paper_weights     # a transferred MPC's weights (papers.cross.tuning): as its paper set them on its rig; range_scaled:
+                          # Bryson's rule relative to the paper's rig (each weight over the square of the plant's range
+                          # over the paper's), the variant tuning_range_scaled
 task_space_draws: shared  # every task-space method's runs of a task on a plant and seed meet one noise stream, the
                           # one the plant's own paper names its run of the task (common random numbers); own: one
                           # per method (the study's design before; the variant task_space_own_draws)
@@ -52,6 +57,11 @@ statistics:               # the sweep's family aggregates (papers.cross.family_s
   failed_runs: do_nothing # a run without a staircase error scores as the plant left at rest (1); worst: as
                           # plus infinity (both interquartile means are tabled; this one sets the order and
                           # the probabilities of improvement)
+
+budgets:                  # the identification budget grid (papers.cross.budgets): samples a method's recipe collects
+  siso: [100, 274, 748, 2046, 5600]  # on the plant; five, log spaced, from the family's smallest paper's budget (p3's
+                          # step, 100 samples) to its largest (p2's two multi-sine records of 2800); every method
+                          # that identifies runs at each on both plants at the study's seeds (budget_curve.md)
 
 variants:                 # one factor each, run through the cells it names at their config seeds (variants.md):
                           # every cell a claim compares under it, so each row sets like beside like
@@ -72,6 +82,15 @@ variants:                 # one factor each, run through the cells it names at t
   relay_acceptance_noise_floor:  # a relay cycle accepted where it stands above the quiet output's noise, not
     changes: {cross: {relay_acceptance: noise_floor}}  # twice the hysteresis: p2's method on the three other plants
     cells: [p2_fuzzy_pid@p1_slack_wire, p2_fuzzy_pid@p3_dc_motor, p2_fuzzy_pid@p4_trunk]
+  tuning_range_scaled:    # every transferred MPC's weights scaled by the plant's ranges over its paper's (Bryson's rule
+    changes: {cross: {tuning: range_scaled}}  # relative to the paper's rig), not the paper's weights as they are
+    cells: [p1_kmpc@p3_dc_motor, p1_kmpc_offset_free@p3_dc_motor, p3_koopman_1@p1_slack_wire, p3_koopman_2@p1_slack_wire,
+            p3_koopman_3@p1_slack_wire, p3_tf@p1_slack_wire, p1_kmpc@p1_slack_wire, p3_koopman_1@p3_dc_motor,
+            p3_tf@p3_dc_motor]
+  step_recipe_multisine:  # p3's models identified on the plant's scaled excitation (p2's eq. 1 over the input range,
+    changes: {cross: {recipes: {step_excitation: multisine}}}  # 100 samples) in place of the one-level step
+    cells: [p3_koopman_1@p1_slack_wire, p3_koopman_2@p1_slack_wire, p3_koopman_3@p1_slack_wire, p3_tf@p1_slack_wire,
+            p3_koopman_1@p3_dc_motor, p3_koopman_2@p3_dc_motor, p3_koopman_3@p3_dc_motor, p3_tf@p3_dc_motor]
   sweep_hold_1:           # the low end of recipes.sweep_hold_samples: p1's sweep one command per motor sample
     changes: {cross: {recipes: {sweep_hold_samples: 1}}}
     cells: [p1_kmpc@p3_dc_motor, p1_nn@p3_dc_motor, p1_kmpc_offset_free@p3_dc_motor, p1_nn_offset_free@p3_dc_motor]

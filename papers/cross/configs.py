@@ -24,6 +24,8 @@ def cell_configs(method: str, plant: str, paper_cfgs: dict) -> dict:
     paper -> its whole config), only the sections a cell reads: a change anywhere else reruns no cell."""
     m = METHODS[method]
     papers = {m.paper, RECIPE_PAPER.get(m.recipe, ""), PLANTS[plant]} - {""}  # a baseline has no paper
+    if m.paper == "p3_dc_motor":  # recipes.step_excitation: multisine replaces the step by p2's eq. (1)
+        papers.add("p2_narx_fuzzy")
     return {p: sections(paper_cfgs[p], *SECTIONS[p]) for p in sorted(papers)}
 
 

@@ -24,6 +24,7 @@ from papers.cross import relay_acceptance, siso
 from papers.p2_narx_fuzzy.experiments import damped_pinv, gain_ranges, multisine, open_loop_record, train
 from papers.p2_narx_fuzzy.fuzzy import TaskSpacePID
 from papers.p2_narx_fuzzy.narx import static_gain
+from papers.p3_dc_motor import experiments as p3
 
 
 def excitation_cfg(plant, p2cfg: dict, band_scaled: bool) -> dict:
@@ -48,6 +49,17 @@ def collect(plant: siso.SisoPlant, p2cfg: dict, scaling: dict, record: str) -> d
     }
     q, _, _ = multisine(cfg, rng_for(plant.cfg["seed"], f"excitation_{record}"), inputs=1)
     return open_loop_record(plant.make(), q, rng_for(plant.cfg["seed"], f"camera_{record}"))
+
+
+def excitation_record(plant: siso.SisoPlant, p2cfg: dict, p3cfg: dict, scaling: dict):
+    """The plant's scaled excitation in place of p3's step (``recipes.step_excitation: multisine``): eq.
+    (1)'s multi-sine over the input range (``collect``'s training record) with as many samples as p3's
+    step record, as p3's fits read a record: the outputs y (m + 1) and the inputs u (m), u[k] moving y[k]
+    to y[k + 1]."""
+    n = p3.n_samples(p3cfg["collect"]["duration_s"], p3cfg["plant"]["sample_time_s"])
+    record = collect(plant, {**p2cfg, "excitation": {**p2cfg["excitation"], "samples": n + 1}}, scaling,
+                     "training")  # fmt: skip
+    return record["x"][:, 0], record["q"][1:, 0]
 
 
 def fit(plant: siso.SisoPlant, p2cfg: dict, scaling: dict):

@@ -14,6 +14,10 @@ from papers.cross.registry import CELLS
 SEED_TABLES = ("seed_sweep", "seed_summary", "claims", "variants", "family_scores", "improvement",
                "structure")
 
+#: the budget curve's table and its figure per family (``papers.cross.budgets``, rule ``cross_budget_tables``)
+BUDGET_TABLE = "budget_curve"
+BUDGET_FIGURES = {"siso": "figures/budget_curve_siso"}
+
 #: the titles of the sweep's tables that only the sweep writes (the others': ``papers.cross.registry.TABLES``)
 SEED_TABLE_TITLES = {
     "family_scores": "Each family's methods over its plants and seeds: interquartile mean of the staircase "
@@ -21,13 +25,17 @@ SEED_TABLE_TITLES = {
     "interval",
     "improvement": "Each family's pairs of methods: the probability that X's normalised staircase error is "
     "below Y's over the family's plants and seeds, stratified bootstrap 95 % interval",
+    "budget_curve": "Each method that identifies, on each plant of its family, at each identification budget "
+    "of the grid: the samples its recipe collected and the staircase error normalised by doing nothing (0 "
+    "perfect, 1 no better than rest), median over the seeds with a distribution-free 95 % interval",
     "structure": "Model x structure on the SISO plants: each of p1's models static and behind the "
     "offset-free correction, and their paired difference (positive where the correction helps), medians "
     "over the seeds with distribution-free 95 % intervals",
 }
 
 #: the rule scripts the sweep runs
-SCRIPTS = ("papers/cross/scripts/cell.py", "papers/cross/scripts/seed_tables.py")
+SCRIPTS = ("papers/cross/scripts/cell.py", "papers/cross/scripts/seed_tables.py",
+           "papers/cross/scripts/budget_tables.py")
 
 #: the command that rebuilds the sweep and the report that shows it
 REFRESH_COMMAND = "bash run.sh sweep cross"
@@ -40,7 +48,8 @@ REBUILT_BY_TEST = False
 
 def sweep_outputs() -> list[str]:
     """Every file the sweep writes under results/ that is committed (the seed cells' JSON is not)."""
-    return [f"results/cross/{t}.{e}" for t in SEED_TABLES for e in ("csv", "md")]
+    tables = [f"results/cross/{t}.{e}" for t in (*SEED_TABLES, BUDGET_TABLE) for e in ("csv", "md")]
+    return tables + [f"results/cross/{f}.{e}" for f in BUDGET_FIGURES.values() for e in ("png", "pdf")]
 
 
 def sweep_hash(paper_cfgs: dict, cross_cfg: dict) -> str:

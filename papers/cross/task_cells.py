@@ -12,7 +12,7 @@ import numpy as np
 
 from common.simulate import Trajectory
 from common.workflow import rng_for
-from papers.cross import p2_task, p4_arm, p4_task, siso, task_space
+from papers.cross import budgets, p2_task, p4_arm, p4_task, siso, task_space
 from papers.cross.controllers import DoNothing
 from papers.cross.effort import effort_metrics
 from papers.cross.registry import METHODS
@@ -177,6 +177,8 @@ def run_cell(method_name: str, plant_name: str, paper_cfgs: dict, cross: dict, s
     stairs = cross["task_staircase"]
     targets = task_space.staircase_targets(plant, stairs)
     method, draws = METHODS[method_name], cross["task_space_draws"]
+    budget = {"identification_samples": float(budgets.identification_samples(method_name, plant_name,
+                                                                             paper_cfgs, cross))}  # fmt: skip
     measured = {}
     if method.recipe == "none":
         runs = do_nothing_runs(plant, targets, stairs, draws)
@@ -188,8 +190,8 @@ def run_cell(method_name: str, plant_name: str, paper_cfgs: dict, cross: dict, s
             else:
                 measured, runs = p4_runs(plant, cfg, cross, targets, models)
         except siso.IdentificationFailure as e:
-            return {"metrics": e.measured, "runs": {}, "failure": f"identification: {e}"}
-    metrics, rest = dict(measured), rest_input(plant)
+            return {"metrics": budget | e.measured, "runs": {}, "failure": f"identification: {e}"}
+    metrics, rest = budget | measured, rest_input(plant)
     for task, (traj, m) in runs.items():
         metrics |= m | effort_metrics(traj.u, plant.u_range, rest, "stairs_" if task == "staircase" else "")
     return {"metrics": metrics, "runs": {task: traj for task, (traj, _) in runs.items()}, "failure": ""}

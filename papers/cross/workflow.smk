@@ -5,6 +5,7 @@
 # committed with the hash of its inputs (papers/cross/sweep.py) and read by the report.
 import functools as _functools
 
+import papers.cross.budgets as cross_budgets
 import papers.cross.registry as cross
 import papers.cross.sweep as cross_sweep
 from papers.cross.configs import cell_configs, checked as _checked_variants, own_models, variant_cell_configs
@@ -16,7 +17,9 @@ CROSS_VARIANT_CELLS = [f"{v}/{c}" for v, spec in CROSS_VARIANTS.items() for c in
 CROSS_CONFIG_SEEDS = {plant: CFG[paper]["seed"] for plant, paper in cross.PLANTS.items()}
 # what a cell reads of the study's config: all but the variants (adding one reruns only its own cells) and the
 # statistics over the cells (the sweep's tables read them)
-CROSS_CELL_CFG = {k: v for k, v in CROSS_CFG.items() if k not in ("variants", "statistics")}
+# and the budget grid (a budget cell's rule sets its recipe's length)
+CROSS_CELL_CFG = {k: v for k, v in CROSS_CFG.items() if k not in ("variants", "statistics", "budgets")}
+CROSS_BUDGET_CELLS = cross_budgets.budget_cells(CROSS_CFG["budgets"])
 cross_sweep_hash = _functools.cache(lambda: cross_sweep.sweep_hash(CFG, CROSS_CFG))  # asked for when needed
 
 
@@ -110,9 +113,62 @@ rule cross_seed_tables:
         "scripts/seed_tables.py"
 
 
+rule cross_budget_cell:
+    input:
+        code=rule_code("papers/cross/scripts/cell.py"),
+    output:
+        cell=f"{CR}/budgets/{{budget}}/{{method}}@{{plant}}.json",
+    wildcard_constraints:
+        budget=r"\d+",
+        method="|".join(cross.METHODS),
+        plant="|".join(cross.PLANTS),
+    params:
+        paper_cfgs=lambda wc: cross_budgets.at_budget(wc.method, wc.plant, cell_configs(wc.method, wc.plant, CFG),
+                                                      CROSS_CELL_CFG, int(wc.budget)),
+        cross=CROSS_CELL_CFG,
+        seeds=CROSS_CFG["seeds"],
+    log:
+        f"{CR}/logs/budget_{{budget}}_{{method}}@{{plant}}.log",
+    benchmark:
+        f"{CR}/benchmarks/budget_{{budget}}_{{method}}@{{plant}}.tsv"
+    conda:
+        "../../environment.yml"
+    script:
+        "scripts/cell.py"
+
+
+rule cross_budget_tables:
+    input:
+        cells=expand(f"{CR}/budgets/{{bc}}.json", bc=CROSS_BUDGET_CELLS),
+        rest=expand(f"{CR}/seeds/do_nothing@{{plant}}.json",  # the normaliser, on the same draws
+                    plant=[p for family in CROSS_CFG["budgets"] for p in cross.FAMILIES[family]["plants"]]),
+        code=rule_code("papers/cross/scripts/budget_tables.py"),
+    output:
+        table=f"{CR}/{cross_sweep.BUDGET_TABLE}.csv",
+        table_md=f"{CR}/{cross_sweep.BUDGET_TABLE}.md",
+        **{f"figure_{family}": f"{CR}/{stem}.png" for family, stem in cross_sweep.BUDGET_FIGURES.items()},
+        **{f"figure_{family}_pdf": f"{CR}/{stem}.pdf" for family, stem in cross_sweep.BUDGET_FIGURES.items()},
+    params:
+        budget_cells=CROSS_BUDGET_CELLS,
+        budgets=CROSS_CFG["budgets"],
+        seeds=CROSS_CFG["seeds"],
+        statistics=CROSS_CFG["statistics"],
+        inputs_hash=lambda wildcards: cross_sweep_hash(),
+        refresh=cross_sweep.REFRESH_COMMAND,
+    log:
+        f"{CR}/logs/budget_tables.log",
+    benchmark:
+        f"{CR}/benchmarks/budget_tables.tsv"
+    conda:
+        "../../environment.yml"
+    script:
+        "scripts/budget_tables.py"
+
+
 rule cross_sweep:
     input:
         rules.cross_seed_tables.output,
+        rules.cross_budget_tables.output,
 
 
 rule cross_variant_cell:

@@ -8,18 +8,9 @@ import numpy as np
 from common.plotting import draw_figures, new_figure, save_figure
 from common.simulate import Trajectory
 from common.workflow import rule_logger
-from papers.cross.registry import FAMILIES, METHODS
+from papers.cross.palette import COLORS
+from papers.cross.registry import FAMILIES
 
-#: one hue per method (matplotlib's tab20 pairs: a method behind the offset-free correction in the light
-#: shade of its own method's hue), the do-nothing baseline black
-_HUES = ("p1_kmpc", "p1_nn", "p1_method1", "p3_koopman_1", "p3_koopman_2", "p3_koopman_3", "p3_tf",
-         "p2_fuzzy_pid", "p4_hybrid_pi")  # fmt: skip
-COLORS = ({m: f"tab:{c}" for m, c in zip(_HUES, ("blue", "orange", "green", "red", "purple", "brown", "pink",
-                                                   "olive", "cyan"), strict=True)}
-          | {f"{m}_offset_free": c for m, c in (("p1_kmpc", "#aec7e8"), ("p1_nn", "#ffbb78"),
-                                               ("p1_method1", "#98df8a"))}
-          | {"do_nothing": "black", "simc_pi": "tab:gray"})  # fmt: skip
-assert set(COLORS) == set(METHODS), "every method of the study needs its colour"
 TASKS = {"p1_slack_wire": "p1 eq. (30) cosine", "p3_dc_motor": "p3 Sec. IV, 50 RPM step"}
 UNITS = {"p1_slack_wire": ("command", "bending angle [rad]"), "p3_dc_motor": ("time [s]", "speed [RPM]")}
 
