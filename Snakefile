@@ -48,6 +48,9 @@ from papers.robustness_registry import robustness_outputs as _robustness_outputs
 from papers.robustness_registry import sweep_hash_function as _sweep_hash_function
 from papers.robustness_registry import readings_outputs as _readings_outputs, sweep_outputs as _sweep_outputs
 from papers.robustness_registry import row_chunks as _row_chunks, sweep_seeds as _sweep_seeds
+from papers.robustness_registry import consistency_outputs as _consistency_outputs
+from papers.robustness_registry import consistency_row_files as _consistency_row_files
+from papers.robustness_registry import consistency_samples as _consistency_samples
 
 _PUBLISHED = {p: _yaml.safe_load(open(f"papers/{p}/published.yaml")) for p in ROBUSTNESS}
 VARIANTS = {p: _variants(_PUBLISHED[p]["assumptions"]) for p in ROBUSTNESS}
@@ -218,3 +221,37 @@ for _paper, _spec in ROBUSTNESS.items():
             "environment.yml"
         script:
             "scripts/robustness.py"
+
+    # the plants the paper's own numbers allow (docs/ARCHITECTURE.md, "Consistency"): a paper whose
+    # published.yaml declares a `consistency:` block; its samples are rows of the sweep's chunks
+    if _consistency_outputs(_paper):
+        if CFG[_paper]["seed"] not in _sweep_seeds(_paper):
+            raise ValueError(f"{_paper}: the consistency analysis' default plant is the seed row at the config seed "
+                             f"{CFG[_paper]['seed']}, which is not among the sweep's seeds")
+
+        rule:
+            name:
+                f"{_paper}_consistency"
+            input:
+                samples=_consistency_row_files(_paper),
+                default=f"results/{_paper}/runs/seeds/seed_{CFG[_paper]['seed']}.json",
+                published=f"papers/{_paper}/published.yaml",
+                code=rule_code("scripts/consistency.py"),
+            output:
+                table=_consistency_outputs(_paper)[0],
+                table_md=_consistency_outputs(_paper)[1],
+                png=_consistency_outputs(_paper)[2],
+                pdf=_consistency_outputs(_paper)[3],
+            params:
+                samples=_consistency_samples(_paper),
+                inputs_hash=lambda wildcards, p=_paper: sweep_hash_of(p),
+                refresh=REFRESH_COMMAND,
+                title=f"{_paper}: the plants its own numbers allow: calibration rows met, held-out rows and claims "
+                "on the consistent plants, on all samples and at the default plant",
+                figure_title=f"{_paper}: consistent plants (the closest tenth) against the priors, and the held-out rows",
+            log:
+                f"results/{_paper}/logs/consistency.log",
+            conda:
+                "environment.yml"
+            script:
+                "scripts/consistency.py"

@@ -53,9 +53,24 @@ def figure_links(results_dir: Path, figures: list[str]) -> list[str]:
     return ["Figures: " + ", ".join(links), ""]
 
 
+def consistency_lines(name: str, consistency: dict) -> list[str]:
+    """The consistency analysis' sentence (``common.consistency``), none where the paper has none."""
+    if not consistency:
+        return []
+    counts = consistency[("samples", "run, with a run diverged or failed, consistent")]
+    return [f"Consistency analysis ([{name}/consistency.md]({name}/consistency.md)): the declared "
+            f"assumptions drawn jointly, {counts['all_samples']}; consistent plants: "
+            f"{counts['consistent_band']} with every calibration row within the same-order band, "
+            f"{counts['consistent_closest']} nearest the calibration rows. *Consistent plants*: how often a "
+            "claim holds on the nearest ones, k of n with the exact 95 % interval; a held-out row's "
+            "*consistent plant reproduces* says whether any consistent plant reproduces it (no: the miss is "
+            "the method's or the reading's, not the plant's).", ""]  # fmt: skip
+
+
 def paper_section(name: str, title: str, results_dir: Path, readme: str, figures: list[str],
                   sweep_hash: str, sweep_refresh: str) -> str:  # fmt: skip
     rows = read_table(results_dir / "comparison.csv")
+    consistency = {(r["part"], r["item"]): r for r in _read_if(results_dir / "consistency.csv")}
     counts = summary(rows)
     checks = sum(counts.values())
     lines = [f"## {name}: {title}", ""]
@@ -65,6 +80,7 @@ def paper_section(name: str, title: str, results_dir: Path, readme: str, figures
         f"Why each row that is not reproduced differs: [{readme}]({readme})."
     )
     lines += ["", sweep_status(results_dir / "robustness_claims.md", sweep_hash, sweep_refresh), ""]
+    lines += consistency_lines(name, consistency)
     claims_path = results_dir / "claims.csv"
     readings = _read_if(results_dir / "readings.csv")
     if claims_path.exists():
@@ -79,12 +95,16 @@ def paper_section(name: str, title: str, results_dir: Path, readme: str, figures
                   "margin (positive where it holds) over the seed sweep, its median and distribution-free "
                   "95 % interval (a seed where a run it reads diverged or failed counts as minus infinity); "
                   "*held at*: k of n seeds with the exact 95 % interval.", ""]  # fmt: skip
+        on_consistent = ["consistent plants"] if consistency else []
         lines.append(
             markdown_table(
-                ["claim", "holds", "over seeds", "held at", "margin over seeds", "robustness", "text"],
-                [[c["id"], _held(c), *_over_seeds(robustness.get(c["id"])), c["text"]] for c in claims],
+                ["claim", "holds", "over seeds", "held at", "margin over seeds", "robustness", *on_consistent,
+                 "text"],
+                [[c["id"], _held(c), *_over_seeds(robustness.get(c["id"])),
+                  *([consistency[("claim", c["id"])]["consistent_closest"]] if consistency else []),
+                  c["text"]] for c in claims],
             )
-        )
+        )  # fmt: skip
     if readings:
         names = [k for k in readings[0] if k not in ("row", "published", "discriminates")]
         claim_rows = [r for r in readings if r["row"].startswith("claim ")]
@@ -101,8 +121,16 @@ def paper_section(name: str, title: str, results_dir: Path, readme: str, figures
         "verdict; *no* marks a row that does not tell the readings apart (it may test a setting, "
         "not the method); blank: the seed row does not carry it.\n"
     )
-    cells = [[*(r[c] for c in cols), discriminates.get(r["id"], ""), r.get("note", "")] for r in judged]
-    lines.append(markdown_table([*cols, "discriminates", "note"], cells))
+    def reproducible(row_id: str) -> list[str]:  # the consistency column, where the paper has the analysis
+        if not consistency:
+            return []
+        held = consistency.get(("held-out row", row_id))
+        return [held["any_consistent_reproduces"] if held else "calibrates"]
+
+    cells = [[*(r[c] for c in cols), discriminates.get(r["id"], ""), *reproducible(r["id"]),
+              r.get("note", "")] for r in judged]  # fmt: skip
+    extra = ["consistent plant reproduces"] if consistency else []
+    lines.append(markdown_table([*cols, "discriminates", *extra, "note"], cells))
     n_settings = len(rows) - len(judged)
     lines += [f"The {n_settings} settings the paper states and we use as given are listed in "
               f"[{name}/comparison.md]({name}/comparison.md).", ""]  # fmt: skip

@@ -50,6 +50,8 @@ SWEPT = {
 
 #: the shared scripts every paper's sweep runs through (pN_rows_<k>, pN_seeds, pN_robustness, pN_readings)
 SWEEP_SCRIPTS = ("scripts/rows.py", "scripts/seeds.py", "scripts/robustness.py", "scripts/readings.py")
+#: and, for a paper whose published.yaml declares a ``consistency:`` block, its consistency analysis
+CONSISTENCY_SCRIPT = "scripts/consistency.py"
 
 #: the one command that regenerates the committed sweeps and the report that shows them
 REFRESH_COMMAND = "bash run.sh robustness"
@@ -91,10 +93,49 @@ def readings_outputs(paper: str) -> list[str]:
             + [f"{r}/readings_over_seeds.{e}" for e in ("csv", "md")])  # fmt: skip
 
 
+def consistency_spec(paper: str) -> dict | None:
+    """The ``consistency:`` block of the paper's published.yaml, None where it declares none."""
+    import yaml
+
+    with open(f"papers/{paper}/published.yaml") as f:
+        return yaml.safe_load(f).get("consistency")
+
+
+def consistency_samples(paper: str) -> list[dict]:
+    """The paper's consistency samples (``common.consistency.design`` of its assumptions and block), none
+    where it declares no block."""
+    import yaml
+
+    from common.consistency import design
+
+    spec = consistency_spec(paper)
+    if spec is None:
+        return []
+    with open(f"papers/{paper}/published.yaml") as f:
+        assumptions = yaml.safe_load(f)["assumptions"]
+    return design(assumptions, spec["samples"], spec["design_seed"])
+
+
+def consistency_row_files(paper: str) -> list[str]:
+    """The JSON file of each consistency sample's seed row (not committed)."""
+    return [f"results/consistency/{paper}/sample_{i}.json" for i in range(len(consistency_samples(paper)))]
+
+
+def consistency_outputs(paper: str) -> list[str]:
+    """The files rule pN_consistency writes (committed): consistency.csv/.md and its figure's PNG and PDF;
+    none where the paper declares no block."""
+    if consistency_spec(paper) is None:
+        return []
+    r = f"results/{paper}"
+    tables = [f"{r}/consistency.{e}" for e in ("csv", "md")]
+    return tables + [f"{r}/figures/consistency.{e}" for e in ("png", "pdf")]
+
+
 def sweep_rows(paper: str, variants: dict, readings: dict, seed_readings, seed: int) -> list[dict]:
     """Every row of a paper's sweep, in the order its jobs compute them: the seed row at each sweep seed,
     each variant (``common.robustness.variants``) and each reading (``common.readings.reading_variants``)
-    at the config ``seed``, each reading of ``seed_readings`` at each sweep seed. Per row: the JSON file
+    at the config ``seed``, each reading of ``seed_readings`` at each sweep seed, then each consistency
+    sample (``consistency_samples``) at its own seed. Per row: the JSON file
     the sweep's tables read (``output``), a label for the log, its seed, its overlay of dotted config keys
     (``changes``) and the fields its JSON carries beside the seed row's (``extra``: an overlay row's name as
     ``variant`` and its declaration)."""
@@ -112,6 +153,10 @@ def sweep_rows(paper: str, variants: dict, readings: dict, seed_readings, seed: 
              for n, r in readings.items()]  # fmt: skip
     rows += [overlay(f"results/readings/{paper}/seeds/{n}/seed_{s}.json", "reading", n, readings[n], s)
              for n in seed_readings for s in seeds]  # fmt: skip
+    rows += [{"output": out, "label": f"consistency sample {i}", "seed": s["seed"], "changes": s["changes"],
+              "extra": {"sample": i}}
+             for i, (s, out) in enumerate(zip(consistency_samples(paper), consistency_row_files(paper),
+                                              strict=True))]  # fmt: skip
     return rows
 
 
@@ -125,7 +170,7 @@ def row_chunks(paper: str, variants: dict, readings: dict, seed_readings, seed: 
 def sweep_outputs(paper: str) -> list[str]:
     """Every file a paper's seed, robustness and readings sweep writes under results/ (committed)."""
     seed_tables = [f"results/{paper}/tables/{t}.{e}" for t in SEED_TABLES for e in ("csv", "md")]
-    return seed_tables + robustness_outputs(paper) + readings_outputs(paper)
+    return seed_tables + robustness_outputs(paper) + readings_outputs(paper) + consistency_outputs(paper)
 
 
 def sweep_hash(paper: str, cfg: dict) -> str:
@@ -136,7 +181,8 @@ def sweep_hash(paper: str, cfg: dict) -> str:
     from common.rule_inputs import code_inputs
     from common.workflow import sections
 
-    files = code_inputs(*SWEEP_SCRIPTS, module_path(paper))
+    scripts = (*SWEEP_SCRIPTS, CONSISTENCY_SCRIPT) if consistency_spec(paper) is not None else SWEEP_SCRIPTS
+    files = code_inputs(*scripts, module_path(paper))
     files += [f"papers/{paper}/published.yaml", "requirements.lock"]
     settings = {"sections": sections(cfg, *SWEPT[paper]["sections"]), "seed": cfg["seed"],
                 "sweep_seeds": list(sweep_seeds(paper))}  # fmt: skip

@@ -23,6 +23,7 @@ from papers.cross.configs import SECTIONS as STUDY_PAPERS
 from papers.robustness_registry import (
     REFRESH_COMMAND,
     SWEPT,
+    consistency_outputs,
     readings_outputs,
     robustness_outputs,
     sweep_hash,
@@ -35,7 +36,7 @@ def committed_sweeps() -> dict[str, dict]:
     the hash of its inputs (``stamped``), today's hash and whether the test command rebuilds it."""
     sweeps = {paper: {"outputs": sweep_outputs(paper), "rebuilt_by_test": spec["rebuilt_by_test"],
                       "stamped": [f for f in robustness_outputs(paper) + readings_outputs(paper)
-                                  if f.endswith(".md")],
+                                  + consistency_outputs(paper) if f.endswith(".md")],
                       "hash": lambda p=paper: sweep_hash(p, load_paper_config(f"papers/{p}", None))}
               for paper, spec in SWEPT.items()}  # fmt: skip
     sweeps["cross"] = {

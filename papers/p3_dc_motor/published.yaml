@@ -472,3 +472,23 @@ readings:
     quote: 'It receives values from 0-255, being an 8-bit converter, by which the duty cycle can be varied from 0-100%.'
     section: 'Sec. III-A'
     why: 'A diagnostic, not a reading of words: the text gives the 8-bit PWM. With a 16-bit one (the full-duty step still at full duty) the driver''s 0.046 V step shrinks 257-fold, so whether the PWM''s step is what makes the closed loop dither around the reference is isolated.'
+
+# The plants p3's own numbers allow (common.consistency, docs/ARCHITECTURE.md "Consistency"), declared before
+# any run: the ten assumptions above drawn jointly from their priors (uniform on each range; the count window's
+# integers equally likely), each sample at its own seed, the seed row run at each; half of Table II's and the
+# open-loop rows calibrate, the other half and every claim are judged on the samples that meet them.
+consistency:
+  reason: "One model of each group p3 compares calibrates, with every kind of metric it reports: Koopman_1 (the
+    plain lift, the Koopman group) and TF (the transfer function), each with its open-loop RMSE and Table II's
+    rise, settling, overshoot and RMSE. Koopman_2 and Koopman_3 are held out with the same five metrics each: a
+    plant fitted to the first lift and the TF is asked whether it also gives the two lifts it has not seen."
+  calibration: [open_loop.koopman_1.rmse, table2.koopman_1.rise_time, table2.koopman_1.settling_time,
+                table2.koopman_1.overshoot, table2.koopman_1.rmse, open_loop.tf.rmse, table2.tf.rise_time,
+                table2.tf.settling_time, table2.tf.overshoot, table2.tf.rmse]
+  held_out: [open_loop.koopman_2.rmse, table2.koopman_2.rise_time, table2.koopman_2.settling_time,
+             table2.koopman_2.overshoot, table2.koopman_2.rmse, open_loop.koopman_3.rmse, table2.koopman_3.rise_time,
+             table2.koopman_3.settling_time, table2.koopman_3.overshoot, table2.koopman_3.rmse]
+  samples: 400            # at least 400 for a paper whose row takes under a second
+  design_seed: 20261224   # the Latin hypercube's scramble and the samples' seeds
+  closest_fraction: 0.1   # rule (b): the tenth of the samples nearest the calibration rows
+  distance_cap: 2.302585  # ln 10: a calibration row ten times off (or without a value) counts no more than that
