@@ -501,3 +501,24 @@ readings:
     quote: 'the accuracy of the nonlinear model prediction algorithms is better than the linear model algorithm (Method 1)'
     section: 'Sec. IV-D, IV-E'
     why: 'The methods run on one manipulator. By default each seed draws the camera noise once per run family (the cosine, the targets) for every method, so a difference between Table II''s or Fig. 11''s rows is the methods'', not the noise draw''s (common random numbers); this reading gives each method''s run its own draw.'
+
+# The plants p1's own numbers allow (common.consistency, docs/ARCHITECTURE.md "Consistency"), declared before
+# any run: the nine assumptions above drawn jointly from their priors (uniform on each range, log-uniform on the
+# wire's stiffness and the camera's edge accuracy, whose ranges span ten times and more), each sample at its own
+# seed, the seed row run at each.
+consistency:
+  reason: "The paper's method calibrates, in every experiment: Fig. 8's upper one-step error, Fig. 9's predictive
+    state, Table II's slack K-MPC row and Fig. 11's K-MPC maxima; with them Table II's tight Method 1 row (the
+    rig's geometry with no slack). The baselines on the slack wire (Table II's NN and Method 1 rows, Fig. 11's
+    Method 1 maxima), the reductions Fig. 11 derives from them, Fig. 8's lower error and Fig. 9's input are held
+    out: a plant fitted to how K-MPC does is asked how the baselines do, which is what p1's claims compare."
+  calibration: [fig8.error_max, fig9.predictive_state, table2.slack_kmpc.mean, table2.slack_kmpc.std,
+                table2.tight_method1.mean, table2.tight_method1.std, fig11.kmpc.max_angle_error,
+                fig11.kmpc.max_x_error, fig11.kmpc.max_y_error]
+  held_out: [fig8.error_min, fig9.predictive_input, fig9.input_error_rate, table2.slack_method1.std,
+             table2.slack_nn.mean, table2.slack_nn.std, fig11.method1.max_angle_error, fig11.method1.max_x_error,
+             fig11.method1.max_y_error, fig11.reduction_angle, fig11.reduction_x, fig11.reduction_y]
+  samples: 400            # at least 400 for a paper whose row takes about a second
+  design_seed: 20261224   # the Latin hypercube's scramble and the samples' seeds
+  closest_fraction: 0.1   # rule (b): the tenth of the samples nearest the calibration rows
+  distance_cap: 2.302585  # ln 10: a calibration row ten times off (or without a value) counts no more than that
