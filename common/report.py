@@ -214,8 +214,10 @@ def family_lines(results_dir: Path) -> list[str]:
     return ["Each family's methods over its plants and seeds: interquartile mean of the staircase error over "
             "the do-nothing baseline's on the same draw (0 perfect, 1 no better than rest; stratified "
             "bootstrap interval):", "", markdown_table(header, cells),
-            "Pairs of methods: [cross/improvement.md](cross/improvement.md) (probability of improvement).",
-            ""]  # fmt: skip
+            "Pairs of methods: [cross/improvement.md](cross/improvement.md) (probability of improvement). "
+            "Each method's score against its identification budget, over a grid from the family's smallest "
+            "paper's budget to its largest: [cross/budget_curve.md](cross/budget_curve.md) and its figure "
+            "[budget_curve_siso](cross/figures/budget_curve_siso.png).", ""]  # fmt: skip
 
 
 def write_report(papers: list[dict], out: str | Path, cross: dict | None = None) -> None:

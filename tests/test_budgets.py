@@ -127,3 +127,28 @@ def test_range_scaled_weights_are_the_papers_in_range_units(paper_cfgs):
     assert all(same[k] == pytest.approx(own[k]) for k in weights)
     with pytest.raises(ValueError, match="unknown tuning"):
         tuning.p1_mpc(p1, motor, "bryson")
+
+
+def test_the_committed_curve_covers_the_grid_and_meets_each_cell_at_its_own_budget(repo, cross):
+    """budget_curve.csv (the study's sweep) holds every method that identifies on every SISO plant at every
+    budget of the grid; where a budget's samples are the ones the method's own recipe collects (p3's step
+    at 100, p1's nine sweeps at 748 on the wire, p2's two records at 5600), the budget cell is the seed
+    sweep's cell, so its median staircase error is the seed sweep's (same seeds, same draws)."""
+    from common.tables import read_table
+
+    rows = read_table(repo / "results" / "cross" / "budget_curve.csv")
+    got = {(r["plant"], r["method"], int(r["budget"])) for r in rows}
+    grid = {(p, m, b) for b in cross["budgets"]["siso"] for p in FAMILIES["siso"]["plants"]
+            for m in budgets.budget_methods("siso")}  # fmt: skip
+    assert got == grid
+    summary = {(r["plant"], r["method"], r["metric"]): r
+               for r in read_table(repo / "results" / "cross" / "seed_summary.csv")}  # fmt: skip
+    met = 0
+    for r in rows:
+        own = summary[(r["plant"], r["method"], "identification_samples")]
+        stairs = summary.get((r["plant"], r["method"], "stairs_mean_abs_error_pct"))  # none: no run anywhere
+        at_own = stairs and int(r["samples"]) == int(own["seed_median"])
+        if at_own and stairs["seeds_finite"] == stairs["seeds"]:
+            assert float(r["error_median"]) == pytest.approx(float(stairs["seed_median"]), rel=1e-3), r
+            met += 1
+    assert met >= 14  # the step methods at 100 on both plants, the sweep's at 748 on the wire, p2's at 5600
