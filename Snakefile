@@ -224,7 +224,8 @@ for _paper, _spec in ROBUSTNESS.items():
 
     # the plants the paper's own numbers allow (docs/ARCHITECTURE.md, "Consistency"): a paper whose
     # published.yaml declares a `consistency:` block; its samples are rows of the sweep's chunks
-    if _consistency_outputs(_paper):
+    _consistency = _consistency_outputs(_paper)
+    if _consistency:
         if CFG[_paper]["seed"] not in _sweep_seeds(_paper):
             raise ValueError(f"{_paper}: the consistency analysis' default plant is the seed row at the config seed "
                              f"{CFG[_paper]['seed']}, which is not among the sweep's seeds")
@@ -238,10 +239,10 @@ for _paper, _spec in ROBUSTNESS.items():
                 published=f"papers/{_paper}/published.yaml",
                 code=rule_code("scripts/consistency.py"),
             output:
-                table=_consistency_outputs(_paper)[0],
-                table_md=_consistency_outputs(_paper)[1],
-                png=_consistency_outputs(_paper)[2],
-                pdf=_consistency_outputs(_paper)[3],
+                table=_consistency[0],
+                table_md=_consistency[1],
+                png=_consistency[2],
+                pdf=_consistency[3],
             params:
                 samples=_consistency_samples(_paper),
                 inputs_hash=lambda wildcards, p=_paper: sweep_hash_of(p),

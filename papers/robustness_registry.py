@@ -93,32 +93,34 @@ def readings_outputs(paper: str) -> list[str]:
             + [f"{r}/readings_over_seeds.{e}" for e in ("csv", "md")])  # fmt: skip
 
 
-def consistency_spec(paper: str) -> dict | None:
-    """The ``consistency:`` block of the paper's published.yaml, None where it declares none."""
+def _published(paper: str) -> dict:
     import yaml
 
     with open(f"papers/{paper}/published.yaml") as f:
-        return yaml.safe_load(f).get("consistency")
+        return yaml.safe_load(f)
+
+
+def consistency_spec(paper: str) -> dict | None:
+    """The ``consistency:`` block of the paper's published.yaml, None where it declares none."""
+    return _published(paper).get("consistency")
 
 
 def consistency_samples(paper: str) -> list[dict]:
     """The paper's consistency samples (``common.consistency.design`` of its assumptions and block), none
     where it declares no block."""
-    import yaml
-
     from common.consistency import design
 
-    spec = consistency_spec(paper)
+    published = _published(paper)
+    spec = published.get("consistency")
     if spec is None:
         return []
-    with open(f"papers/{paper}/published.yaml") as f:
-        assumptions = yaml.safe_load(f)["assumptions"]
-    return design(assumptions, spec["samples"], spec["design_seed"])
+    return design(published["assumptions"], spec["samples"], spec["design_seed"])
 
 
 def consistency_row_files(paper: str) -> list[str]:
-    """The JSON file of each consistency sample's seed row (not committed)."""
-    return [f"results/consistency/{paper}/sample_{i}.json" for i in range(len(consistency_samples(paper)))]
+    """The JSON file of each consistency sample's seed row (not committed), one per declared sample."""
+    spec = consistency_spec(paper)
+    return [f"results/consistency/{paper}/sample_{i}.json" for i in range(spec["samples"] if spec else 0)]
 
 
 def consistency_outputs(paper: str) -> list[str]:
