@@ -95,6 +95,21 @@ def fraction_text(k: int, n: int) -> str:
     return f"{k} of {n} [{lo:.2f}, {hi:.2f}]"
 
 
+def calibration_rows(calibration: list[dict], rows: list[dict], default: dict, sets: dict) -> list[dict]:
+    """Per calibration row: its verdict at the default plant, and how many samples (all, and each rule's
+    consistent ones) meet it alone within the same-order band: which rows the band rule's joint demand
+    fails on."""
+    out = []
+    for n in calibration:
+        met = [row_verdict(n, r) in IN_BAND for r in rows]
+        out.append({"part": "calibration row", "item": n["id"], "published": float(n["value"]),
+                    "default": row_verdict(n, default),
+                    "all_samples": fraction_text(sum(met), len(rows)),
+                    **{f"consistent_{rule}": fraction_text(sum(met[i] for i in sets[rule]), len(sets[rule]))
+                       for rule in RULES}, "any_consistent_reproduces": ""})  # fmt: skip
+    return out
+
+
 def held_out_rows(held_out: list[dict], rows: list[dict], default: dict, sets: dict) -> list[dict]:
     """Per held-out row: reproduced (within 25 %) at the default plant, on all samples and on each rule's
     consistent plants, and whether any consistent plant reproduces it (where none does, the miss is the

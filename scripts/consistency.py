@@ -1,9 +1,10 @@
 """Rule pN_consistency (a paper whose published.yaml declares a ``consistency:`` block): the consistency
 samples' seed rows and the default plant's -> consistency.csv/.md (the samples run and consistent under each
-rule, each held-out row and each claim at the default, on all samples and on the consistent plants, each
-assumption's prior beside the consistent plants' range: ``common.consistency``) and a figure (the
-consistent plants' marginals against the priors; each held-out row's distribution, the published value
-and the default marked). The Markdown table ends with the hash of the sweep's inputs."""
+rule, how many meet each calibration row alone, each held-out row and each claim at the default, on all
+samples and on the consistent plants, each assumption's prior beside the consistent plants' range:
+``common.consistency``) and a figure (the consistent plants' marginals against the priors; each held-out
+row's distribution, the published value and the default marked). The Markdown table ends with the hash
+of the sweep's inputs."""
 
 import json
 import math
@@ -69,6 +70,7 @@ def main(smk):
     default = json.loads(Path(smk.input.default).read_text())
     sets = consistency.consistent_sets(calibration, rows, spec)
     table = (consistency.count_rows(rows, sets)
+             + consistency.calibration_rows(calibration, rows, default, sets)
              + consistency.held_out_rows(held_out, rows, default, sets)
              + consistency.claim_rows(published["claims"], rows, default, sets)
              + consistency.assumption_rows(published["assumptions"], samples, sets))  # fmt: skip

@@ -11,6 +11,7 @@ import yaml
 
 from common.config import load_paper_config
 from common.consistency import (
+    calibration_rows,
     claim_rows,
     consistent_sets,
     count_rows,
@@ -76,6 +77,9 @@ def test_the_two_rules_on_a_set_with_a_known_answer():
     (h,) = held_out_rows(held_out, ROWS, ROWS[2], sets)
     assert h["default"] == "reproduced" and h["all_samples"].startswith("3 of 4")
     assert h["consistent_band"].startswith("1 of 2") and h["any_consistent_reproduces"] == "yes"
+    a, b = calibration_rows(calibration, ROWS, ROWS[0], sets)
+    assert a["all_samples"].startswith("2 of 4") and b["all_samples"].startswith("4 of 4")  # a: 10 and 15
+    assert a["default"] == "reproduced" and a["consistent_closest"].startswith("2 of 2")
     (count,) = count_rows(ROWS, sets)
     assert count["all_samples"] == "4 run, 1 with a run diverged or failed"
 
