@@ -51,6 +51,10 @@ from papers.robustness_registry import row_chunks as _row_chunks, sweep_seeds as
 from papers.robustness_registry import consistency_outputs as _consistency_outputs
 from papers.robustness_registry import consistency_row_files as _consistency_row_files
 from papers.robustness_registry import consistency_samples as _consistency_samples
+from papers.robustness_registry import rebuilt_outputs as _rebuilt_outputs
+from papers.robustness_registry import sensitivity_outputs as _sensitivity_outputs
+from papers.robustness_registry import sensitivity_row_files as _sensitivity_row_files
+from papers.robustness_registry import sensitivity_samples as _sensitivity_samples
 
 _PUBLISHED = {p: _yaml.safe_load(open(f"papers/{p}/published.yaml")) for p in ROBUSTNESS}
 VARIANTS = {p: _variants(_PUBLISHED[p]["assumptions"]) for p in ROBUSTNESS}
@@ -123,7 +127,7 @@ rule robustness:
 
 rule rebuilt_sweeps:
     input:  # the sweeps the test command regenerates and diffs against the committed ones
-        [f for p in ROBUSTNESS if ROBUSTNESS[p]["rebuilt_by_test"] for f in _sweep_outputs(p)],
+        [f for p in ROBUSTNESS if ROBUSTNESS[p]["rebuilt_by_test"] for f in _rebuilt_outputs(p)],
 
 
 for _paper, _spec in ROBUSTNESS.items():
@@ -256,3 +260,34 @@ for _paper, _spec in ROBUSTNESS.items():
                 "environment.yml"
             script:
                 "scripts/consistency.py"
+
+    # the Sobol' indices (common.sensitivity): a consistency block that sets `sobol_base_samples`; the
+    # Saltelli design's points are rows of chunks of their own
+    _sensitivity = _sensitivity_outputs(_paper)
+    if _sensitivity:
+
+        rule:
+            name:
+                f"{_paper}_sensitivity"
+            input:
+                rows=_sensitivity_row_files(_paper),
+                published=f"papers/{_paper}/published.yaml",
+                code=rule_code("scripts/sensitivity.py"),
+            output:
+                table=_sensitivity[0],
+                table_md=_sensitivity[1],
+                png=_sensitivity[2],
+                pdf=_sensitivity[3],
+            params:
+                points=[{k: p[k] for k in ("matrix", "index", "seed")} for p in _sensitivity_samples(_paper)],
+                inputs_hash=lambda wildcards, p=_paper: sweep_hash_of(p),
+                refresh=REFRESH_COMMAND,
+                title=f"{_paper}: first-order and total Sobol' indices of the most-missed check rows and of each "
+                "claim's margin, over the declared assumptions and the seed (95 % bootstrap intervals)",
+                figure_title=f"{_paper}: Sobol' indices over the declared assumptions and the seed",
+            log:
+                f"results/{_paper}/logs/sensitivity.log",
+            conda:
+                "environment.yml"
+            script:
+                "scripts/sensitivity.py"

@@ -37,28 +37,31 @@ def prior_kind(a: dict) -> str:
     return "uniform"
 
 
+def overlay_at(assumptions: list[dict], point) -> dict:
+    """The overlay (dotted config key -> value) at one point of the unit cube, a coordinate per assumption,
+    each mapped through its prior (``prior_kind``): the inverse of its distribution function."""
+    changes = {}
+    for a, u in zip(assumptions, point, strict=True):
+        low, high = (np.asarray(end, float) for end in a["range"])
+        kind = prior_kind(a)
+        if kind == "integer":
+            changes[a["key"]] = int(a["range"][0] + min(int(u * (a["range"][1] - a["range"][0] + 1)),
+                                                        a["range"][1] - a["range"][0]))  # fmt: skip
+        elif kind == "log_uniform":
+            changes[a["key"]] = float(math.exp(math.log(low) + u * (math.log(high) - math.log(low))))
+        else:
+            value = low + u * (high - low)
+            changes[a["key"]] = value.tolist() if value.ndim else float(value)
+    return changes
+
+
 def joint_samples(assumptions: list[dict], n: int, seed: int) -> list[dict]:
     """``n`` overlays (dotted config key -> value), one per row of a Latin hypercube over the
-    assumptions' priors (``prior_kind``) drawn with ``seed``."""
+    assumptions' priors (``overlay_at``) drawn with ``seed``."""
     from scipy.stats import qmc
 
     unit = qmc.LatinHypercube(d=len(assumptions), seed=seed).random(n)
-    samples = []
-    for point in unit:
-        changes = {}
-        for a, u in zip(assumptions, point, strict=True):
-            low, high = (np.asarray(end, float) for end in a["range"])
-            kind = prior_kind(a)
-            if kind == "integer":
-                changes[a["key"]] = int(a["range"][0] + min(int(u * (a["range"][1] - a["range"][0] + 1)),
-                                                            a["range"][1] - a["range"][0]))  # fmt: skip
-            elif kind == "log_uniform":
-                changes[a["key"]] = float(math.exp(math.log(low) + u * (math.log(high) - math.log(low))))
-            else:
-                value = low + u * (high - low)
-                changes[a["key"]] = value.tolist() if value.ndim else float(value)
-        samples.append(changes)
-    return samples
+    return [overlay_at(assumptions, point) for point in unit]
 
 
 def sampled_configs(cfg: dict, assumptions: list[dict], n: int, seed: int) -> list[dict]:

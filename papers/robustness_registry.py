@@ -50,8 +50,10 @@ SWEPT = {
 
 #: the shared scripts every paper's sweep runs through (pN_rows_<k>, pN_seeds, pN_robustness, pN_readings)
 SWEEP_SCRIPTS = ("scripts/rows.py", "scripts/seeds.py", "scripts/robustness.py", "scripts/readings.py")
-#: and, for a paper whose published.yaml declares a ``consistency:`` block, its consistency analysis
+#: and, for a paper whose published.yaml declares a ``consistency:`` block, its consistency analysis, and
+#: where that block sets ``sobol_base_samples``, its Sobol' indices
 CONSISTENCY_SCRIPT = "scripts/consistency.py"
+SENSITIVITY_SCRIPT = "scripts/sensitivity.py"
 
 #: the one command that regenerates the committed sweeps and the report that shows them
 REFRESH_COMMAND = "bash run.sh robustness"
@@ -133,6 +135,35 @@ def consistency_outputs(paper: str) -> list[str]:
     return tables + [f"{r}/figures/consistency.{e}" for e in ("png", "pdf")]
 
 
+def sensitivity_samples(paper: str) -> list[dict]:
+    """The points of the paper's Saltelli design (``common.sensitivity.design``: its assumptions and the
+    seed, ``sobol_base_samples`` base points, the consistency block's design seed), none where its
+    consistency block sets no ``sobol_base_samples``."""
+    from common.sensitivity import design
+
+    published = _published(paper)
+    spec = published.get("consistency") or {}
+    if "sobol_base_samples" not in spec:
+        return []
+    return design(published["assumptions"], spec["sobol_base_samples"], spec["design_seed"])
+
+
+def sensitivity_row_files(paper: str) -> list[str]:
+    """The JSON file of each Saltelli point's seed row (not committed), in the design's order."""
+    return [f"results/sensitivity/{paper}/{p['matrix']}_{p['index']}.json"
+            for p in sensitivity_samples(paper)]  # fmt: skip
+
+
+def sensitivity_outputs(paper: str) -> list[str]:
+    """The files rule pN_sensitivity writes (committed): sensitivity.csv/.md and its figure's PNG and PDF;
+    none where the paper declares no Saltelli design."""
+    if "sobol_base_samples" not in (consistency_spec(paper) or {}):
+        return []
+    r = f"results/{paper}"
+    tables = [f"{r}/sensitivity.{e}" for e in ("csv", "md")]
+    return tables + [f"{r}/figures/sensitivity.{e}" for e in ("png", "pdf")]
+
+
 def sweep_rows(paper: str, variants: dict, readings: dict, seed_readings, seed: int) -> list[dict]:
     """Every row of a paper's sweep, in the order its jobs compute them: the seed row at each sweep seed,
     each variant (``common.robustness.variants``) and each reading (``common.readings.reading_variants``)
@@ -162,15 +193,36 @@ def sweep_rows(paper: str, variants: dict, readings: dict, seed_readings, seed: 
     return rows
 
 
+def sensitivity_rows(paper: str) -> list[dict]:
+    """The seed row of each point of the paper's Saltelli design (``sensitivity_samples``), in the fields
+    ``sweep_rows`` gives."""
+    return [{"output": out, "label": f"sensitivity {p['matrix']} {p['index']}", "seed": p["seed"],
+             "changes": p["changes"], "extra": {"matrix": p["matrix"], "index": p["index"]}}
+            for p, out in zip(sensitivity_samples(paper), sensitivity_row_files(paper),
+                              strict=True)]  # fmt: skip
+
+
 def row_chunks(paper: str, variants: dict, readings: dict, seed_readings, seed: int) -> list[list[dict]]:
-    """``sweep_rows`` in consecutive chunks of the paper's ``rows_per_job``: one job each."""
-    rows = sweep_rows(paper, variants, readings, seed_readings, seed)
+    """``sweep_rows`` in consecutive chunks of the paper's ``rows_per_job``, then ``sensitivity_rows`` in
+    chunks of their own (so that the sweep the test command rebuilds, ``rebuilt_outputs``, runs none of
+    them): one job each."""
     k = SWEPT[paper]["rows_per_job"]
-    return [rows[i : i + k] for i in range(0, len(rows), k)]
+
+    def chunks(rows):
+        return [rows[i : i + k] for i in range(0, len(rows), k)]
+
+    main = chunks(sweep_rows(paper, variants, readings, seed_readings, seed))
+    return main + chunks(sensitivity_rows(paper))
 
 
 def sweep_outputs(paper: str) -> list[str]:
     """Every file a paper's seed, robustness and readings sweep writes under results/ (committed)."""
+    return rebuilt_outputs(paper) + sensitivity_outputs(paper)
+
+
+def rebuilt_outputs(paper: str) -> list[str]:
+    """The files of a paper's sweep that the test command regenerates where the paper is ``rebuilt_by_test``:
+    all but the Sobol' indices (``sensitivity_outputs``: n (k + 2) rows, checked by their hash alone)."""
     seed_tables = [f"results/{paper}/tables/{t}.{e}" for t in SEED_TABLES for e in ("csv", "md")]
     return seed_tables + robustness_outputs(paper) + readings_outputs(paper) + consistency_outputs(paper)
 
@@ -183,7 +235,8 @@ def sweep_hash(paper: str, cfg: dict) -> str:
     from common.rule_inputs import code_inputs
     from common.workflow import sections
 
-    scripts = (*SWEEP_SCRIPTS, CONSISTENCY_SCRIPT) if consistency_spec(paper) is not None else SWEEP_SCRIPTS
+    scripts = SWEEP_SCRIPTS + ((CONSISTENCY_SCRIPT,) if consistency_spec(paper) is not None else ())
+    scripts += (SENSITIVITY_SCRIPT,) if sensitivity_outputs(paper) else ()
     files = code_inputs(*scripts, module_path(paper))
     files += [f"papers/{paper}/published.yaml", "requirements.lock"]
     settings = {"sections": sections(cfg, *SWEPT[paper]["sections"]), "seed": cfg["seed"],

@@ -8,7 +8,8 @@ sweeps and the commands that refresh them, and exit 1. (The test command also re
 ``rebuilt_by_test``, and diffs them against the committed ones.)
 ``python scripts/sweep_hash.py kept``: the committed files of every sweep (one per line), which ``bash
 run.sh test`` keeps while it regenerates everything else.
-``python scripts/sweep_hash.py rebuilt``: those of the sweeps the test command rebuilds.
+``python scripts/sweep_hash.py rebuilt``: those the test command rebuilds (``rebuilt_by_test`` sweeps' files
+but their Sobol' indices, ``papers.robustness_registry.rebuilt_outputs``).
 """
 
 from __future__ import annotations
@@ -25,7 +26,9 @@ from papers.robustness_registry import (
     SWEPT,
     consistency_outputs,
     readings_outputs,
+    rebuilt_outputs,
     robustness_outputs,
+    sensitivity_outputs,
     sweep_hash,
     sweep_outputs,
 )
@@ -35,14 +38,17 @@ def committed_sweeps() -> dict[str, dict]:
     """Every committed sweep by the name `bash run.sh sweep` takes: its committed files, those that carry
     the hash of its inputs (``stamped``), today's hash and whether the test command rebuilds it."""
     sweeps = {paper: {"outputs": sweep_outputs(paper), "rebuilt_by_test": spec["rebuilt_by_test"],
+                      "rebuilt": rebuilt_outputs(paper),
                       "stamped": [f for f in robustness_outputs(paper) + readings_outputs(paper)
-                                  + consistency_outputs(paper) if f.endswith(".md")],
+                                  + consistency_outputs(paper) + sensitivity_outputs(paper)
+                                  if f.endswith(".md")],
                       "hash": lambda p=paper: sweep_hash(p, load_paper_config(f"papers/{p}", None))}
               for paper, spec in SWEPT.items()}  # fmt: skip
     sweeps["cross"] = {
         "outputs": study.sweep_outputs(),
         "stamped": [f for f in study.sweep_outputs() if f.endswith(".md")],
         "rebuilt_by_test": study.REBUILT_BY_TEST,
+        "rebuilt": study.sweep_outputs(),
         "hash": lambda: study.sweep_hash(
             {p: load_paper_config(f"papers/{p}", None) for p in STUDY_PAPERS},
             load_paper_config("papers/cross", None),
@@ -69,8 +75,11 @@ def stale_sweeps() -> list[str]:
 def main(argv: list[str]) -> int:
     sweeps = committed_sweeps()
     if argv in (["kept"], ["rebuilt"]):
-        chosen = [s for s in sweeps.values() if argv == ["kept"] or s["rebuilt_by_test"]]
-        print("\n".join(f for s in chosen for f in s["outputs"]))
+        if argv == ["kept"]:
+            files = [f for s in sweeps.values() for f in s["outputs"]]
+        else:
+            files = [f for s in sweeps.values() if s["rebuilt_by_test"] for f in s["rebuilt"]]
+        print("\n".join(files))
         return 0
     if argv != ["check"]:
         print(__doc__)

@@ -10,7 +10,7 @@ from rerun.chunk import RrdReader
 
 from common.compare import DEVIATES, REPRODUCED, SAME_ORDER
 from common.tables import read_table
-from papers.robustness_registry import SWEPT, consistency_outputs
+from papers.robustness_registry import SWEPT, consistency_outputs, sensitivity_outputs
 
 PAPERS = ("p1_kmpc", "p2_narx_fuzzy", "p3_dc_motor", "p4_bcm_hybrid")
 
@@ -46,6 +46,8 @@ def test_every_registered_figure_exists_as_png_and_pdf(paper):
     swept = {"robustness_tornado"} if results.name in SWEPT else set()  # the robustness rule's chart
     if results.name in SWEPT and consistency_outputs(results.name):  # and the consistency analysis'
         swept.add("consistency")
+    if results.name in SWEPT and sensitivity_outputs(results.name):  # and the Sobol' indices'
+        swept.add("sensitivity")
     assert drawn == set(registry.FIGURES) | swept, "a figure on disk that no rule draws, or the reverse"
 
 

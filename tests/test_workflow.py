@@ -53,13 +53,16 @@ def readings_of(repo, paper: str, over_seeds: bool = False) -> list[str]:
 
 def row_jobs(repo, paper: str) -> set[str]:
     """The names of the jobs computing a paper's sweep rows: every row (seed rows, the readings over seeds
-    at every seed, variants, readings, consistency samples) in chunks of its ``rows_per_job``."""
-    from papers.robustness_registry import consistency_samples, sweep_seeds
+    at every seed, variants, readings, consistency samples) in chunks of its ``rows_per_job``, then the
+    Saltelli design's points in chunks of their own."""
+    from papers.robustness_registry import consistency_samples, sensitivity_samples, sweep_seeds
 
     seeds, over = sweep_seeds(paper), readings_of(repo, paper, over_seeds=True)
     rows = len(seeds) * (1 + len(over)) + len(variants_of(repo, paper)) + len(readings_of(repo, paper))
     rows += len(consistency_samples(paper))
-    return {f"{paper}_rows_{k}" for k in range(-(-rows // SWEPT[paper]["rows_per_job"]))}
+    per_job = SWEPT[paper]["rows_per_job"]
+    chunks = -(-rows // per_job) + -(-len(sensitivity_samples(paper)) // per_job)
+    return {f"{paper}_rows_{k}" for k in range(chunks)}
 
 
 def dry_run(repo, *args) -> list[dict]:
@@ -137,7 +140,8 @@ def test_changing_p1s_horizon_reruns_exactly_what_reads_the_mpc(repo):
     assert direct - direct_cross == {("p1_run", w) for w in mpc_runs} | {("p1_analysis", "")} | chunks
     assert {j["rule"] for j in jobs} == {"p1_run", "p1_analysis", "p1_ablation", "p1_tables", "p1_seeds",
                                          "p1_figures", "p1_compare", "p1_kmpc_robustness", "p1_kmpc_readings",
-                                         "p1_kmpc_sweep", "p1_kmpc_consistency", "report", "all"} \
+                                         "p1_kmpc_sweep", "p1_kmpc_consistency", "p1_kmpc_sensitivity",
+                                         "report", "all"} \
         | {r for r, _ in chunks} | cross_rules  # fmt: skip
     assert "experiment=cosine_method1" not in {j["wildcards"] for j in jobs}
 

@@ -522,3 +522,7 @@ consistency:
   design_seed: 20261224   # the Latin hypercube's scramble and the samples' seeds
   closest_fraction: 0.1   # rule (b): the tenth of the samples nearest the calibration rows
   distance_cap: 2.302585  # ln 10: a calibration row ten times off (or without a value) counts no more than that
+  # Sobol' indices (common.sensitivity): a Saltelli design of 64 base points over the assumptions and the seed,
+  # 64 (k + 2) seed rows (k factors), scrambled from design_seed; the fewest that give the indices' intervals
+  # a width of a few tenths, at the cost of about one consistency analysis
+  sobol_base_samples: 64
