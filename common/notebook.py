@@ -7,10 +7,21 @@ from pathlib import Path
 from IPython.display import Image, Markdown, display
 
 
-def results_dir(paper: str) -> Path:
-    """results/<paper> of the checkout the notebook runs in (found from the working directory upwards)."""
-    root = next(p for p in [Path.cwd(), *Path.cwd().parents] if (p / "Snakefile").exists())
-    return root / "results" / paper
+def results_dir(paper: str, needs: str = "data") -> Path:
+    """results/<paper> of the checkout the notebook runs in (found from the working directory upwards),
+    once the paper's workflow has written ``needs`` there (its saved data, models or runs, which are not
+    committed): else a one-line error naming the command that writes them."""
+    here = Path.cwd()
+    root = next((p for p in [here, *here.parents] if (p / "Snakefile").exists()), None)
+    if root is None:
+        raise RuntimeError(f"no Snakefile in {here} or above it: run the notebook inside the repository "
+                           "checkout (bash run.sh test writes it to results/<paper>/)")  # fmt: skip
+    results = root / "results" / paper
+    if not (results / needs).exists():
+        target = f"{paper.split('_')[0]}_all"
+        raise FileNotFoundError(f"results/{paper}/{needs} is missing: run `snakemake {target}` first "
+                                f"(or `bash run.sh reproduce {target}`)")  # fmt: skip
+    return results
 
 
 def show_table(results: Path, name: str) -> None:

@@ -32,7 +32,7 @@ from common.simulate import Trajectory
 from common.tables import read_table
 from papers.cross.registry import CELLS
 
-RES = results_dir("cross")
+RES = results_dir("cross", needs="runs")
 
 # %% [markdown]
 # ## The cells
