@@ -13,6 +13,9 @@
 #                           42 minutes on 2 cores; extra arguments go to snakemake, e.g. --profile
 #                           profiles/slurm), then rebuild REPORT.md from them
 #   bash run.sh sweep P     the same for one paper P (e.g. p2_narx_fuzzy: about 6 minutes on 2 cores)
+#   bash run.sh try P 'YAML' [name]  paper P's seed row under config overrides (e.g. 'plant.resistance:
+#                           20'), into results/try/<name>/: prints every check row and claim that differs
+#                           from the default; the committed results are not touched
 #   bash run.sh setup       only the environment
 #   bash run.sh viewer-test open one recording per paper in the Rerun viewer on a virtual display, check
 #                           its views are drawn, write docs/screenshots/ (needs xvfb, lavapipe, imagemagick)
@@ -108,6 +111,13 @@ case "${1:-}" in
         "$VENV/bin/snakemake" "${paper}_sweep" "$@"
         "$VENV/bin/snakemake" results/REPORT.md --forcerun report
         ;;
+    try)
+        # a paper's seed row under config overrides into results/try/<name>/, beside the default's; the
+        # committed results are not touched (scripts/try_change.py)
+        shift
+        setup
+        "$VENV/bin/python" scripts/try_change.py "$@"
+        ;;
     viewer-test)
         # one recording per paper in the real viewer on a virtual display (needs Debian's xvfb,
         # mesa-vulkan-drivers, imagemagick); writes docs/screenshots/, fails on blank views
@@ -118,7 +128,7 @@ case "${1:-}" in
         "$VENV/bin/python" scripts/slurm_test.py
         ;;
     *)
-        sed -n '2,23p' "$0"
+        sed -n '2,26p' "$0"
         exit 2
         ;;
 esac
