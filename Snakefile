@@ -86,6 +86,7 @@ rule report:
         expand("results/cross/figures/{fig}.png", fig=cross.FIGURES),
         # the committed sweeps (robustness_claims.csv, readings.csv) are read, not inputs: else `all` would
         # run every sweep; the report says of each whether it was computed from today's inputs
+        reasons=expand("papers/{paper}/reasons.yaml", paper=PAPERS),
         code=rule_code("scripts/report.py"),
     output:
         report="results/REPORT.md",
@@ -96,6 +97,7 @@ rule report:
                 "title": t,
                 "results_dir": f"results/{p}",
                 "readme": f"../papers/{p}/README.md",
+                "reasons": f"papers/{p}/reasons.yaml",
                 "figures": FIGURES[p],
                 "sweep_hash": sweep_hash_of(p),
                 "sweep_refresh": f"bash run.sh sweep {p}",

@@ -73,7 +73,7 @@ def paper_section(name: str, title: str, results_dir: Path, readme: str, figures
     consistency = {(r["part"], r["item"]): r for r in _read_if(results_dir / "consistency.csv")}
     counts = summary(rows)
     checks = sum(counts.values())
-    lines = [f"## {name}: {title}", ""]
+    lines = [f'<a id="{name}"></a>', "", f"## {name}: {title}", ""]
     lines.append(
         f"{checks} published numbers checked: **{counts['reproduced']} reproduced**, "
         f"{counts['same order']} same order, {counts['deviates']} deviate. "
@@ -106,13 +106,8 @@ def paper_section(name: str, title: str, results_dir: Path, readme: str, figures
             )
         )  # fmt: skip
     if readings:
-        names = [k for k in readings[0] if k not in ("row", "published", "discriminates")]
-        claim_rows = [r for r in readings if r["row"].startswith("claim ")]
-        counts = readings[-2:]
-        lines += [f"Claims under each declared reading (config seed; the readings and the paper's words "
-                  f"they rest on: [{name}/readings.md]({name}/readings.md)):", ""]  # fmt: skip
-        cells = [[r["row"].removeprefix("claim "), *(r[n] for n in names)] for r in claim_rows + counts]
-        lines.append(markdown_table(["claim", *names], cells))
+        lines += ["Every claim and check row under each declared reading (config seed), with the paper's "
+                  f"words each rests on: [{name}/readings.md]({name}/readings.md).", ""]  # fmt: skip
     discriminates = {r["row"]: r["discriminates"] for r in readings}
     cols = ["id", "published", "reproduced", "unit", "deviation", "verdict"]
     judged = [r for r in rows if not r["verdict"].startswith("setting")]
@@ -220,9 +215,103 @@ def family_lines(results_dir: Path) -> list[str]:
             "[budget_curve_siso](cross/figures/budget_curve_siso.png).", ""]  # fmt: skip
 
 
+#: the README carries the report's verdict table between these two lines (tests/test_readme.py compares them)
+VERDICTS_BEGIN, VERDICTS_END = "<!-- verdicts: generated in results/REPORT.md -->", "<!-- end of verdicts -->"
+
+
+def _claims_over_seeds(results_dir: Path) -> str:
+    """How many claims hold, fail or are not resolved over the seed sweep (the committed
+    robustness_claims.csv), 'not swept' without it."""
+    rows = _read_if(results_dir / "robustness_claims.csv")
+    if not rows:
+        return "not swept"
+    held = sum(r["over_seeds"] == "holds" for r in rows)
+    failed = sum(r["over_seeds"] == "fails" for r in rows)
+    return f"{held} hold, {failed} fail, {len(rows) - held - failed} not resolved"
+
+
+def _claims_on_consistent_plants(results_dir: Path) -> str:
+    """How many claims hold on at least half of the consistent plants (the nearest tenth of the consistency
+    samples), 'not analysed' where the paper has no consistency analysis."""
+    rows = [r for r in _read_if(results_dir / "consistency.csv") if r["part"] == "claim"]
+    if not rows:
+        return "not analysed"
+    k_of_n = [tuple(map(int, r["consistent_closest"].split(" [")[0].split(" of "))) for r in rows]
+    return f"{sum(2 * k >= n for k, n in k_of_n)} of {len(rows)} on at least half"
+
+
+def verdict_table(papers: list[dict]) -> str:
+    """Per paper: its check rows' verdicts, and its claims at the config seed, over the seeds and on the
+    consistent plants, between the markers the README copies it by."""
+    header = ["paper", "check rows: reproduced / same order / deviate", "claims at the config seed",
+              "claims over seeds", "claims on consistent plants"]  # fmt: skip
+    cells = []
+    for p in papers:
+        results = Path(p["results_dir"])
+        counts = summary(read_table(results / "comparison.csv"))
+        claims = read_table(results / "claims.csv")
+        held = sum(c["holds"] == "True" for c in claims)
+        cells.append([p["name"],
+                      " / ".join(str(counts[v]) for v in ("reproduced", "same order", "deviates")),
+                      f"{held} of {len(claims)} hold", _claims_over_seeds(results),
+                      _claims_on_consistent_plants(results)])  # fmt: skip
+    return "\n".join([VERDICTS_BEGIN, markdown_table(header, cells).rstrip("\n"), VERDICTS_END])
+
+
+def _verdict_word(cell: str) -> str:
+    return cell.split(" (")[0]
+
+
+def reason_lines(name: str, reasons_path: Path, results_dir: Path) -> list[str]:
+    """The paper's main reasons (``reasons.yaml``), each with what its cited readings measure at the config
+    seed (readings.csv: check rows reproduced and claims holding against the default, and the claims whose
+    verdict each changes)."""
+    import yaml
+
+    reasons = yaml.safe_load(reasons_path.read_text())["reasons"]
+    readings = _read_if(results_dir / "readings.csv")
+    by_row = {r["row"]: r for r in readings}
+    lines = []
+    for reason in reasons:
+        measured = []
+        for reading in reason["cites"]:
+            if not readings or reading not in readings[0]:
+                raise ValueError(f"{reasons_path}: cites reading {reading!r}, which readings.csv lacks")
+            counts = [f"{what} {by_row[what]['default']} -> {by_row[what][reading]}"
+                      for what in ("check rows reproduced", "claims holding")]  # fmt: skip
+            claims = [r for r in readings if r["row"].startswith("claim ")]
+            moved = [f"{r['row'].removeprefix('claim ')} {_verdict_word(r['default'])} -> "
+                     f"{_verdict_word(r[reading])}" for r in claims
+                     if _verdict_word(r[reading]) != _verdict_word(r["default"])]  # fmt: skip
+            measured.append(f"reading `{reading}`: " + ", ".join(counts)
+                            + (f"; {', '.join(moved)}" if moved else ""))  # fmt: skip
+        lines.append(f"- {' '.join(reason['text'].split())} *Measured (config seed)*: {'; '.join(measured)}.")
+    return lines
+
+
+def summary_section(papers: list[dict]) -> list[str]:
+    """The report's first screen: the verdict table, then per paper its verdicts in a sentence and its main
+    reasons with what the readings they cite measure."""
+    lines = ["## Summary", "", verdict_table(papers), "",
+             "*Over seeds*: each claim's verdict from its margin's median and distribution-free 95 % "
+             "interval over the paper's seed sweep; *on consistent plants*: the claims that hold on at least "
+             "half of the nearest tenth of the plants drawn from the declared assumptions "
+             "(docs/ARCHITECTURE.md, \"Consistency\"). Each paper's main reasons, each with the readings "
+             "that isolate it and what they measure:", ""]  # fmt: skip
+    for p in papers:
+        results = Path(p["results_dir"])
+        counts = summary(read_table(results / "comparison.csv"))
+        lines += [f"**{p['name']}** ({p['title']}): {counts['reproduced']} of {sum(counts.values())} checked "
+                  f"numbers reproduced; [section below](#{p['name']}), [full account]({p['readme']}).",
+                  ""]  # fmt: skip
+        lines += reason_lines(p["name"], Path(p["reasons"]), results) + [""]
+    return lines
+
+
 def write_report(papers: list[dict], out: str | Path, cross: dict | None = None) -> None:
-    """``papers``: dicts with name, title, results_dir, readme (relative to results/), figures (PNG paths),
-    sweep_hash (today's inputs hash of its sweep) and sweep_refresh (the command that rebuilds it);
+    """``papers``: dicts with name, title, results_dir, readme (relative to results/), reasons (its
+    reasons.yaml), figures (PNG paths), sweep_hash (today's inputs hash of its sweep) and sweep_refresh
+    (the command that rebuilds it);
     ``cross``: the method-by-plant study's results_dir, readme, figures, sweep_hash and sweep_refresh, for
     its section."""
     parts = [
@@ -236,16 +325,7 @@ def write_report(papers: list[dict], out: str | Path, cross: dict | None = None)
         '"Published numbers").',
         "",
     ]
-    summary_rows = []
-    for p in papers:
-        counts = summary(read_table(Path(p["results_dir"]) / "comparison.csv"))
-        claims = read_table(Path(p["results_dir"]) / "claims.csv")
-        held = sum(c["holds"] == "True" for c in claims)
-        verdicts = [str(counts[v]) for v in ("reproduced", "same order", "deviates")]
-        summary_rows.append([p["name"], *verdicts, f"{held} of {len(claims)}"])
-    parts.append(
-        markdown_table(["paper", "reproduced", "same order", "deviates", "claims holding"], summary_rows)
-    )
+    parts += summary_section(papers)
     for p in papers:
         parts.append(paper_section(p["name"], p["title"], Path(p["results_dir"]), p["readme"], p["figures"],
                                    p["sweep_hash"], p["sweep_refresh"]))  # fmt: skip
