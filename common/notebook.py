@@ -2,6 +2,10 @@
 
 from __future__ import annotations
 
+import contextlib
+import io
+import os
+import sys
 from pathlib import Path
 
 from IPython.display import Image, Markdown, display
@@ -22,6 +26,44 @@ def results_dir(paper: str, needs: str = "data") -> Path:
         raise FileNotFoundError(f"results/{paper}/{needs} is missing: run `snakemake {target}` first "
                                 f"(or `bash run.sh reproduce {target}`)")  # fmt: skip
     return results
+
+
+def published(results: Path) -> dict[str, dict]:
+    """The paper's published numbers by id (``papers/<paper>/published.yaml``): what a notebook's plot
+    marks as "paper", never typed into the notebook."""
+    import yaml
+
+    root = results.parents[1]
+    numbers = yaml.safe_load((root / "papers" / results.name / "published.yaml").read_text())["numbers"]
+    return {n["id"]: n for n in numbers}
+
+
+@contextlib.contextmanager
+def solver_output_silenced():
+    """While the block runs, what the solvers print is discarded: osqp 1.x prints "Polishing not needed
+    ..." on every solve whose solution has no active bound, whatever its ``verbose`` says
+    (``common.mpc``'s docstring), which a notebook's loop of MPC steps would show by the hundred. Both the
+    Python stream (where osqp writes in a notebook) and the process's file descriptor 1 (where C code
+    writes in a terminal) are silenced."""
+    sys.stdout.flush()
+    saved = os.dup(1)
+    try:
+        with open(os.devnull, "w") as null, contextlib.redirect_stdout(io.StringIO()):
+            os.dup2(null.fileno(), 1)
+            yield
+    finally:
+        os.dup2(saved, 1)
+        os.close(saved)
+
+
+def show_plot(fig) -> None:
+    """A figure drawn in the notebook as a PNG, whatever matplotlib's backend (the test command runs Agg)."""
+    import matplotlib.pyplot as plt
+
+    png = io.BytesIO()
+    fig.savefig(png, format="png", dpi=110, bbox_inches="tight")
+    plt.close(fig)
+    display(Image(data=png.getvalue()))
 
 
 def show_table(results: Path, name: str) -> None:

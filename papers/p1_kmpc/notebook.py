@@ -19,11 +19,17 @@
 # reproduced table. It reads `results/` only; run `bash run.sh reproduce p1_all` first.
 
 # %%
+import copy
+
+import matplotlib.pyplot as plt
 import numpy as np
 
-from common.notebook import results_dir, show_figure, show_table
+from common.config import load_paper_config
+from common.koopman import KoopmanPredictor
+from common.notebook import published, results_dir, show_figure, show_plot, show_table
 from common.recording import read_scalars
 from common.simulate import Trajectory
+from papers.p1_kmpc.experiments import run_cosine, tracking_errors
 
 RES = results_dir("p1_kmpc")
 
@@ -93,6 +99,32 @@ show_table(RES, "inverse_maps")
 
 # %%
 show_table(RES, "ablation_excitation")
+
+# %% [markdown]
+# ## Rerun one closed loop with a parameter of your own
+# The saved K-MPC predictor (`models/kmpc.json`) tracks Fig. 10's cosine on the slack wires again, here in
+# the notebook, once as configured and once with eq. (28)'s input weight R set to `INPUT_WEIGHT`: change it
+# and rerun the cell. The paper's Table II mean error for K-MPC (read from `published.yaml`) is marked; the
+# committed results are not touched.
+
+# %%
+INPUT_WEIGHT = 0.01  # config mpc.R: 0.1 as configured
+
+cfg = load_paper_config(RES.parents[1] / "papers" / "p1_kmpc")
+changed = copy.deepcopy(cfg)
+changed["mpc"]["R"] = INPUT_WEIGHT
+model = KoopmanPredictor.load(RES / "models" / "kmpc.json")
+fig, ax = plt.subplots(figsize=(8, 3.5))
+for label, run_cfg in ((f"as configured (R {cfg['mpc']['R']})", cfg), (f"R {INPUT_WEIGHT}", changed)):
+    errors = np.abs(tracking_errors(run_cosine(run_cfg, "kmpc", "slack", kmpc_model=model)))
+    ax.plot(np.arange(1, len(errors) + 1), errors, marker=".", label=f"{label}: mean {errors.mean():.4f} rad")
+paper_mean = published(RES)["table2.slack_kmpc.mean"]["value"]
+ax.axhline(paper_mean, color="C3", ls="--", label=f"paper: K-MPC's mean error {paper_mean} rad (Table II)")
+ax.set(xlabel="step of the cosine (eq. 30)", ylabel="|angle error| [rad]",
+       title="Fig. 10 (K-MPC, slack wires), rerun here")
+ax.legend(fontsize=7)
+show_plot(fig)
+
 
 # %% [markdown]
 # ## The selective scheme (Fig. 4)

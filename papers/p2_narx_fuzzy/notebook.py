@@ -18,11 +18,17 @@
 # on the model and on the arm for the near and the far target (Figs. 13, 14). Reads `results/` only.
 
 # %%
+import copy
+
+import matplotlib.pyplot as plt
 import numpy as np
 
-from common.notebook import results_dir, show_figure, show_table
+from common.config import load_paper_config
+from common.nn import FittedNet
+from common.notebook import published, results_dir, show_figure, show_plot, show_table
 from common.recording import read_scalars
 from common.simulate import Trajectory
+from papers.p2_narx_fuzzy.experiments import response_metrics, run_control
 
 RES = results_dir("p2_narx_fuzzy")
 
@@ -64,6 +70,36 @@ show_table(RES, "targets")
 show_figure(RES, "fig13_control_near")
 show_figure(RES, "fig14_control_far")
 show_table(RES, "control_response")
+
+# %% [markdown]
+# ## Rerun one closed loop with a parameter of your own
+# The saved NARX model (`models/narx.json`) closes Fig. 13's loop again, here in the notebook: the fuzzy
+# PID towards the near target on the model, once as configured and once with eq. (9)'s integral gain Ki
+# scaled by `INTEGRAL_SCALE`: change it and rerun the cell. The paper's settling count (read from
+# `published.yaml`) is marked; the committed results are not touched.
+
+# %%
+INTEGRAL_SCALE = 0.5  # config control.integral_scale: 1 is eq. (9) as written
+
+cfg = load_paper_config(RES.parents[1] / "papers" / "p2_narx_fuzzy")
+changed = copy.deepcopy(cfg)
+changed["control"]["integral_scale"] = INTEGRAL_SCALE
+net = FittedNet.load(RES / "models" / "narx.json")
+band = cfg["control"]["settle_band_mm"]
+fig, ax = plt.subplots(figsize=(8, 3.5))
+for label, run_cfg in (("as configured (Ki as eq. 9)", cfg), (f"Ki x {INTEGRAL_SCALE}", changed)):
+    traj = run_control(run_cfg, net, "narx", "near", "fuzzy")
+    m = response_metrics(traj, band)
+    ax.plot(traj.y[:, 0] - traj.r[:, 0], label=f"{label}: x settles at iteration "
+            f"{m['settling_iterations']:.0f}, overshoot {m['x_overshoot_pct']:.1f} %")
+ax.axhspan(-band, band, color="0.9", label=f"settled: within {band} mm")
+paper_iterations = published(RES)["control.near_iterations"]["value"]
+ax.axvline(paper_iterations, color="C3", ls="--",
+           label=f"paper: settled in about {paper_iterations} iterations")
+ax.set(xlabel="iteration (0.05 s each)", ylabel="x error on the model [mm]",
+       title="Fig. 13 (near target, on the NARX model), rerun here")
+ax.legend(fontsize=7)
+show_plot(fig)
 
 # %% [markdown]
 # ## Over ten seeds

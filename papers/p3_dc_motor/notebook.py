@@ -20,15 +20,19 @@
 # run the workflow first (`bash run.sh reproduce p3_all`).
 
 # %%
+import copy
 import json
 
 import matplotlib.pyplot as plt
 import numpy as np
 
-from common.notebook import results_dir, show_figure, show_table
+from common.config import load_paper_config
+from common.notebook import published, results_dir, show_figure, show_plot, show_table, solver_output_silenced
 from common.recording import read_scalars
 from common.simulate import Trajectory
 from common.tables import read_table
+from papers.p3_dc_motor.experiments import closed_loop_metrics, run_mpc
+from papers.p3_dc_motor.predictors import load_predictor
 
 RES = results_dir("p3_dc_motor")
 
@@ -92,6 +96,38 @@ ax.axhspan(49, 51, color="0.9", label="2 % band")
 ax.set(xlabel="time [s]", ylabel="speed [RPM]", ylim=(0, 100))
 ax.legend()
 plt.show()
+
+# %% [markdown]
+# ## Rerun one closed loop with a parameter of your own
+# The saved TF predictor (`models/TF.json`) runs Fig. 10's MPC again, here in the notebook, once as
+# configured and once with the MATLAB-default block's prediction horizon set to `HORIZON`: change it and
+# rerun the cell. The paper's Table II values for the TF (read from `published.yaml`) are marked; the
+# committed results are not touched.
+
+# %%
+HORIZON = 20  # MATLAB's default block predicts 10 steps (config mpc.controllers.matlab_default.horizon)
+
+cfg = load_paper_config(RES.parents[1] / "papers" / "p3_dc_motor")
+changed = copy.deepcopy(cfg)
+changed["mpc"]["controllers"]["matlab_default"]["horizon"] = HORIZON
+parts = load_predictor(RES / "models" / "TF.json")  # its predictor_parts: A, B, C, state, simulator
+paper = published(RES)
+fig, ax = plt.subplots(figsize=(8, 3.5))
+for label, run_cfg in (("as configured (horizon 10)", cfg), (f"horizon {HORIZON}", changed)):
+    with solver_output_silenced():
+        traj, _ = run_mpc(run_cfg, "matlab_default", "TF", parts)
+    m = closed_loop_metrics(traj, run_cfg["stepinfo"])
+    ax.plot(traj.t, traj.y[:, 0], label=f"{label}: rise {m['rise_time_s']:.3f} s, overshoot "
+            f"{m['overshoot_pct']:.1f} %, RMSE {m['rmse_rpm']:.2f} RPM")
+reference = cfg["mpc"]["reference_rpm"]
+ax.axhline(reference, color="0.6", lw=1.0, label="reference")
+ax.axhline(reference * (1 + paper["table2.tf.overshoot"]["value"] / 100), color="C3", ls=":",
+           label=f"paper: TF's overshoot {paper['table2.tf.overshoot']['value']} %")
+ax.axvline(paper["table2.tf.rise_time"]["value"], color="C3", ls="--",
+           label=f"paper: TF's rise time {paper['table2.tf.rise_time']['value']} s")
+ax.set(xlim=(0, 2), xlabel="time [s]", ylabel="measured speed [RPM]", title="Fig. 10 (TF), rerun here")
+ax.legend(fontsize=7)
+show_plot(fig)
 
 # %% [markdown]
 # ## Published vs reproduced

@@ -18,9 +18,15 @@
 # (Figs. 13-20). Reads `results/` only.
 
 # %%
+import copy
+
+import matplotlib.pyplot as plt
 import numpy as np
 
-from common.notebook import results_dir, show_figure, show_table
+from common.config import load_paper_config
+from common.notebook import published, results_dir, show_figure, show_plot, show_table
+from papers.p4_bcm_hybrid import campaign, path_plans, tracking, training
+from papers.p4_bcm_hybrid.measures import path_errors
 
 RES = results_dir("p4_bcm_hybrid")
 
@@ -75,6 +81,36 @@ for stem in (
     "ablation_mlp_budget",
 ):
     show_table(RES, stem)
+
+# %% [markdown]
+# ## Rerun one closed loop with a parameter of your own
+# The saved networks (`models/`) track Fig. 13's circle at 0.33 Hz again, here in the notebook, once as
+# configured and once with the cascaded PI's base gain k0 (K_P0 = k0 J^+) set to `BASE_GAIN`: change it and
+# rerun the cell (a few seconds each). The paper's e_n band (+-0.035, read from `published.yaml`) is
+# marked; the committed results are not touched.
+
+# %%
+BASE_GAIN = 0.04  # config controller.k0: 0.02 as configured
+
+cfg = load_paper_config(RES.parents[1] / "papers" / "p4_bcm_hybrid")
+changed = copy.deepcopy(cfg)
+changed["controller"]["k0"] = BASE_GAIN
+nets = training.load_networks(RES / "models")
+circle = path_plans.PATHS["circle"](cfg, campaign.factorial_data(cfg)["tip"])
+fig, ax = plt.subplots(figsize=(8, 3.5))
+for label, run_cfg in ((f"as configured (k0 {cfg['controller']['k0']})", cfg), (f"k0 {BASE_GAIN}", changed)):
+    run, _ = tracking.run_path(run_cfg, nets, circle, 0.33, True, "circle_closed_0.33")
+    e_n = path_errors(run_cfg, "circle", run)["circle"]
+    ax.plot(np.arange(1, len(e_n) + 1), e_n, marker=".",
+            label=f"{label}: mean |e_n| {np.abs(e_n).mean():.4f}")
+paper = published(RES)
+low, high = paper["circle.0.33.e_min"]["value"], paper["circle.0.33.e_max"]["value"]
+ax.axhspan(low, high, color="C3", alpha=0.12, label=f"paper: e_n within {low} .. {high} (Fig. 13(c))")
+ax.set(xlabel="circle point", ylabel="e_n = (r_d - r_a) / r_d",
+       title="Fig. 13(c) (0.33 Hz, closed loop), rerun here")
+ax.legend(fontsize=7)
+show_plot(fig)
+
 
 # %% [markdown]
 # ## Published vs reproduced
