@@ -4,7 +4,8 @@
 
 from snakemake.utils import min_version
 
-from common.config import ConfigError, load_paper_config, typed
+from common.config import ConfigError, load_paper_config
+from common.overrides import parsed_overrides
 from common.rule_inputs import rule_code
 from common.workflow import pin_numerics, sections
 from papers.robustness_registry import main_tables
@@ -22,7 +23,7 @@ PAPERS = {
 _unknown = sorted(set(config) - set(PAPERS) - {"cross"})
 if _unknown:
     raise ConfigError(f"unknown top-level config key(s) {_unknown}; allowed: {sorted([*PAPERS, 'cross'])}")
-CFG = {name: load_paper_config(f"papers/{name}", typed(config.get(name))) for name in PAPERS}
+CFG = {name: load_paper_config(f"papers/{name}", parsed_overrides(name, config.get(name))) for name in PAPERS}
 FIGURES = {}  # paper -> its figure PNGs; each workflow.smk fills in its own, the report links them
 
 

@@ -29,7 +29,8 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from common.compare import verdict  # noqa: E402
-from common.config import ConfigError, load_paper_config, load_yaml  # noqa: E402
+from common.config import ConfigError, load_paper_config  # noqa: E402
+from common.overrides import mapping_overrides  # noqa: E402
 from common.robustness import value_at  # noqa: E402
 from common.seeds import JUDGED, judge_claim  # noqa: E402
 from common.tables import write_table  # noqa: E402
@@ -47,31 +48,6 @@ def paper_name(short: str) -> str:
     if len(matches) != 1:
         raise TryError(f"unknown paper {short!r}; allowed: {', '.join(SWEPT)} (or p1 .. p4)")
     return matches[0]
-
-
-def nested(overrides: dict) -> dict:
-    """Dotted keys (``plant.resistance_ohm: 20``) as the nested mapping the config has."""
-    out: dict = {}
-    for key, value in overrides.items():
-        *parents, leaf = str(key).split(".")
-        node = out
-        for part in parents:
-            node = node.setdefault(part, {})
-        node[leaf] = nested(value) if isinstance(value, dict) else value
-    return out
-
-
-def parse_overrides(paper: str, text: str) -> dict:
-    """The overrides' YAML as a nested mapping; a YAML error as one line with its position."""
-    try:
-        parsed = load_yaml(text)
-    except yaml.YAMLError as e:
-        mark = getattr(e, "problem_mark", None)
-        where = f"line {mark.line + 1}, column {mark.column + 1}: " if mark else ""
-        raise TryError(f"{paper}: the overrides are not YAML: {where}{getattr(e, 'problem', e)}") from None
-    if not isinstance(parsed, dict) or not parsed:
-        raise TryError(f"{paper}: the overrides must be a YAML mapping of config keys, got {text!r}")
-    return nested(parsed)
 
 
 def unknown_keys(base: dict, overrides: dict, prefix: str = "") -> list[str]:
@@ -141,19 +117,16 @@ def main(argv: list[str]) -> int:
     args = parser.parse_args(argv)
     try:
         paper = paper_name(args.paper)
-        overrides = parse_overrides(paper, args.overrides)
+        overrides = mapping_overrides(paper, args.overrides)
         paper_dir = ROOT / "papers" / paper
         base = load_paper_config(paper_dir, None)
         missing = unknown_keys(base, overrides)
         if missing:
             raise TryError(f"{paper}: no such config key: {', '.join(missing)} "
                            f"(see papers/{paper}/config.yaml)")  # fmt: skip
-        try:
-            cfg = load_paper_config(paper_dir, overrides)
-        except ConfigError as e:
-            raise TryError(" ".join(str(e).split())) from None
-    except TryError as e:
-        print(f"error: {e}", file=sys.stderr)
+        cfg = load_paper_config(paper_dir, overrides)
+    except (TryError, ConfigError) as e:  # one line: a schema's list of violations joined
+        print(f"error: {' '.join(str(e).split())}", file=sys.stderr)
         return 2
     name = args.name or re.sub(r"[^A-Za-z0-9_.=-]+", "_", f"{paper}_{args.overrides}").strip("_")[:80]
     out = ROOT / "results" / "try" / name
