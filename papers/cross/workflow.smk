@@ -11,7 +11,7 @@ import papers.cross.sweep as cross_sweep
 from papers.cross.configs import cell_configs, checked as _checked_variants, own_models, variant_cell_configs
 
 CR = "results/cross"
-CROSS_CFG = load_paper_config("papers/cross", typed(config.get("cross")))
+CROSS_CFG = load_paper_config("papers/cross", parsed_overrides("cross", config.get("cross")))
 CROSS_VARIANTS = _checked_variants(CROSS_CFG["variants"], CFG, CROSS_CFG)
 CROSS_VARIANT_CELLS = [f"{v}/{c}" for v, spec in CROSS_VARIANTS.items() for c in spec["cells"]]
 CROSS_CONFIG_SEEDS = {plant: CFG[paper]["seed"] for plant, paper in cross.PLANTS.items()}
