@@ -43,14 +43,24 @@ def figure(published: dict, samples: list[dict], rows: list[dict], default: dict
     for ax, n in zip(axes[len(assumptions):], held_out, strict=False):
         values = np.array([value_at(r, n["reproduced"]) for r in rows], float)
         finite = np.isfinite(values)
-        if finite.any():
-            bins = np.linspace(np.min(values[finite]), np.max(values[finite]), 16)
-            ax.hist(values[finite], bins=bins, color="0.8", label="all samples")
+        beyond = 0
+        if finite.any():  # the axis spans the central 90 % and the published value; the rest at its edges
+            published_value = float(n["value"])
+            lo = min(np.quantile(values[finite], 0.05), published_value)
+            hi = max(np.quantile(values[finite], 0.95), published_value)
+            hi = hi if hi > lo else lo + 1.0
+            beyond = int(np.sum((values[finite] < lo) | (values[finite] > hi)))
+            bins = np.linspace(lo, hi, 16)
+            ax.hist(np.clip(values[finite], lo, hi), bins=bins, color="0.8", label="all samples")
             chosen = values[closest]
-            ax.hist(chosen[np.isfinite(chosen)], bins=bins, color="C0", label="consistent (closest)")
+            ax.hist(np.clip(chosen[np.isfinite(chosen)], lo, hi), bins=bins, color="C0",
+                    label="consistent (closest)")  # fmt: skip
         ax.axvline(float(n["value"]), color="C3", lw=1.4, label="published")
         ax.axvline(value_at(default, n["reproduced"]), color="k", lw=1.0, ls="--", label="default plant")
-        ax.set(title=f"held out: {n['id']}", xlabel=n.get("unit", ""))
+        if finite.any():
+            ax.set_xlim(lo - 0.02 * (hi - lo), hi + 0.02 * (hi - lo))
+        edges = f"; {beyond} beyond the axis, at its edges" if beyond else ""
+        ax.set(title=f"held out: {n['id']}", xlabel=f"{n.get('unit', '')}{edges}")
     for ax in axes[panels:]:
         ax.set_visible(False)
     axes[0].legend(fontsize=6)

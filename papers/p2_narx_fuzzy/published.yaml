@@ -490,3 +490,21 @@ readings:
       below the near target is the simplest frame in which that target is "near the trained workspace". Not the default:
       the target pose is then almost straight, where dz/dq vanishes (the README''s reason for the (40, 150, -30) mm
       base).'
+
+# The plants p2's own numbers allow (common.consistency, docs/ARCHITECTURE.md "Consistency"), declared before
+# any run: the seventeen assumptions above drawn jointly from their priors (uniform on each range, the
+# counts' integers equally likely, log-uniform on the tendon stiffness, the excitation band and the Jacobian's
+# damping, whose ranges span ten times and more), each sample at its own seed, the seed row run at each.
+consistency:
+  reason: "p2 reports two kinds of number, the NARX model's error (Sec. 4, per axis) and how fast the fuzzy PID
+    settles near the trained workspace (Fig. 13, on x and on all axes). One of each kind is calibrated on both
+    sides where it has two: the model's error on x and y and the settling count on x. The model's error on z
+    and the count on all three axes are held out: a plant that gives the paper's x and y fit and its x
+    settling is asked whether it also gives the z fit and the all-axes settling, which the same model and
+    controller produce."
+  calibration: [narx.error_scale_x, narx.error_scale_y, control.near_iterations]
+  held_out: [narx.error_scale_z, control.near_iterations_xyz]
+  samples: 400            # at least 400; a row takes about 5 s, so the analysis is about 35 CPU minutes
+  design_seed: 20261224   # the Latin hypercube's scramble and the samples' seeds
+  closest_fraction: 0.1   # rule (b): the tenth of the samples nearest the calibration rows
+  distance_cap: 2.302585  # ln 10: a calibration row ten times off (or without a value) counts no more than that
