@@ -53,6 +53,7 @@ from papers.robustness_registry import consistency_outputs as _consistency_outpu
 from papers.robustness_registry import consistency_row_files as _consistency_row_files
 from papers.robustness_registry import consistency_samples as _consistency_samples
 from papers.robustness_registry import rebuilt_outputs as _rebuilt_outputs
+from papers.robustness_registry import search_outputs as _search_outputs
 from papers.robustness_registry import sensitivity_outputs as _sensitivity_outputs
 from papers.robustness_registry import sensitivity_row_files as _sensitivity_row_files
 from papers.robustness_registry import sensitivity_samples as _sensitivity_samples
@@ -263,6 +264,35 @@ for _paper, _spec in ROBUSTNESS.items():
                 "environment.yml"
             script:
                 "scripts/consistency.py"
+
+    # the sequential search for band plants (common.consistency_search): a consistency block that declares a
+    # `search:`; its generations run in this one job, after the consistency samples
+    _search = _search_outputs(_paper)
+    if _search:
+
+        rule:
+            name:
+                f"{_paper}_consistency_search"
+            input:
+                samples=_consistency_row_files(_paper),
+                published=f"papers/{_paper}/published.yaml",
+                code=rule_code("scripts/consistency_search.py", _module_path(_paper)),
+            output:
+                table=_search[0],
+                table_md=_search[1],
+            params:
+                cfg=sections(CFG[_paper], *_spec["sections"]),
+                module=_spec["module"],
+                inputs_hash=lambda wildcards, p=_paper: sweep_hash_of(p),
+                refresh=REFRESH_COMMAND,
+                title=f"{_paper}: the sequential search for plants with every calibration row within the "
+                "same-order band, generation by generation",
+            log:
+                f"results/{_paper}/logs/consistency_search.log",
+            conda:
+                "environment.yml"
+            script:
+                "scripts/consistency_search.py"
 
     # the Sobol' indices (common.sensitivity): a consistency block that sets `sobol_base_samples`; the
     # Saltelli design's points are rows of chunks of their own

@@ -54,6 +54,8 @@ SWEEP_SCRIPTS = ("scripts/rows.py", "scripts/seeds.py", "scripts/robustness.py",
 #: where that block sets ``sobol_base_samples``, its Sobol' indices
 CONSISTENCY_SCRIPT = "scripts/consistency.py"
 SENSITIVITY_SCRIPT = "scripts/sensitivity.py"
+#: and where it declares a ``search:``, the sequential search for band plants
+SEARCH_SCRIPT = "scripts/consistency_search.py"
 
 #: the one command that regenerates the committed sweeps and the report that shows them
 REFRESH_COMMAND = "bash run.sh robustness"
@@ -164,6 +166,14 @@ def sensitivity_outputs(paper: str) -> list[str]:
     return tables + [f"{r}/figures/sensitivity.{e}" for e in ("png", "pdf")]
 
 
+def search_outputs(paper: str) -> list[str]:
+    """The files rule pN_consistency_search writes (committed): consistency_search.csv/.md; none where the
+    consistency block declares no ``search:``."""
+    if "search" not in (consistency_spec(paper) or {}):
+        return []
+    return [f"results/{paper}/consistency_search.{e}" for e in ("csv", "md")]
+
+
 def sweep_rows(paper: str, variants: dict, readings: dict, seed_readings, seed: int) -> list[dict]:
     """Every row of a paper's sweep, in the order its jobs compute them: the seed row at each sweep seed,
     each variant (``common.robustness.variants``) and each reading (``common.readings.reading_variants``)
@@ -217,12 +227,13 @@ def row_chunks(paper: str, variants: dict, readings: dict, seed_readings, seed: 
 
 def sweep_outputs(paper: str) -> list[str]:
     """Every file a paper's seed, robustness and readings sweep writes under results/ (committed)."""
-    return rebuilt_outputs(paper) + sensitivity_outputs(paper)
+    return rebuilt_outputs(paper) + sensitivity_outputs(paper) + search_outputs(paper)
 
 
 def rebuilt_outputs(paper: str) -> list[str]:
     """The files of a paper's sweep that the test command regenerates where the paper is ``rebuilt_by_test``:
-    all but the Sobol' indices (``sensitivity_outputs``: n (k + 2) rows, checked by their hash alone)."""
+    all but the Sobol' indices (``sensitivity_outputs``: n (k + 2) rows) and the sequential search
+    (``search_outputs``: generations of rows in one job), checked by their hash alone."""
     seed_tables = [f"results/{paper}/tables/{t}.{e}" for t in SEED_TABLES for e in ("csv", "md")]
     return seed_tables + robustness_outputs(paper) + readings_outputs(paper) + consistency_outputs(paper)
 
@@ -237,6 +248,7 @@ def sweep_hash(paper: str, cfg: dict) -> str:
 
     scripts = SWEEP_SCRIPTS + ((CONSISTENCY_SCRIPT,) if consistency_spec(paper) is not None else ())
     scripts += (SENSITIVITY_SCRIPT,) if sensitivity_outputs(paper) else ()
+    scripts += (SEARCH_SCRIPT,) if search_outputs(paper) else ()
     files = code_inputs(*scripts, module_path(paper))
     files += [f"papers/{paper}/published.yaml", "requirements.lock"]
     settings = {"sections": sections(cfg, *SWEPT[paper]["sections"]), "seed": cfg["seed"],

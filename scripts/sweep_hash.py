@@ -28,6 +28,7 @@ from papers.robustness_registry import (
     readings_outputs,
     rebuilt_outputs,
     robustness_outputs,
+    search_outputs,
     sensitivity_outputs,
     sweep_hash,
     sweep_outputs,
@@ -41,7 +42,7 @@ def committed_sweeps() -> dict[str, dict]:
                       "rebuilt": rebuilt_outputs(paper),
                       "stamped": [f for f in robustness_outputs(paper) + readings_outputs(paper)
                                   + consistency_outputs(paper) + sensitivity_outputs(paper)
-                                  if f.endswith(".md")],
+                                  + search_outputs(paper) if f.endswith(".md")],
                       "hash": lambda p=paper: sweep_hash(p, load_paper_config(f"papers/{p}", None))}
               for paper, spec in SWEPT.items()}  # fmt: skip
     sweeps["cross"] = {

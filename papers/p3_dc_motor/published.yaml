@@ -496,3 +496,7 @@ consistency:
   # 64 (k + 2) seed rows (k factors), scrambled from design_seed; the fewest that give the indices' intervals
   # a width of a few tenths, at the cost of about one consistency analysis
   sobol_base_samples: 64
+  # The plain design has no plant of the band rule (0 of 400): a sequential search (common.consistency_search)
+  # perturbs the 40 nearest points found so far, 200 new points a generation, at most three generations,
+  # stopping at the first generation with a band plant; it says whether one exists, not how often claims hold
+  search: {generations: 3, per_generation: 200, elites: 40}
