@@ -29,13 +29,11 @@ def results_dir(paper: str, needs: str = "data") -> Path:
 
 
 def published(results: Path) -> dict[str, dict]:
-    """The paper's published numbers by id (``papers/<paper>/published.yaml``): what a notebook's plot
-    marks as "paper", never typed into the notebook."""
-    import yaml
+    """The paper's published numbers by id (``common.paper_values``): what a notebook's plot marks as
+    "paper", never typed into the notebook."""
+    from common.paper_values import published_numbers
 
-    root = results.parents[1]
-    numbers = yaml.safe_load((root / "papers" / results.name / "published.yaml").read_text())["numbers"]
-    return {n["id"]: n for n in numbers}
+    return published_numbers(results.parents[1] / "papers" / results.name / "published.yaml")
 
 
 @contextlib.contextmanager

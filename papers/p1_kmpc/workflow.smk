@@ -169,6 +169,7 @@ rule p1_figures:
         runs=expand(f"{P1R}/runs/{{e}}.npz", e=p1.RUNS),
         sweeps=expand(f"{P1R}/data/sweep_{{s}}.npz", s=["slack", "tight"]),
         analysis=rules.p1_analysis.output.analysis,
+        published="papers/p1_kmpc/published.yaml",
         code=rule_code("papers/p1_kmpc/scripts/figures.py"),
     output:
         png=[report(f"{P1R}/figures/{fig}.png", caption="../../report/figure.rst", category="p1_kmpc",

@@ -175,6 +175,7 @@ rule p3_figures:
         data=f"{P3R}/data/step_response.npz",
         open_loop=rules.p3_open_loop.output.run,
         runs=expand(f"{P3R}/runs/mpc_{P3['mpc']['paper_controller']}_{{p}}.npz", p=p3.PREDICTORS),
+        published="papers/p3_dc_motor/published.yaml",
         code=rule_code("papers/p3_dc_motor/scripts/figures.py"),
     output:
         png=[report(f"{P3R}/figures/{fig}.png", caption="../../report/figure.rst", category="p3_dc_motor",

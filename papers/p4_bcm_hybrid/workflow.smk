@@ -271,6 +271,7 @@ rule p4_figures:
         runs=expand(f"{P4R}/runs/{{r}}.npz", r=p4.RUNS),
         clusters=rules.p4_data.output.clusters,
         factorial=rules.p4_data.output.factorial,
+        published="papers/p4_bcm_hybrid/published.yaml",
         code=rule_code("papers/p4_bcm_hybrid/scripts/figures.py"),
     output:
         png=[report(f"{P4R}/figures/{fig}.png", caption="../../report/figure.rst", category="p4_bcm_hybrid",

@@ -6,6 +6,7 @@ from types import SimpleNamespace
 
 import numpy as np
 
+from common.paper_values import published_numbers
 from common.plotting import draw_figures, new_figure, save_figure
 from common.simulate import Trajectory
 from common.workflow import rule_logger
@@ -128,7 +129,10 @@ def fig11_random_targets(d, out):
         tr = runs[f"targets_{m}"]
         ax[0, 0].plot(i, tr.y[1:, 0], "o", mfc="none", color=COLOR[m], label=LABEL[m])
         for a, key, unit in ((ax[0, 1], "angle", "rad"), (ax[1, 0], "x", "mm"), (ax[1, 1], "y", "mm")):
-            a.plot(i, errs[m][key], ".-", color=COLOR[m], label=f"{LABEL[m]} (max {errs[m][key].max():.3g})")
+            paper = d.paper[f"fig11.{m}.max_{key}_error"]["value"]
+            a.plot(i, errs[m][key], ".-", color=COLOR[m],
+                   label=f"{LABEL[m]}, this replication: max {errs[m][key].max():.3g}")  # fmt: skip
+            a.axhline(paper, color=COLOR[m], ls="--", lw=1.0, label=f"{LABEL[m]}, paper: max {paper:.4g}")
             a.set(xlabel="target", ylabel=f"|{key} error| [{unit}]")
     ax[0, 0].set(xlabel="target", ylabel="angle [rad]", title="(a) deformation angles")
     ax[0, 1].set_title("(b) angle error")
@@ -163,6 +167,7 @@ def main(smk):
         runs={Path(p).stem: Trajectory.load(p) for p in smk.input.runs},
         sweeps={Path(p).stem.removeprefix("sweep_"): dict(np.load(p)) for p in smk.input.sweeps},
         analysis=dict(np.load(smk.input.analysis)),
+        paper=published_numbers(smk.input.published),  # the values the figures draw beside ours
     )
     draw_figures(globals(), smk.output.png, data, log)
 

@@ -6,6 +6,7 @@ from types import SimpleNamespace
 
 import numpy as np
 
+from common.paper_values import published_numbers
 from common.plotting import draw_figures, new_figure, save_figure
 from common.simulate import Trajectory
 from common.workflow import rule_logger
@@ -76,7 +77,18 @@ def fig10_mpc_tracking(d, out: Path) -> None:
         ylabel="angular velocity [RPM]",
         title="Fig. 10: MPC-based tracking of angular velocity (MATLAB-default MPC)",
     )
-    ax.legend(loc="lower right")
+    ax.legend(loc="lower right", fontsize=7)
+    # the transient, where Table II's numbers are: each run beside the peak its paper row's overshoot gives
+    zoom = ax.inset_axes([0.42, 0.42, 0.55, 0.36])
+    reference = float(any_run.r[0, 0])
+    for name, tr in runs.items():
+        zoom.plot(tr.t, tr.y[:, 0], ".-", color=STYLE[name], ms=3, lw=1.0)
+        overshoot = d.paper[f"table2.{name.lower()}.overshoot"]["value"]
+        zoom.axhline(reference * (1 + overshoot / 100), color=STYLE[name], ls="--", lw=0.8)
+    zoom.axhline(reference, color="k", ls="--", lw=0.8)
+    zoom.set(xlim=(0, 1.0), title="first second: this replication (dots), paper's Table II peak (dashed)")
+    zoom.title.set_fontsize(7)
+    zoom.tick_params(labelsize=6)
     save_figure(fig, out)
 
 
@@ -100,6 +112,7 @@ def main(smk):
         step=Trajectory.load(smk.input.data),
         open_loop=open_loop,
         runs={name: Trajectory.load(p) for name, p in zip(PREDICTORS, smk.input.runs, strict=True)},
+        paper=published_numbers(smk.input.published),  # the values the figures draw beside ours
     )
     draw_figures(globals(), smk.output.png, data, log)
 

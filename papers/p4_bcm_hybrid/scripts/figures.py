@@ -6,6 +6,7 @@ from types import SimpleNamespace
 
 import numpy as np
 
+from common.paper_values import published_numbers
 from common.plotting import draw_figures, new_figure, save_figure
 from common.workflow import rule_logger
 from papers.p4_bcm_hybrid import measures
@@ -47,7 +48,7 @@ def fig12_workspace(d, out):
 def fig13_circle(d, out):
     runs, cfg = d.runs, d.cfg
     c = cfg["paths"]["circle"]
-    fig, ax = new_figure(1, 3, figsize=(11.0, 3.8))
+    fig, ax = new_figure(1, 4, figsize=(14.5, 3.8))
     desired = runs["circle_open_0.33"]["targets"]
     for a in ax[:2]:
         a.plot(desired[:, 0], desired[:, 1], "k--", label="desired")
@@ -69,9 +70,21 @@ def fig13_circle(d, out):
             label=f"{hz} Hz",
         )
     ax[2].plot(measures.circle_error(tips, (0, 0), c["radius_mm"]), "C7o-", ms=3, label="open loop")
+    low, high = (d.paper[f"circle.0.33.{end}"]["value"] for end in ("e_min", "e_max"))
+    ax[2].axhspan(low, high, color=RATE_STYLE["0.33"], alpha=0.12, label=f"paper, 0.33 Hz: {low} .. {high}")
     ax[1].set_title("(b) closed loop")
     ax[2].set(xlabel="point", ylabel="normalised radius error e_n", title="(c) e_n")
-    for a in ax:
+    zoom = ax[3]  # points 20-22, where the closed loops overlap
+    window = []
+    for hz, color in RATE_STYLE.items():
+        e_n = measures.circle_error(runs[f"circle_closed_{hz}"]["tips"], (0, 0), c["radius_mm"])
+        zoom.plot(np.arange(len(e_n)), e_n, "o-", color=color, ms=3)
+        window += list(e_n[20:23])
+    zoom.axhspan(low, high, color=RATE_STYLE["0.33"], alpha=0.12)
+    pad = 0.2 * (max(window) - min(window)) + 1e-4
+    zoom.set(xlim=(19.5, 22.5), ylim=(min(window) - pad, max(window) + pad), xticks=[20, 21, 22],
+             xlabel="point", ylabel="e_n", title="(c) zoomed: points 20-22")  # fmt: skip
+    for a in ax[:3]:
         a.legend(fontsize=7)
     fig.suptitle("Fig. 13: circular path (r 115 mm at z 165 mm)")
     save_figure(fig, out)
@@ -189,6 +202,7 @@ def main(smk):
         runs={Path(p).stem: dict(np.load(p)) for p in smk.input.runs},
         clusters=dict(np.load(smk.input.clusters)),
         factorial=dict(np.load(smk.input.factorial)),
+        paper=published_numbers(smk.input.published),  # the values the figures draw beside ours
     )
     draw_figures(globals(), smk.output.png, data, log)
 
