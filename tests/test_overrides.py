@@ -2,6 +2,7 @@
 line naming the paper and the position, in ``bash run.sh try`` and in ``snakemake --config`` alike."""
 
 import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -28,8 +29,9 @@ def test_a_yaml_error_is_one_line_with_its_position():
 
 
 def test_snakemake_config_with_a_missing_brace_names_the_paper_and_position():
-    done = subprocess.run(["snakemake", "-n", "p3_all", "--config", "p3_dc_motor={mpc: {horizon: 20}"],
-                          cwd=ROOT, capture_output=True, text=True, timeout=300)  # fmt: skip
+    done = subprocess.run([sys.executable, "-m", "snakemake", "-n", "p3_all", "--config",
+                           "p3_dc_motor={mpc: {horizon: 20}"], cwd=ROOT, capture_output=True, text=True,
+                          timeout=300)  # fmt: skip
     out = done.stdout + done.stderr
     assert done.returncode != 0
     assert "p3_dc_motor: the overrides are not YAML: line 1, column 20" in out

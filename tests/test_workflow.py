@@ -51,17 +51,17 @@ def readings_of(repo, paper: str, over_seeds: bool = False) -> list[str]:
     return [r["id"] for r in readings if r.get("over_seeds", False) or not over_seeds]
 
 
-def row_jobs(repo, paper: str) -> set[str]:
+def row_jobs(repo, paper: str, sensitivity: bool = True) -> set[str]:
     """The names of the jobs computing a paper's sweep rows: every row (seed rows, the readings over seeds
     at every seed, variants, readings, consistency samples) in chunks of its ``rows_per_job``, then the
-    Saltelli design's points in chunks of their own."""
+    Saltelli design's points in chunks of their own (without them where ``sensitivity`` is False)."""
     from papers.robustness_registry import consistency_samples, sensitivity_samples, sweep_seeds
 
     seeds, over = sweep_seeds(paper), readings_of(repo, paper, over_seeds=True)
     rows = len(seeds) * (1 + len(over)) + len(variants_of(repo, paper)) + len(readings_of(repo, paper))
     rows += len(consistency_samples(paper))
     per_job = SWEPT[paper]["rows_per_job"]
-    chunks = -(-rows // per_job) + -(-len(sensitivity_samples(paper)) // per_job)
+    chunks = -(-rows // per_job) + (-(-len(sensitivity_samples(paper)) // per_job) if sensitivity else 0)
     return {f"{paper}_rows_{k}" for k in range(chunks)}
 
 
@@ -133,11 +133,16 @@ def test_changing_p1s_horizon_reruns_exactly_what_reads_the_mpc(repo):
     direct = {(j["rule"], j["wildcards"]) for j in jobs if "params" in j["reason"].lower()}
     mpc_runs = {f"experiment={name}" for name, run in p1.RUNS.items() if "mpc" in run.sections}
     chunks = {(r, "") for r in row_jobs(repo, "p1_kmpc")}
+    # the Saltelli design's chunks are not committed nor rebuilt by the test: they rerun for their params
+    # where they exist, and are built where they do not (a clean clone)
+    saltelli = chunks - {(r, "") for r in row_jobs(repo, "p1_kmpc", sensitivity=False)}
     # rules whose inputs did not change rerun for their params (every chunk of the sweep's rows: each reads
     # the mpc section); p1_ablation also reads the MPC, but Snakemake names only its first reason
     direct_cross = {(r, w) for r, w in direct if r.startswith("cross_")}
     assert {w for r, w in direct_cross if r == "cross_cell"} == cross_cells
-    assert direct - direct_cross == {("p1_run", w) for w in mpc_runs} | {("p1_analysis", "")} | chunks
+    assert (direct - direct_cross) - saltelli == ({("p1_run", w) for w in mpc_runs} | {("p1_analysis", "")}
+                                                  | (chunks - saltelli))  # fmt: skip
+    assert saltelli <= {(j["rule"], j["wildcards"]) for j in jobs}
     assert {j["rule"] for j in jobs} == {"p1_run", "p1_analysis", "p1_ablation", "p1_tables", "p1_seeds",
                                          "p1_figures", "p1_compare", "p1_kmpc_robustness", "p1_kmpc_readings",
                                          "p1_kmpc_sweep", "p1_kmpc_consistency", "p1_kmpc_sensitivity",
@@ -180,3 +185,14 @@ def test_yaml_1_2_numbers_are_numbers_on_the_command_line(repo, override):
     assert "is not of type 'number'" not in out.stdout + out.stderr
     if "solver_eps" in override:
         assert out.returncode == 0, out.stdout + out.stderr
+
+
+def test_changing_one_reading_of_p3s_mpc_block_reruns_only_its_runs(repo):
+    """Each MPC run gets its own reading of the block (``one_controller``): the MATLAB-default block's horizon
+    reruns its four runs and not the other readings' (eq. (4) as written)."""
+    from papers.p3_dc_motor import registry as p3
+
+    horizon = "p3_dc_motor={mpc: {controllers: {matlab_default: {horizon: 20}}}}"
+    jobs = dry_run(repo, "p3_all", "--config", horizon)
+    runs = sorted(j["wildcards"] for j in jobs if j["rule"] == "p3_mpc")
+    assert len(runs) == len(p3.PREDICTORS) and all("controller=matlab_default" in w for w in runs), runs

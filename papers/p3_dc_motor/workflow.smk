@@ -8,6 +8,11 @@ P3R = "results/p3_dc_motor"
 FIGURES["p3_dc_motor"] = [f"{P3R}/figures/{fig}.png" for fig in p3.FIGURES]
 
 
+def one_controller(cfg: dict, controller: str) -> dict:
+    """``cfg`` with ``mpc.controllers`` cut to one reading of the MPC block: what one MPC run reads."""
+    return {**cfg, "mpc": {**cfg["mpc"], "controllers": {controller: cfg["mpc"]["controllers"][controller]}}}
+
+
 rule p3_all:
     input:
         expand(f"{P3R}/figures/{{fig}}.{{ext}}", fig=p3.FIGURES, ext=["png", "pdf"]),
@@ -134,8 +139,8 @@ rule p3_mpc:
     wildcard_constraints:
         controller="|".join(p3.CONTROLLERS),
         predictor="|".join(p3.PREDICTORS),
-    params:
-        cfg=sections(P3, "seed", "plant", "mpc"),
+    params:  # the run's own reading of the MPC block only: a change to another reading reruns nothing here
+        cfg=lambda wildcards: one_controller(sections(P3, "seed", "plant", "mpc"), wildcards.controller),
     log:
         f"{P3R}/logs/mpc_{{controller}}_{{predictor}}.log",
     benchmark:
