@@ -10,9 +10,9 @@
 #                           the workflow's outputs, notebooks) and snakemake --lint; with CI=true also
 #                           slurm-test and viewer-test
 #   bash run.sh robustness  set up, run every paper's seed, robustness and readings sweep (p4's: about
-#                           42 minutes on 2 cores; extra arguments go to snakemake, e.g. --profile
+#                           an hour on 2 cores; extra arguments go to snakemake, e.g. --profile
 #                           profiles/slurm), then rebuild REPORT.md from them
-#   bash run.sh sweep P     the same for one paper P (e.g. p2_narx_fuzzy: about 6 minutes on 2 cores)
+#   bash run.sh sweep P     the same for one paper P (e.g. p2_narx_fuzzy: about 20 minutes on 2 cores)
 #   bash run.sh try P 'YAML' [name]  paper P's seed row under config overrides (e.g. 'plant.resistance:
 #                           20'), into results/try/<name>/: prints every check row and claim that differs
 #                           from the default; the committed results are not touched

@@ -188,7 +188,7 @@ def test_yaml_1_2_numbers_are_numbers_on_the_command_line(repo, override):
 
 
 def test_changing_one_reading_of_p3s_mpc_block_reruns_only_its_runs(repo):
-    """Each MPC run gets its own reading of the block (``one_controller``): the MATLAB-default block's horizon
+    """Each MPC run gets its own reading of the block (its params): the MATLAB-default block's horizon
     reruns its four runs and not the other readings' (eq. (4) as written)."""
     from papers.p3_dc_motor import registry as p3
 

@@ -8,11 +8,6 @@ P3R = "results/p3_dc_motor"
 FIGURES["p3_dc_motor"] = [f"{P3R}/figures/{fig}.png" for fig in p3.FIGURES]
 
 
-def one_controller(cfg: dict, controller: str) -> dict:
-    """``cfg`` with ``mpc.controllers`` cut to one reading of the MPC block: what one MPC run reads."""
-    return {**cfg, "mpc": {**cfg["mpc"], "controllers": {controller: cfg["mpc"]["controllers"][controller]}}}
-
-
 rule p3_all:
     input:
         expand(f"{P3R}/figures/{{fig}}.{{ext}}", fig=p3.FIGURES, ext=["png", "pdf"]),
@@ -140,7 +135,8 @@ rule p3_mpc:
         controller="|".join(p3.CONTROLLERS),
         predictor="|".join(p3.PREDICTORS),
     params:  # the run's own reading of the MPC block only: a change to another reading reruns nothing here
-        cfg=lambda wildcards: one_controller(sections(P3, "seed", "plant", "mpc"), wildcards.controller),
+        cfg=lambda wildcards: {**sections(P3, "seed", "plant"), "mpc": {**P3["mpc"], "controllers": {
+            wildcards.controller: P3["mpc"]["controllers"][wildcards.controller]}}},
     log:
         f"{P3R}/logs/mpc_{{controller}}_{{predictor}}.log",
     benchmark:
