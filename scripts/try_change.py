@@ -28,8 +28,8 @@ import yaml
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from common.compare import verdict  # noqa: E402
 from common.config import ConfigError, load_paper_config  # noqa: E402
+from common.consistency import row_verdict  # noqa: E402
 from common.overrides import mapping_overrides  # noqa: E402
 from common.robustness import value_at  # noqa: E402
 from common.seeds import JUDGED, judge_claim  # noqa: E402
@@ -91,7 +91,7 @@ def differences(published: dict, default: dict, changed: dict) -> list[dict]:
         before, after = value_at(default, n["reproduced"]), value_at(changed, n["reproduced"])
         if before == after or (math.isnan(before) and math.isnan(after)):
             continue
-        judged = [verdict(float(n["value"]), v, n.get("scale"))[1] for v in (before, after)]
+        judged = [row_verdict(n, row) for row in (default, changed)]
         out.append({"kind": "check row", "id": n["id"], "published": n["value"],
                     "default": f"{_number(before)} ({judged[0]})",
                     "changed": f"{_number(after)} ({judged[1]})"})  # fmt: skip
