@@ -5,7 +5,7 @@
 from snakemake.utils import min_version
 
 from common.config import ConfigError, load_paper_config
-from common.overrides import parsed_overrides
+from common.overrides import config_params, parsed_overrides
 from common.rule_inputs import rule_code
 from common.workflow import pin_numerics, sections
 from papers.robustness_registry import main_tables

@@ -189,10 +189,17 @@ def test_yaml_1_2_numbers_are_numbers_on_the_command_line(repo, override):
 
 def test_changing_one_reading_of_p3s_mpc_block_reruns_only_its_runs(repo):
     """Each MPC run gets its own reading of the block (its params): the MATLAB-default block's horizon
-    reruns its four runs and not the other readings' (eq. (4) as written)."""
+    reruns its four runs and not the other readings' (eq. (4) as written); each run's reason names the key
+    with its value before and now (``common.overrides.config_params``), not the config."""
     from papers.p3_dc_motor import registry as p3
 
     horizon = "p3_dc_motor={mpc: {controllers: {matlab_default: {horizon: 20}}}}"
     jobs = dry_run(repo, "p3_all", "--config", horizon)
-    runs = sorted(j["wildcards"] for j in jobs if j["rule"] == "p3_mpc")
+    mpc_jobs = [j for j in jobs if j["rule"] == "p3_mpc"]
+    runs = sorted(j["wildcards"] for j in mpc_jobs)
     assert len(runs) == len(p3.PREDICTORS) and all("controller=matlab_default" in w for w in runs), runs
+    for j in mpc_jobs:
+        assert j["reason"].startswith("Params have changed"), j
+        assert "before: 'mpc.controllers.matlab_default.horizon=10'" in j["reason"], j
+        assert "now: 'mpc.controllers.matlab_default.horizon=20'" in j["reason"], j
+        assert len(j["reason"]) < 300, j

@@ -30,7 +30,7 @@ rule p1_collect:
     wildcard_constraints:
         state="tight|slack",
     params:
-        cfg=sections(P1, "seed", "plant", "identification"),
+        **config_params(sections(P1, "seed", "plant", "identification")),
     log:
         f"{P1R}/logs/collect_{{state}}.log",
     benchmark:
@@ -50,7 +50,7 @@ rule p1_identify:
         nn=f"{P1R}/models/nn.json",
         tables=P1_TABLE_FILES["identify"],
     params:
-        cfg=sections(P1, "seed", "identification", "nn"),
+        **config_params(sections(P1, "seed", "identification", "nn")),
     log:
         f"{P1R}/logs/identify.log",
     benchmark:
@@ -71,7 +71,9 @@ rule p1_run:
     wildcard_constraints:
         experiment="|".join(p1.RUNS),
     params:
-        cfg=lambda wc: sections(P1, *p1.RUNS[wc.experiment].sections),
+        # each run its own sections: a change to a section no run of an experiment reads reruns none of its runs
+        **config_params(sections(P1, *dict.fromkeys(s for run in p1.RUNS.values() for s in run.sections)),
+                        lambda wc: sections(P1, *p1.RUNS[wc.experiment].sections)),
     log:
         f"{P1R}/logs/run_{{experiment}}.log",
     benchmark:
@@ -91,7 +93,7 @@ rule p1_analysis:
     output:
         analysis=f"{P1R}/runs/analysis.npz",
     params:
-        cfg=sections(P1, "plant", "method1", "mpc", "verification", "cosine"),
+        **config_params(sections(P1, "plant", "method1", "mpc", "verification", "cosine")),
     log:
         f"{P1R}/logs/analysis.log",
     benchmark:
@@ -110,7 +112,7 @@ rule p1_tables:
     output:
         P1_TABLE_FILES["tables"],
     params:
-        cfg=sections(P1, "plant", "method1"),
+        **config_params(sections(P1, "plant", "method1")),
     log:
         f"{P1R}/logs/tables.log",
     benchmark:
@@ -152,8 +154,8 @@ rule p1_ablation:
     output:
         P1_TABLE_FILES["ablation"],
     params:
-        cfg=sections(P1, "seed", "plant", "method1", "identification", "nn", "mpc", "verification", "cosine",
-                     "excitation_ablation"),
+        **config_params(sections(P1, "seed", "plant", "method1", "identification", "nn", "mpc", "verification",
+                                 "cosine", "excitation_ablation")),
     log:
         f"{P1R}/logs/ablation.log",
     benchmark:
@@ -176,7 +178,7 @@ rule p1_figures:
                     labels={"figure": fig, "caption": caption}) for fig, caption in p1.FIGURES.items()],
         pdf=[f"{P1R}/figures/{fig}.pdf" for fig in p1.FIGURES],
     params:
-        cfg=sections(P1, "plant", "method1", "verification", "targets"),
+        **config_params(sections(P1, "plant", "method1", "verification", "targets")),
     log:
         f"{P1R}/logs/figures.log",
     benchmark:

@@ -25,7 +25,7 @@ rule p2_collect:
     wildcard_constraints:
         record="training|validation|test",
     params:
-        cfg=sections(P2, "seed", "plant", "excitation"),
+        **config_params(sections(P2, "seed", "plant", "excitation")),
     log:
         f"{P2R}/logs/collect_{{record}}.log",
     benchmark:
@@ -50,7 +50,7 @@ rule p2_identify:
         table2=f"{P2R}/tables/table2_narx_structure.csv",
         table2_md=f"{P2R}/tables/table2_narx_structure.md",
     params:
-        cfg=sections(P2, "seed", "plant", "narx"),
+        **config_params(sections(P2, "seed", "plant", "narx")),
     log:
         f"{P2R}/logs/identify.log",
     benchmark:
@@ -72,7 +72,7 @@ rule p2_narx_ablation:
     wildcard_constraints:
         variant="|".join(p2.NARX_ABLATIONS),
     params:
-        cfg=sections(P2, "seed", "plant", "narx"),
+        **config_params(sections(P2, "seed", "plant", "narx")),
     log:
         f"{P2R}/logs/narx_ablation_{{variant}}.log",
     benchmark:
@@ -117,7 +117,7 @@ rule p2_control:
         target="|".join(p2.TARGETS),
         gains="|".join((*p2.GAINS, *p2.GAIN_ABLATIONS)),
     params:
-        cfg=sections(P2, "seed", "plant", "excitation", "narx", "control"),
+        **config_params(sections(P2, "seed", "plant", "excitation", "narx", "control")),
     log:
         f"{P2R}/logs/control_{{plant}}_{{target}}_{{gains}}.log",
     benchmark:
@@ -148,7 +148,7 @@ rule p2_tables:
         ablation=f"{P2R}/tables/ablation_narx.csv",
         ablation_md=f"{P2R}/tables/ablation_narx.md",
     params:
-        cfg=sections(P2, "seed", "plant", "excitation", "narx", "control"),
+        **config_params(sections(P2, "seed", "plant", "excitation", "narx", "control")),
     log:
         f"{P2R}/logs/tables.log",
     benchmark:
@@ -170,7 +170,7 @@ rule p2_figures:
                     labels={"figure": fig, "caption": caption}) for fig, caption in p2.FIGURES.items()],
         pdf=[f"{P2R}/figures/{fig}.pdf" for fig in p2.FIGURES],
     params:
-        cfg=sections(P2, "plant", "control"),
+        **config_params(sections(P2, "plant", "control")),
     log:
         f"{P2R}/logs/figures.log",
     benchmark:

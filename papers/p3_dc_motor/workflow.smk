@@ -24,7 +24,7 @@ rule p3_collect:
         data=[f"{P3R}/data/{run}.npz" for run in p3.STEP_RUNS],
         rrd=[f"{P3R}/recordings/{run}.rrd" for run in p3.STEP_RUNS],
     params:
-        cfg=sections(P3, "seed", "plant", "collect"),
+        **config_params(sections(P3, "seed", "plant", "collect")),
     log:
         f"{P3R}/logs/collect.log",
     benchmark:
@@ -46,7 +46,7 @@ rule p3_identify:
         tf_table=f"{P3R}/tables/tf_model.csv",
         tf_table_md=f"{P3R}/tables/tf_model.md",
     params:
-        cfg=sections(P3, "plant", "predictors"),
+        **config_params(sections(P3, "plant", "predictors")),
     log:
         f"{P3R}/logs/identify.log",
     benchmark:
@@ -73,7 +73,7 @@ rule p3_open_loop:
         ablation_md=f"{P3R}/tables/ablation_open_loop.md",
         rrd=f"{P3R}/recordings/open_loop.rrd",
     params:
-        cfg=sections(P3, "validation"),
+        **config_params(sections(P3, "validation")),
     log:
         f"{P3R}/logs/open_loop.log",
     benchmark:
@@ -91,7 +91,7 @@ rule p3_spread:
         table=f"{P3R}/tables/ablation_open_loop_spread.csv",
         table_md=f"{P3R}/tables/ablation_open_loop_spread.md",
     params:
-        cfg=sections(P3, "seed", "plant", "collect", "predictors", "validation"),
+        **config_params(sections(P3, "seed", "plant", "collect", "predictors", "validation")),
     log:
         f"{P3R}/logs/spread.log",
     benchmark:
@@ -135,8 +135,9 @@ rule p3_mpc:
         controller="|".join(p3.CONTROLLERS),
         predictor="|".join(p3.PREDICTORS),
     params:  # the run's own reading of the MPC block only: a change to another reading reruns nothing here
-        cfg=lambda wildcards: {**sections(P3, "seed", "plant"), "mpc": {**P3["mpc"], "controllers": {
-            wildcards.controller: P3["mpc"]["controllers"][wildcards.controller]}}},
+        **config_params({**sections(P3, "seed", "plant"), "mpc": P3["mpc"]},
+                        lambda wildcards: {**sections(P3, "seed", "plant"), "mpc": {**P3["mpc"], "controllers": {
+                            wildcards.controller: P3["mpc"]["controllers"][wildcards.controller]}}}),
     log:
         f"{P3R}/logs/mpc_{{controller}}_{{predictor}}.log",
     benchmark:
@@ -160,7 +161,7 @@ rule p3_table2:
         conditions=f"{P3R}/tables/bench_conditions.csv",
         conditions_md=f"{P3R}/tables/bench_conditions.md",
     params:
-        cfg={"stepinfo": P3["stepinfo"], "paper_controller": P3["mpc"]["paper_controller"]},
+        **config_params({"stepinfo": P3["stepinfo"], "paper_controller": P3["mpc"]["paper_controller"]}),
     log:
         f"{P3R}/logs/table2.log",
     benchmark:

@@ -29,7 +29,7 @@ rule p4_data:
         validation=f"{P4R}/data/validation.npz",
         clusters=f"{P4R}/data/clusters.npz",
     params:
-        cfg=sections(P4, "seed", "plant", "data"),
+        **config_params(sections(P4, "seed", "plant", "data")),
     log:
         f"{P4R}/logs/data.log",
     benchmark:
@@ -51,7 +51,7 @@ rule p4_table1_training:
         network="|".join(p4.NETWORKS),
         algorithm="|".join(p4.ALGORITHMS),
     params:
-        cfg=sections(P4, "seed", "plant", "networks"),
+        **config_params(sections(P4, "seed", "plant", "networks")),
     log:
         f"{P4R}/logs/table1_{{network}}_{{algorithm}}.log",
     benchmark:
@@ -96,7 +96,7 @@ rule p4_sl_network:
     wildcard_constraints:
         network="|".join(p4.NETWORKS),
     params:
-        cfg=sections(P4, "seed", "plant", "networks"),
+        **config_params(sections(P4, "seed", "plant", "networks")),
     log:
         f"{P4R}/logs/sl_network_{{network}}.log",
     benchmark:
@@ -117,7 +117,7 @@ rule p4_lm_network:
     wildcard_constraints:
         lm="|".join(p4.LM_NETWORKS),
     params:
-        cfg=sections(P4, "seed", "networks"),
+        **config_params(sections(P4, "seed", "networks")),
     log:
         f"{P4R}/logs/lm_network_{{lm}}.log",
     benchmark:
@@ -137,7 +137,7 @@ rule p4_accuracy:
         table2=f"{P4R}/tables/table2_accuracy.csv",
         table2_md=f"{P4R}/tables/table2_accuracy.md",
     params:
-        cfg=sections(P4, "plant", "table2_cited"),
+        **config_params(sections(P4, "plant", "table2_cited")),
     log:
         f"{P4R}/logs/accuracy.log",
     benchmark:
@@ -161,9 +161,14 @@ rule p4_path:
         loop="open|closed",
         hz=r"\d+(\.\d+)?",
     params:
-        cfg=lambda wc: sections(P4, "seed", "plant", "controller")
-        | {"networks": sections(P4["networks"], "posture_selection", "sl_lambda")}
-        | {"paths": sections(P4["paths"], P4_PATH_KEYS[wc.path], "preposition_steps", "workspace", "circle")},
+        **config_params(sections(P4, "seed", "plant", "controller")
+                        | {"networks": sections(P4["networks"], "posture_selection", "sl_lambda")}
+                        | {"paths": sections(P4["paths"], *dict.fromkeys([*P4_PATH_KEYS.values(), "preposition_steps",
+                                                                          "workspace", "circle"]))},
+                        lambda wc: sections(P4, "seed", "plant", "controller")
+                        | {"networks": sections(P4["networks"], "posture_selection", "sl_lambda")}
+                        | {"paths": sections(P4["paths"], P4_PATH_KEYS[wc.path], "preposition_steps", "workspace",
+                                             "circle")}),
     log:
         f"{P4R}/logs/path_{{path}}_{{loop}}_{{hz}}.log",
     benchmark:
@@ -185,7 +190,7 @@ rule p4_tables:
         reductions=f"{P4R}/tables/update_rate_reductions.csv",
         reductions_md=f"{P4R}/tables/update_rate_reductions.md",
     params:
-        cfg=sections(P4, "paths"),
+        **config_params(sections(P4, "paths")),
     log:
         f"{P4R}/logs/tables.log",
     benchmark:
@@ -213,7 +218,7 @@ rule p4_ablation:
     wildcard_constraints:
         ablation="|".join(a for a in p4.ABLATIONS if a != "mlp_budget"),  # its own rules below
     params:
-        cfg=sections(P4, "seed", "plant", "data", "networks", "controller", "paths"),
+        **config_params(sections(P4, "seed", "plant", "data", "networks", "controller", "paths")),
     log:
         f"{P4R}/logs/ablation_{{ablation}}.log",
     benchmark:
@@ -235,7 +240,7 @@ rule p4_mlp_budget_training:
     wildcard_constraints:
         network="|".join(p4.NETWORKS),
     params:
-        cfg=sections(P4, "seed", "plant", "networks"),
+        **config_params(sections(P4, "seed", "plant", "networks")),
     log:
         f"{P4R}/logs/mlp_budget_{{network}}.log",
     benchmark:
@@ -257,7 +262,7 @@ rule p4_ablation_mlp_budget:
         table=f"{P4R}/tables/ablation_mlp_budget.csv",
         table_md=f"{P4R}/tables/ablation_mlp_budget.md",
     params:
-        cfg=sections(P4, "networks"),
+        **config_params(sections(P4, "networks")),
     log:
         f"{P4R}/logs/ablation_mlp_budget.log",
     conda:
@@ -278,7 +283,7 @@ rule p4_figures:
                     labels={"figure": fig, "caption": caption}) for fig, caption in p4.FIGURES.items()],
         pdf=[f"{P4R}/figures/{fig}.pdf" for fig in p4.FIGURES],
     params:
-        cfg=sections(P4, "paths"),
+        **config_params(sections(P4, "paths")),
     log:
         f"{P4R}/logs/figures.log",
     benchmark:
