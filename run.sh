@@ -20,7 +20,8 @@
 #   bash run.sh viewer-test open one recording per paper in the Rerun viewer on a virtual display, check
 #                           its views are drawn, write docs/screenshots/ (needs xvfb, lavapipe, imagemagick)
 #   bash run.sh slurm-test  start a one-node SLURM cluster here (needs slurm-wlm, munge), run p3's seed
-#                           sweep through profiles/slurm in a clean clone, compare its tables, stop it all
+#                           sweep and one consistency chunk through profiles/slurm in a clean clone,
+#                           compare its tables and the chunk's first row, stop it all
 # Extra arguments after `reproduce` go to snakemake (e.g. `bash run.sh reproduce p3_all --config ...`).
 # slurm-test needs Debian's slurm-wlm and munge, viewer-test xvfb, mesa-vulkan-drivers and imagemagick;
 # .ci/run installs them.

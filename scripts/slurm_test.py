@@ -1,7 +1,9 @@
 """A real SLURM cluster for the workflow: start a one-node cluster on this machine from Debian's packages
-(munge, slurmctld and slurmd on localhost, no accounting storage), run p3's seed sweep through
-`profiles/slurm` in a clean clone, check that its tables equal the committed ones bit for bit, and stop
-every process it started, by its id (`bash run.sh slurm-test`; needs `apt-get install slurm-wlm munge`).
+(munge, slurmctld and slurmd on localhost, no accounting storage), run p3's seed sweep and the first chunk
+of its consistency samples (60 rows, one job) through `profiles/slurm` in a clean clone, check that the
+sweep's tables equal the committed ones bit for bit and that the chunk's first row is p3's seed row called
+directly at that sample (``tests/test_consistency.py``, run in the clone), and stop every process it
+started, by its id (`bash run.sh slurm-test`; needs `apt-get install slurm-wlm munge`).
 
 Without accounting storage `sacct` knows no jobs, so the executor's status check uses `squeue`
 (`--slurm-status-command squeue`), and jobs are submitted without an account (`--slurm-no-account`).
@@ -20,7 +22,12 @@ from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
 TABLES = ["results/p3_dc_motor/tables/seed_sweep.csv", "results/p3_dc_motor/tables/seed_summary.csv"]
-TARGET = "p3_seeds"
+#: p3's seed sweep, and the chunk job that writes its first consistency sample (a file target: one chunk only)
+TARGETS = ["p3_seeds", "results/consistency/p3_dc_motor/sample_0.json"]
+#: the test, run in the clone, that compares that sample's row with the seed row called directly
+CHUNK_TEST = (
+    "tests/test_consistency.py::test_a_samples_row_in_the_sweep_is_the_seed_row_called_at_that_sample"
+)
 SYSTEM_CONF = Path("/etc/slurm/slurm.conf")
 
 
@@ -108,7 +115,7 @@ def main() -> int:
         print(f"cluster up: {node_line}", flush=True)
         clone = tmp / "clone"
         subprocess.run(["git", "clone", "-q", str(REPO), str(clone)], check=True)
-        cmd = [sys.executable, "-m", "snakemake", TARGET, "--workflow-profile", "profiles/slurm",
+        cmd = [sys.executable, "-m", "snakemake", *TARGETS, "--workflow-profile", "profiles/slurm",
                "--slurm-no-account", "--slurm-status-command", "squeue",
                "--slurm-init-seconds-before-status-checks", "5",
                "--default-resources", "slurm_partition=debug", "mem_mb=1000", "runtime=30", "cpus_per_task=1",
@@ -119,12 +126,18 @@ def main() -> int:
                 print(f"--- {log.relative_to(clone)}:\n" + "\n".join(log.read_text().splitlines()[-25:]))
             print("--- slurmd.log:\n" + "\n".join((tmp / "slurmd.log").read_text().splitlines()[-15:]))
             return 1
-        print(f"{TARGET} through SLURM: {time.time() - start:.0f} s", flush=True)
+        print(f"{' and '.join(TARGETS)} through SLURM: {time.time() - start:.0f} s", flush=True)
         differ = [t for t in TABLES if (clone / t).read_bytes() != (REPO / t).read_bytes()]
         if differ:
             print(f"the SLURM run's tables differ from the committed ones: {differ}")
             return 1
         print(f"the SLURM run's tables equal the committed ones bit for bit: {TABLES}")
+        chunk = subprocess.run([sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider", CHUNK_TEST],
+                               cwd=clone, env=env)  # fmt: skip
+        if chunk.returncode != 0:
+            print("the SLURM chunk's first consistency row differs from p3's seed row called at that sample")
+            return 1
+        print("the SLURM chunk's first consistency row equals p3's seed row called at that sample")
         return 0
     finally:
         subprocess.run(["scancel", "--user", os.environ.get("USER", "root")], env=env, capture_output=True)
