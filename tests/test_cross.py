@@ -190,8 +190,9 @@ def test_holms_adjustment_only_raises_each_claims_p_value_and_its_verdict_follow
 
 
 def test_the_family_scores_are_normalised_by_doing_nothing_on_the_same_draw(cross_results):
-    """Doing nothing scores exactly 1 at every resample; every method's runs are every plant of its family
-    at every seed; each probability of improvement lies in its interval, within [0, 1]."""
+    """Doing nothing scores exactly 1 at every resample and commands nothing at every run; every method's
+    runs are every plant of its family at every seed, its failed runs among those that command nothing;
+    each probability of improvement lies in its interval, within [0, 1]."""
     seeds = len(load_paper_config("papers/cross")["seeds"])
     scores = read_table(cross_results / "family_scores.csv")
     methods = {(f, m) for f, spec in FAMILIES.items() for m in spec["methods"]}
@@ -199,10 +200,13 @@ def test_the_family_scores_are_normalised_by_doing_nothing_on_the_same_draw(cros
     for r in scores:
         assert int(r["runs"]) == seeds * len(FAMILIES[r["family"]]["plants"])
         assert 0 <= int(r["failed_runs"]) <= int(r["runs"])
+        idle = int(r["commands_nothing"].split(" of ")[0])
+        assert int(r["failed_runs"]) <= idle <= int(r["runs"])  # a failed run scores as the plant at rest
         if r["method"] == "do_nothing":
             columns = ("iqm_failed_as_do_nothing", "iqm_failed_as_do_nothing_ci95_low",
                        "iqm_failed_as_do_nothing_ci95_high")  # fmt: skip
             assert [float(r[c]) for c in columns] == [1.0, 1.0, 1.0]
+            assert r["commands_nothing"].startswith(f"{r['runs']} of {r['runs']} ")
     for r in read_table(cross_results / "improvement.csv"):
         low, p, high = (float(r[c]) for c in ("ci95_low", "p_x_below_y", "ci95_high"))
         assert 0 <= low <= p <= high <= 1, r

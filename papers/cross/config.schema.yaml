@@ -26,11 +26,12 @@ properties:
   statistics:
     type: object
     additionalProperties: false
-    required: [bootstrap_resamples, bootstrap_seed, failed_runs]
+    required: [bootstrap_resamples, bootstrap_seed, failed_runs, commands_nothing]
     properties:
       bootstrap_resamples: {type: integer, minimum: 100}
       bootstrap_seed: {type: integer, minimum: 0, maximum: 4294967295}
       failed_runs: {enum: [do_nothing, worst]}
+      commands_nothing: {type: number, minimum: 0, maximum: 1}
   recipes:
     type: object
     additionalProperties: false

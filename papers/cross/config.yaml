@@ -57,6 +57,9 @@ statistics:               # the sweep's family aggregates (papers.cross.family_s
   failed_runs: do_nothing # a run without a staircase error scores as the plant left at rest (1); worst: as
                           # plus infinity (both interquartile means are tabled; this one sets the order and
                           # the probabilities of improvement)
+  commands_nothing: 0.05  # a run whose staircase error is within 5 % of the plant left at rest (or worse) did
+                          # nothing the task asks for: an outcome counted per method, as the claims' do-nothing
+                          # margins ("at least 5 % below the do-nothing baseline's") count it
 
 budgets:                  # the identification budget grid (papers.cross.budgets): samples a method's recipe collects
   siso: [100, 274, 748, 2046, 5600]  # on the plant; five, log spaced, from the family's smallest paper's budget (p3's

@@ -2,8 +2,8 @@
 mean and 95 % t interval, the claims over the seeds (with Holm's adjustment), each declared variant's cells
 and claims beside the default at the config seeds, and each family's methods over its plants and seeds
 (interquartile mean of the normalised staircase error, probability of improvement:
-``papers.cross.family_scores``); each Markdown table ends with the hash of the sweep's inputs, which the
-staleness check reads back."""
+``papers.cross.family_scores``; the runs that command nothing: ``papers.cross.idle_runs``); each Markdown
+table ends with the hash of the sweep's inputs, which the staleness check reads back."""
 
 import json
 from pathlib import Path
@@ -13,7 +13,7 @@ import yaml
 from common.robustness import HASH_LINE
 from common.tables import write_table
 from common.workflow import rule_logger
-from papers.cross import family_scores, structure, study
+from papers.cross import family_scores, idle_runs, structure, study
 from papers.cross.registry import TABLES
 from papers.cross.sweep import SEED_TABLE_TITLES
 
@@ -33,7 +33,9 @@ def main(smk):
         "seed_summary": study.summary_rows(cells),
         "claims": study.claim_rows(cells, claims, config_seeds, smk.params.seeds),
         "variants": study.variant_rows(cells, variants, claims, config_seeds),
-        "family_scores": family_scores.score_rows(cells, smk.params.seeds, smk.params.statistics),
+        "family_scores": idle_runs.with_idle_runs(
+            family_scores.score_rows(cells, smk.params.seeds, smk.params.statistics),
+            idle_runs.idle_counts(cells, smk.params.seeds, smk.params.statistics["commands_nothing"])),
         "improvement": family_scores.improvement_rows(cells, smk.params.seeds, smk.params.statistics),
         "structure": structure.structure_rows(cells, smk.params.seeds),
     }
