@@ -165,6 +165,30 @@ def assumption_rows(assumptions: list[dict], samples: list[dict], sets: dict) ->
     return out
 
 
+def lost_run_rows(assumptions: list[dict], samples: list[dict], rows: list[dict]) -> list[dict]:
+    """Where some samples lost a run (diverged or failed) and some did not: per assumption, its 10-90 %
+    range on each group and the two-sided Mann-Whitney p-value of their difference (a vector assumption by
+    the mean of its elements, which move together along its range): which unknowns the runaways come with.
+    No rows where no sample, or every sample, lost a run."""
+    from scipy.stats import mannwhitneyu  # here: the other rows need no scipy.stats
+
+    lost = [lost_runs(r) for r in rows]
+    if all(lost) or not any(lost):
+        return []
+    out = []
+    for a in assumptions:
+        values = [float(np.mean(s["changes"][a["key"]])) for s in samples]
+        on_lost = [v for v, gone in zip(values, lost, strict=True) if gone]
+        on_kept = [v for v, gone in zip(values, lost, strict=True) if not gone]
+        p = mannwhitneyu(on_lost, on_kept).pvalue
+        text = (f"lost a run ({len(on_lost)}): {_range_text(on_lost)}; kept every run ({len(on_kept)}): "
+                f"{_range_text(on_kept)}; Mann-Whitney p {p:.2g}")
+        out.append({"part": "lost runs", "item": a["id"], "published": "", "default": a["value"],
+                    "all_samples": text, **dict.fromkeys((f"consistent_{rule}" for rule in RULES), ""),
+                    "any_consistent_reproduces": ""})  # fmt: skip
+    return out
+
+
 def count_rows(rows: list[dict], sets: dict) -> list[dict]:
     """How many samples ran, how many lost a run (diverged or failed), how many are consistent by each
     rule."""

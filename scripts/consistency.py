@@ -1,10 +1,10 @@
 """Rule pN_consistency (a paper whose published.yaml declares a ``consistency:`` block): the consistency
 samples' seed rows and the default plant's -> consistency.csv/.md (the samples run and consistent under each
 rule, how many meet each calibration row alone, each held-out row and each claim at the default, on all
-samples and on the consistent plants, each assumption's prior beside the consistent plants' range:
-``common.consistency``) and a figure (the consistent plants' marginals against the priors; each held-out
-row's distribution, the published value and the default marked). The Markdown table ends with the hash
-of the sweep's inputs."""
+samples and on the consistent plants, each assumption's prior beside the consistent plants' range, and
+where some samples lost a run, each assumption's range on those and on the rest: ``common.consistency``)
+and a figure (the consistent plants' marginals against the priors; each held-out row's distribution, the
+published value and the default marked). The Markdown table ends with the hash of the sweep's inputs."""
 
 import json
 import math
@@ -83,7 +83,8 @@ def main(smk):
              + consistency.calibration_rows(calibration, rows, default, sets)
              + consistency.held_out_rows(held_out, rows, default, sets)
              + consistency.claim_rows(published["claims"], rows, default, sets)
-             + consistency.assumption_rows(published["assumptions"], samples, sets))  # fmt: skip
+             + consistency.assumption_rows(published["assumptions"], samples, sets)
+             + consistency.lost_run_rows(published["assumptions"], samples, rows))  # fmt: skip
     stem = Path(smk.output.table).with_suffix("")
     write_table(table, stem, title=smk.params.title)
     md = stem.with_suffix(".md")

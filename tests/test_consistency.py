@@ -18,8 +18,10 @@ from common.consistency import (
     design,
     distance,
     held_out_rows,
+    lost_run_rows,
     split_rows,
 )
+from common.outcomes import COMPLETED, DIVERGED
 from common.overlays import apply_changes
 from common.sampling import prior_kind
 from common.workflow import sections
@@ -123,3 +125,23 @@ def test_p3s_block_splits_its_check_rows_and_names_its_size(repo):
     calibration, held_out = split_rows(published["numbers"], published["consistency"])
     assert len(calibration) == len(held_out) == 10
     assert published["consistency"]["samples"] >= 400
+
+
+def test_the_lost_runs_rows_name_the_assumption_the_runaways_come_with():
+    """Samples lose a run exactly where the first assumption is below 0.5; the second is drawn apart from
+    that: the first gets a vanishing p-value and disjoint ranges, the second none of that; no sample, or
+    every sample, lost: no rows."""
+    u = np.random.default_rng(3).uniform(size=(60, 2))
+    assumptions = [{"id": "a", "key": "x.a", "value": 0.5}, {"id": "b", "key": "x.b", "value": 0.5}]
+    samples = [{"changes": {"x.a": float(p), "x.b": [float(q), 2 * float(q)]}} for p, q in u]
+    rows = [{"outcomes": {"t": {"run": {"outcome": DIVERGED if p < 0.5 else COMPLETED}}}} for p, _ in u]
+    by_id = {r["item"]: r["all_samples"] for r in lost_run_rows(assumptions, samples, rows)}
+    p_a, p_b = (float(by_id[i].rsplit("p ", 1)[1]) for i in ("a", "b"))
+    assert p_a < 1e-8 < 0.05 < p_b
+    lost_hi = float(by_id["a"].split(": ")[1].split(" .. ")[1].split(";")[0])
+    kept_lo = float(by_id["a"].split("; kept every run")[1].split(": ")[1].split(" .. ")[0])
+    assert lost_hi < 0.5 < kept_lo
+    kept = [{"outcomes": {"t": {"run": {"outcome": COMPLETED}}}} for _ in u]
+    assert lost_run_rows(assumptions, samples, kept) == []
+    lost = [{"outcomes": {"t": {"run": {"outcome": DIVERGED}}}} for _ in u]
+    assert lost_run_rows(assumptions, samples, lost) == []
