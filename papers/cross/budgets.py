@@ -31,7 +31,7 @@ import math
 from common.config import deep_merge
 from common.seeds import cell, median_interval
 from papers.cross.family_scores import FAILED_SCORE, FAMILY_SCORE
-from papers.cross.registry import FAMILIES, METHODS, PLANTS
+from papers.cross.registry import FAMILIES, METHODS, PLANTS, family_of
 from papers.p1_kmpc.methods import sweep_signal
 from papers.p3_dc_motor.experiments import n_samples
 
@@ -74,6 +74,12 @@ def identification_samples(method: str, plant: str, paper_cfgs: dict, cross: dic
     raise ValueError(f"{method}: no budget rule for recipe {recipe!r}")
 
 
+def budget_metric(method: str, plant: str, paper_cfgs: dict, cross: dict) -> dict[str, float]:
+    """The cell's ``identification_samples`` metric (``identification_samples``), which every cell reports
+    whether its identification succeeds or not."""
+    return {"identification_samples": float(identification_samples(method, plant, paper_cfgs, cross))}
+
+
 def at_budget(method: str, plant: str, paper_cfgs: dict, cross: dict, samples: int) -> dict:
     """``paper_cfgs`` with the method's recipe collecting the realisable count nearest ``samples`` on
     ``plant`` (the module docstring's rules); a method that identifies nothing is returned unchanged."""
@@ -112,7 +118,7 @@ def curve_rows(budget_cells: dict, rest_cells: dict, seeds: list[int], failed_ru
     for name, c in budget_cells.items():
         budget, cell_name = name.split("/")
         method, plant = cell_name.split("@")
-        family = next(f for f, spec in FAMILIES.items() if plant in spec["plants"])
+        family = family_of(plant)
         metric = FAMILY_SCORE[family]
         scores, errors, failed = [], [], []
         for seed in seeds:

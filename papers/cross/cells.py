@@ -151,8 +151,7 @@ def run_cell(method_name: str, plant_name: str, paper_cfgs: dict, cross: dict, s
         return task_cells.run_cell(method_name, plant_name, paper_cfgs, cross, seed, models)
     plant = siso.build_plant(plant_name, paper_cfgs, seed)
     own = METHODS[method_name].own_name
-    budget = {"identification_samples": float(budgets.identification_samples(method_name, plant_name,
-                                                                             paper_cfgs, cross))}  # fmt: skip
+    budget = budgets.budget_metric(method_name, plant_name, paper_cfgs, cross)
     try:
         ctl, notes = controller_on(method_name, plant, paper_cfgs, cross)
     except (NoStableRidge, siso.IdentificationFailure) as e:

@@ -177,8 +177,7 @@ def run_cell(method_name: str, plant_name: str, paper_cfgs: dict, cross: dict, s
     stairs = cross["task_staircase"]
     targets = task_space.staircase_targets(plant, stairs)
     method, draws = METHODS[method_name], cross["task_space_draws"]
-    budget = {"identification_samples": float(budgets.identification_samples(method_name, plant_name,
-                                                                             paper_cfgs, cross))}  # fmt: skip
+    budget = budgets.budget_metric(method_name, plant_name, paper_cfgs, cross)
     measured = {}
     if method.recipe == "none":
         runs = do_nothing_runs(plant, targets, stairs, draws)

@@ -25,7 +25,7 @@ def _number(value) -> float:
     return float(value) if isinstance(value, float | int) else math.nan
 
 
-def curve_figure(rows: list[dict], family: str, failed_runs: str, out: Path) -> None:
+def curve_figure(rows: list[dict], family: str, seeds: int, failed_runs: str, out: Path) -> None:
     plants = FAMILIES[family]["plants"]
     fig, axes = new_figure(1, len(plants), figsize=(5.2 * len(plants), 4.2), squeeze=False)
     for ax, plant in zip(axes[0], plants, strict=True):
@@ -41,8 +41,7 @@ def curve_figure(rows: list[dict], family: str, failed_runs: str, out: Path) -> 
                ylabel="staircase error / do-nothing's (median, 95 % interval)", title=plant)  # fmt: skip
     axes[0][0].legend(loc="best", fontsize=7, ncol=2)
     fig.suptitle(f"Method-by-plant study, {family} family: error against identification budget "
-                 f"({len(rows) and rows[0]['runs_with_error'].split(' of ')[1]} seeds; a failed run scores "
-                 f"as {failed_runs})")  # fmt: skip
+                 f"({seeds} seeds; a failed run scores as {failed_runs})")
     save_figure(fig, out)
 
 
@@ -59,7 +58,7 @@ def main(smk):
     md.write_text(md.read_text() + "\n" + HASH_LINE.format(digest=smk.params.inputs_hash,
                                                           command=smk.params.refresh) + "\n")  # fmt: skip
     for family in smk.params.budgets:
-        curve_figure([r for r in rows if r["family"] == family], family, failed_runs,
+        curve_figure([r for r in rows if r["family"] == family], family, len(seeds), failed_runs,
                      Path(smk.output[f"figure_{family}"]))  # fmt: skip
     log.info("budget curve: %d rows", len(rows))
 
