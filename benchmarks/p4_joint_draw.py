@@ -14,7 +14,6 @@ derivative in the line search: no feasible step, 9 the iteration limit), the sea
 from __future__ import annotations
 
 import argparse
-import collections
 import json
 import os
 import time
@@ -32,8 +31,8 @@ def main() -> None:
 
     from importlib import import_module
 
-    import scipy.optimize
     import yaml
+    from p4_p0_searches import by_exit, counted_searches  # the benchmark beside this one (benchmarks/)
 
     from common.config import load_paper_config
     from common.consistency import design
@@ -47,24 +46,13 @@ def main() -> None:
         assumptions = yaml.safe_load(f)["assumptions"]
     draw = design(assumptions, args.samples, args.design_seed)[args.index]
     cfg = load_paper_config(f"papers/{paper}", None)
-    searches = []
-    solve = scipy.optimize.minimize
-
-    def counted(*a, **k):  # the search's result: its exit and its points (nfev: one per distinct x here)
-        result = solve(*a, **k)
-        searches.append((int(result.status), int(result.nfev)))
-        return result
-
-    scipy.optimize.minimize = counted
+    searches = counted_searches()
     start = time.perf_counter()
     import_module(spec["module"]).seed_row(apply_changes(sections(cfg, *spec["sections"]), draw["changes"]),
                                            draw["seed"])  # fmt: skip
     elapsed = time.perf_counter() - start
     print(f"draw {args.index} of {args.samples} (seed {draw['seed']}): row {elapsed:.1f} s")
-    by_exit = collections.defaultdict(list)
-    for status, points in searches:
-        by_exit[status].append(points)
-    for status, points in sorted(by_exit.items()):
+    for status, points in by_exit(searches).items():
         print(f"  exit {status}: {len(points)} searches, {sum(points)} points, at most {max(points)}")
     print(json.dumps(draw["changes"]))
 

@@ -20,10 +20,34 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
 
+def counted_searches() -> list[tuple[int, int]]:
+    """Count every ``scipy.optimize.minimize`` call from now on (the P0 searches import it when they run):
+    the list, filled as they end, of each search's exit (``status``) and points (``nfev``: one per
+    distinct x here)."""
+    import scipy.optimize
+
+    searches = []
+    solve = scipy.optimize.minimize
+
+    def counted(*a, **k):
+        result = solve(*a, **k)
+        searches.append((int(result.status), int(result.nfev)))
+        return result
+
+    scipy.optimize.minimize = counted
+    return searches
+
+
+def by_exit(searches: list[tuple[int, int]]) -> dict[int, list[int]]:
+    """The searches' points grouped by their exit, in exit order."""
+    grouped = collections.defaultdict(list)
+    for status, points in searches:
+        grouped[status].append(points)
+    return dict(sorted(grouped.items()))
+
+
 def main() -> None:
     argparse.ArgumentParser(description=__doc__.splitlines()[0]).parse_args()
-
-    import scipy.optimize
 
     from common.config import load_paper_config
     from papers.p4_bcm_hybrid import campaign, path_plans, tracking, training
@@ -32,25 +56,14 @@ def main() -> None:
     cfg = load_paper_config("papers/p4_bcm_hybrid")
     nets = training.load_networks("results/p4_bcm_hybrid/models")
     tips = campaign.factorial_data(cfg)["tip"]
-    searches = []
-    solve = scipy.optimize.minimize
-
-    def counted(*a, **k):  # the search's result: its exit and its points (nfev: one per distinct x here)
-        result = solve(*a, **k)
-        searches.append((int(result.status), int(result.nfev)))
-        return result
-
-    scipy.optimize.minimize = counted
+    searches = counted_searches()
     for name, (path_name, loop, hz) in RUNS.items():
         path = path_plans.PATHS[path_name](cfg, tips)
         searches.clear()
         start = time.perf_counter()
         tracking.run_path(cfg, nets, path, hz, loop == "closed", f"{path_name}_{loop}_{hz}")
-        by_exit = collections.defaultdict(list)
-        for status, points in searches:
-            by_exit[status].append(points)
         exits = "; ".join(f"exit {status}: {len(points)} ({min(points)}-{max(points)} points)"
-                          for status, points in sorted(by_exit.items()))  # fmt: skip
+                          for status, points in by_exit(searches).items())  # fmt: skip
         print(f"{name:22s} {time.perf_counter() - start:5.1f} s  {len(searches):3d} searches  {exits}")
 
 
