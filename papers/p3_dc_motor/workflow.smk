@@ -5,6 +5,9 @@ from papers.p3_dc_motor import registry as p3
 
 P3 = CFG["p3_dc_motor"]
 P3R = "results/p3_dc_motor"
+# what an MPC run reads of the config, with the given readings of the MPC block (one for a run; all for its rule)
+P3_MPC_CONFIG = lambda *controllers: {**sections(P3, "seed", "plant"), "mpc": {
+    **P3["mpc"], "controllers": {c: P3["mpc"]["controllers"][c] for c in controllers}}}
 FIGURES["p3_dc_motor"] = [f"{P3R}/figures/{fig}.png" for fig in p3.FIGURES]
 
 
@@ -135,9 +138,7 @@ rule p3_mpc:
         controller="|".join(p3.CONTROLLERS),
         predictor="|".join(p3.PREDICTORS),
     params:  # the run's own reading of the MPC block only: a change to another reading reruns nothing here
-        **config_params({**sections(P3, "seed", "plant"), "mpc": P3["mpc"]},
-                        lambda wildcards: {**sections(P3, "seed", "plant"), "mpc": {**P3["mpc"], "controllers": {
-                            wildcards.controller: P3["mpc"]["controllers"][wildcards.controller]}}}),
+        **config_params(P3_MPC_CONFIG(*p3.CONTROLLERS), lambda wildcards: P3_MPC_CONFIG(wildcards.controller)),
     log:
         f"{P3R}/logs/mpc_{{controller}}_{{predictor}}.log",
     benchmark:

@@ -8,6 +8,10 @@ P4 = CFG["p4_bcm_hybrid"]
 P4R = "results/p4_bcm_hybrid"
 P4_MODELS = [f"{P4R}/models/{n}.json" for n in (*p4.NETWORKS, *p4.LM_NETWORKS)]
 P4_PATH_KEYS = {"circle": "circle", "double": "double_circle", "lissajous": "lissajous"}
+# what a path run reads of the config, for the given paths' sections (one for a run; all of them for its rule)
+P4_PATH_CONFIG = lambda *path_sections: (sections(P4, "seed", "plant", "controller")
+    | {"networks": sections(P4["networks"], "posture_selection", "sl_lambda")}
+    | {"paths": sections(P4["paths"], *path_sections, "preposition_steps", "workspace", "circle")})
 P4_CHAIN = 10  # the priority of p4's chain (data, Table 1, networks, paths, ablations): the critical path
 FIGURES["p4_bcm_hybrid"] = [f"{P4R}/figures/{fig}.png" for fig in p4.FIGURES]
 
@@ -161,14 +165,7 @@ rule p4_path:
         loop="open|closed",
         hz=r"\d+(\.\d+)?",
     params:
-        **config_params(sections(P4, "seed", "plant", "controller")
-                        | {"networks": sections(P4["networks"], "posture_selection", "sl_lambda")}
-                        | {"paths": sections(P4["paths"], *dict.fromkeys([*P4_PATH_KEYS.values(), "preposition_steps",
-                                                                          "workspace", "circle"]))},
-                        lambda wc: sections(P4, "seed", "plant", "controller")
-                        | {"networks": sections(P4["networks"], "posture_selection", "sl_lambda")}
-                        | {"paths": sections(P4["paths"], P4_PATH_KEYS[wc.path], "preposition_steps", "workspace",
-                                             "circle")}),
+        **config_params(P4_PATH_CONFIG(*P4_PATH_KEYS.values()), lambda wc: P4_PATH_CONFIG(P4_PATH_KEYS[wc.path])),
     log:
         f"{P4R}/logs/path_{{path}}_{{loop}}_{{hz}}.log",
     benchmark:
