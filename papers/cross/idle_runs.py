@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from common.seeds import hold_interval
+from common.consistency import fraction_text
 from papers.cross.family_scores import normalised_scores
 from papers.cross.registry import FAMILIES
 
@@ -22,9 +22,7 @@ def idle_counts(cells: dict, seeds: list[int], within: float) -> dict[tuple[str,
         tasks, methods, _ = normalised_scores(cells, family, seeds, "do_nothing")
         for j, method in enumerate(methods):
             scores = np.concatenate([t[:, j] for t in tasks])
-            k, n = int(np.sum(scores >= 1.0 - within)), len(scores)
-            low, high = hold_interval(k, n)
-            counts[(family, method)] = f"{k} of {n} [{low:.2f}, {high:.2f}]"
+            counts[(family, method)] = fraction_text(int(np.sum(scores >= 1.0 - within)), len(scores))
     return counts
 
 
