@@ -21,12 +21,14 @@ so the QP stays feasible when the model cannot keep y in bounds; the input bound
 
 Condensed: the states are eliminated, y = Phi z0 + Gamma U + d, so the QP has only N m + 1 variables.
 P and the constraint matrix are built once; per step only q, l, u change, and OSQP warm-starts.
-Polishing (on by default) makes an active-set solution exact; osqp 1.x prints a line on every solve
-that ends with no active bound, whatever ``verbose`` says (osqp issue #785), so a problem whose bounds
-are rarely active is better solved with ``polish=False`` and a tight ``eps``.
+Polishing (on by default) makes an active-set solution exact. osqp 1.x writes a notice to Python's
+``sys.stdout`` on every solve that ends with no active bound, whatever ``verbose`` says (osqp issue #785);
+``solve_sequence`` drops that one line (``PolishNoticeFilter``) and passes every other one through.
 """
 
 from __future__ import annotations
+
+import sys
 
 import numpy as np
 
@@ -52,6 +54,22 @@ def prediction_matrices(A, B, C, horizon: int):
         for j in range(i + 1):
             Gamma[i * p : (i + 1) * p, j * m : (j + 1) * m] = impulse[i - j]
     return Phi, Gamma
+
+
+class PolishNoticeFilter:
+    """A stand-in for ``sys.stdout`` while OSQP solves: osqp 1.x's unguarded "no active set" polish notice
+    (osqp issue #785) is dropped, every other write goes on to the stream it wraps."""
+
+    NOTICE = "Polishing not needed - no active set detected at optimal point\n"
+
+    def __init__(self, stream):
+        self.stream = stream
+
+    def write(self, text: str) -> int:
+        return len(text) if text == self.NOTICE else self.stream.write(text)
+
+    def flush(self) -> None:
+        self.stream.flush()
 
 
 class LinearMPC:
@@ -208,7 +226,11 @@ class LinearMPC:
         """The optimal input sequence, shape (N, m), warm-started from the previous solution."""
         q, lo, hi = self.qp_vectors(z0, r, d, u_prev)
         self._ext.update_data_vec(q=q, l=lo, u=hi)
-        self._ext.solve()
+        stdout, sys.stdout = sys.stdout, PolishNoticeFilter(sys.stdout)
+        try:
+            self._ext.solve()
+        finally:
+            sys.stdout = stdout
         info = self._ext.info
         self.last_status = info.status
         if info.status_val not in self._solved:

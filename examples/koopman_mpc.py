@@ -14,8 +14,7 @@ inputs = rng.uniform(0.0, 10.0, size=(600, 1)).repeat(5, axis=0)  # [V], 3000 sa
 data = run_open_loop(Tank(delay=0), inputs, rng)
 model = edmd_with_input(data.y[:-1], data.y[1:], data.u[:-1], Dictionary([Monomial([2, 3])]))
 
-mpc = LinearMPC(model.A, model.B, model.C, horizon=20, Q=1e4, R=1e-4, u_min=0.0, u_max=10.0,
-                polish=False)  # polish=False: no active-set polishing, and none of OSQP's line per solve
+mpc = LinearMPC(model.A, model.B, model.C, horizon=20, Q=1e4, R=1e-4, u_min=0.0, u_max=10.0)
 controller = MPCController(mpc, LiftedState(model.lift))
 staircase = np.repeat([0.2, 0.4, 0.3], 200)[:, None]  # [m]
 run = run_closed_loop(Tank(delay=0), controller, staircase, len(staircase) - 1, rng)

@@ -1,10 +1,18 @@
 """The OSQP fast path against cvxpy (Clarabel, an interior-point solver) stating the same problem."""
 
+import sys
+
 import cvxpy as cp
 import numpy as np
 import pytest
 
-from common.mpc import KalmanMPCController, LinearMPC, output_disturbance_kalman, prediction_matrices
+from common.mpc import (
+    KalmanMPCController,
+    LinearMPC,
+    PolishNoticeFilter,
+    output_disturbance_kalman,
+    prediction_matrices,
+)
 
 
 def reference_solution(A, B, C, N, Q, R, umin, umax, ymin, ymax, z0, r, d, rho, rho1):
@@ -59,6 +67,18 @@ def test_unconstrained_solution_is_the_closed_form(rng):
     H = Q * Gamma.T @ Gamma + R * np.eye(N)
     U_star = np.linalg.solve(H, Q * Gamma.T @ (r - Phi @ z0))
     np.testing.assert_allclose(mpc.solve_sequence(z0, r)[:, 0], U_star, atol=1e-6)
+
+
+def test_a_solve_with_no_active_bound_prints_nothing_and_other_output_passes(rng, capsys):
+    A, B, C = random_model(rng, 4)
+    mpc = LinearMPC(A, B, C, 10, 2.0, 0.5, u_min=-1e6, u_max=1e6)  # polishing on, no bound active
+    for _ in range(3):
+        mpc.solve_sequence(rng.normal(size=4), 0.3)
+    assert capsys.readouterr().out == ""  # osqp 1.x writes its polish notice here on each such solve
+    stream = PolishNoticeFilter(sys.stdout)
+    stream.write(PolishNoticeFilter.NOTICE)
+    stream.write("OSQP warning: anything else\n")
+    assert capsys.readouterr().out == "OSQP warning: anything else\n"
 
 
 def test_prediction_matrices_match_simulation(rng):
