@@ -130,8 +130,11 @@ rule robustness:
 
 
 rule rebuilt_sweeps:
-    input:  # the sweeps the test command regenerates and diffs against the committed ones
+    input:  # the sweeps the test command regenerates and diffs against the committed ones, and the first
+        # consistency sample's row of each (its chunk; tests/test_consistency.py calls the seed row there)
         [f for p in ROBUSTNESS if ROBUSTNESS[p]["rebuilt_by_test"] for f in _rebuilt_outputs(p)],
+        [_consistency_row_files(p)[0] for p in ROBUSTNESS
+         if ROBUSTNESS[p]["rebuilt_by_test"] and _consistency_row_files(p)],
 
 
 for _paper, _spec in ROBUSTNESS.items():

@@ -90,7 +90,7 @@ case "${1:-}" in
             || { echo "note: these committed figures differ in pixels from the regenerated ones:"; \
                  git diff --stat -- 'results/*.png'; }
         notebooks
-        "$VENV/bin/python" -m pytest tests --nbmake results/*/notebook.ipynb
+        "$VENV/bin/python" -m pytest tests --nbmake results/*/notebook.ipynb --durations=20
         "$VENV/bin/snakemake" --lint
         "$VENV/bin/ruff" check .
         if [ "${CI:-}" = true ]; then

@@ -226,16 +226,22 @@ def row_chunks(paper: str, variants: dict, readings: dict, seed_readings, seed: 
 
 
 def sweep_outputs(paper: str) -> list[str]:
-    """Every file a paper's seed, robustness and readings sweep writes under results/ (committed)."""
-    return rebuilt_outputs(paper) + sensitivity_outputs(paper) + search_outputs(paper)
+    """Every file a paper's sweep writes under results/ (committed): its seed, robustness and readings
+    tables, its consistency analysis, Sobol' indices and sequential search where it declares them."""
+    return (rebuilt_outputs(paper) + consistency_outputs(paper) + sensitivity_outputs(paper)
+            + search_outputs(paper))
 
 
 def rebuilt_outputs(paper: str) -> list[str]:
     """The files of a paper's sweep that the test command regenerates where the paper is ``rebuilt_by_test``:
-    all but the Sobol' indices (``sensitivity_outputs``: n (k + 2) rows) and the sequential search
-    (``search_outputs``: generations of rows in one job), checked by their hash alone."""
+    its seed, robustness and readings tables, the rows at the config's plant and its one-at-a-time and
+    reading variants. The consistency analysis (``consistency_outputs``: hundreds of joint draws), the
+    Sobol' indices (``sensitivity_outputs``: n (k + 2) rows) and the sequential search
+    (``search_outputs``: generations of rows in one job) are checked by their hash alone: their rows are
+    the same seed row at other plants, and one consistency chunk's row is checked against a direct call of
+    the seed row in CI's cluster run (``scripts/slurm_test.py``)."""
     seed_tables = [f"results/{paper}/tables/{t}.{e}" for t in SEED_TABLES for e in ("csv", "md")]
-    return seed_tables + robustness_outputs(paper) + readings_outputs(paper) + consistency_outputs(paper)
+    return seed_tables + robustness_outputs(paper) + readings_outputs(paper)
 
 
 def sweep_hash(paper: str, cfg: dict) -> str:
