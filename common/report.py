@@ -211,8 +211,9 @@ def family_lines(results_dir: Path) -> list[str]:
             "bootstrap interval):", "", markdown_table(header, cells),
             "Pairs of methods: [cross/improvement.md](cross/improvement.md) (probability of improvement). "
             "Each method's score against its identification budget, over a grid from the family's smallest "
-            "paper's budget to its largest: [cross/budget_curve.md](cross/budget_curve.md) and its figure "
-            "[budget_curve_siso](cross/figures/budget_curve_siso.png).", ""]  # fmt: skip
+            "paper's budget to its largest: [cross/budget_curve.md](cross/budget_curve.md) and its figures "
+            "[budget_curve_siso](cross/figures/budget_curve_siso.png) and "
+            "[budget_curve_task_space](cross/figures/budget_curve_task_space.png).", ""]  # fmt: skip
 
 
 #: the README carries the report's verdict table between these two lines (tests/test_readme.py compares them)

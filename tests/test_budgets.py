@@ -4,6 +4,7 @@ outcome."""
 
 import math
 
+import numpy as np
 import pytest
 
 from common.config import load_paper_config
@@ -48,7 +49,8 @@ def test_the_stated_samples_are_the_records_and_a_budget_sets_them(paper_cfgs, c
     cfgs = {p: {**c, "seed": 1} for p, c in cell_configs(method, plant, paper_cfgs).items()}
     assert budgets.identification_samples(method, plant, cfgs, cross) == recorded_samples(method, plant, cfgs,
                                                                                           cross)  # fmt: skip
-    at = budgets.at_budget(method, plant, cfgs, cross, 274)
+    at, cross_at = budgets.at_budget(method, plant, cfgs, cross, 274)
+    assert cross_at is cross  # these recipes' lengths are their papers' configs
     stated = budgets.identification_samples(method, plant, at, cross)
     assert stated == recorded_samples(method, plant, at, cross)
     recipe = budgets.METHODS[method].recipe
@@ -68,8 +70,34 @@ def test_the_paper_budgets_are_the_papers_own(paper_cfgs, cross):
         assert budgets.identification_samples(method, plant, paper_cfgs, cross) == samples
 
 
+def test_a_budget_keeps_that_many_of_p4s_factorial_sets_in_the_designs_order(paper_cfgs, cross):
+    """At p2's 5600 samples p4's campaign keeps 93 of its 4096 sets of 60 (5580 samples), a seeded draw in
+    the full design's order, and holds out p4's fraction of them; with every set kept it is p4's own
+    design, in p4's order, and its held-out sets are p4's (``campaign.factorial_data``'s draw)."""
+    from papers.cross import factorial
+    from papers.p4_bcm_hybrid import campaign
+
+    cfgs, at = budgets.at_budget("p4_hybrid_pi", "p2_tendon_arm", paper_cfgs, cross, 5600)
+    assert cfgs is paper_cfgs and at["recipes"]["factorial_sets"] == 93
+    assert budgets.identification_samples("p4_hybrid_pi", "p2_tendon_arm", paper_cfgs, at) == 5580
+    p4 = paper_cfgs["p4_bcm_hybrid"]
+    levels, seed = p4["data"]["levels_bar"], p4["seed"]
+    full = factorial.design(levels, None, seed)
+    kept = factorial.design(levels, 93, seed)
+    rows = [int(np.flatnonzero((full == s).all(axis=1))[0]) for s in kept]
+    assert len(kept) == 93 and rows == sorted(set(rows))  # distinct sets, in the full design's order
+    assert not np.array_equal(kept, factorial.design(levels, 93, seed + 1))  # drawn from the seed
+    assert factorial.held_out(93, p4["data"]["validation_fraction"], seed).sum() == 14
+    assert np.array_equal(factorial.design(levels, 4096, seed), full) and len(full) == 4096
+    own = campaign.factorial_data({**p4, "data": {**p4["data"], "settle_samples": 1}})
+    np.testing.assert_array_equal(own["pressure"], full)
+    held = factorial.held_out(4096, p4["data"]["validation_fraction"], seed)
+    np.testing.assert_array_equal(own["validation"], held)
+
+
 def test_a_budget_leaves_a_method_that_identifies_nothing_as_it_is(paper_cfgs, cross):
-    assert budgets.at_budget("do_nothing", "p3_dc_motor", paper_cfgs, cross, 500) is paper_cfgs
+    at, cross_at = budgets.at_budget("do_nothing", "p3_dc_motor", paper_cfgs, cross, 500)
+    assert at is paper_cfgs and cross_at is cross
     assert "do_nothing" not in budgets.budget_methods("siso")
     assert "p1_method1_offset_free" not in budgets.budget_methods("siso")
 
@@ -88,16 +116,16 @@ def test_the_curve_normalises_by_doing_nothing_on_the_same_seed_and_scores_a_fai
     errors = dict(zip(seeds, [1.0, math.nan, math.nan, 15.0, 5.0], strict=True))
     cells = {"100/p3_tf@p3_dc_motor": _cell(errors)}
     rest = {"do_nothing@p3_dc_motor": _cell(dict.fromkeys(seeds, 10.0))}
-    (row,) = budgets.curve_rows(cells, rest, seeds, "do_nothing")
+    (row,) = budgets.curve_rows(cells, rest, {"siso": seeds}, "do_nothing")
     assert row["score_median"] == pytest.approx(1.0)
     assert row["runs_with_error"] == "3 of 5" and row["seeds_without_error"] == "2, 3"
     assert row["samples"] == 100 and row["error_median"] == pytest.approx(15.0)
     assert row["score_ci_low"] == row["score_ci_high"] == "no 95 % interval"
-    (worst,) = budgets.curve_rows(cells, rest, seeds, "worst")
+    (worst,) = budgets.curve_rows(cells, rest, {"siso": seeds}, "worst")
     assert worst["score_median"] == pytest.approx(1.5)
     six = budgets.curve_rows({"100/p3_tf@p3_dc_motor": _cell({**errors, 6: 2.0})},
-                             {"do_nothing@p3_dc_motor": _cell(dict.fromkeys([*seeds, 6], 10.0))}, [*seeds, 6],
-                             "do_nothing")[0]  # fmt: skip
+                             {"do_nothing@p3_dc_motor": _cell(dict.fromkeys([*seeds, 6], 10.0))},
+                             {"siso": [*seeds, 6]}, "do_nothing")[0]  # fmt: skip
     assert (six["score_ci_low"], six["score_ci_high"]) == median_interval([0.1, 1, 1, 1.5, 0.5, 0.2])[1:3]
 
 
@@ -130,25 +158,38 @@ def test_range_scaled_weights_are_the_papers_in_range_units(paper_cfgs):
 
 
 def test_the_committed_curve_covers_the_grid_and_meets_each_cell_at_its_own_budget(repo, cross):
-    """budget_curve.csv (the study's sweep) holds every method that identifies on every SISO plant at every
-    budget of the grid; where a budget's samples are the ones the method's own recipe collects (p3's step
-    at 100, p1's nine sweeps at 748 on the wire, p2's two records at 5600), the budget cell is the seed
-    sweep's cell, so its median staircase error is the seed sweep's (same seeds, same draws)."""
+    """budget_curve.csv (the study's sweep) holds every method that identifies on every plant of each family
+    at every budget of its grid; where a budget's samples are the ones the method's own recipe collects
+    (p3's step at 100, p1's nine sweeps at 748 on the wire, p2's two records at 5600 in both families,
+    p4's whole campaign at 245 760), the budget cell is the seed sweep's cell at the grid's seeds, so its
+    median staircase error is the seed sweep's over those seeds (same seeds, same draws)."""
+    import statistics
+
     from common.tables import read_table
+    from papers.cross.family_scores import FAMILY_SCORE
 
     rows = read_table(repo / "results" / "cross" / "budget_curve.csv")
     got = {(r["plant"], r["method"], int(r["budget"])) for r in rows}
-    grid = {(p, m, b) for b in cross["budgets"]["siso"] for p in FAMILIES["siso"]["plants"]
-            for m in budgets.budget_methods("siso")}  # fmt: skip
+    grid = {(p, m, b) for family, spec in FAMILIES.items() for b in cross["budgets"][family]
+            for p in spec["plants"] for m in budgets.budget_methods(family)}  # fmt: skip
     assert got == grid
-    summary = {(r["plant"], r["method"], r["metric"]): r
-               for r in read_table(repo / "results" / "cross" / "seed_summary.csv")}  # fmt: skip
+    def number(text: str) -> float:
+        try:
+            return float(text)
+        except ValueError:  # a word: no value, unbounded
+            return math.nan
+
+    swept = {(r["plant"], r["method"], int(r["seed"]), r["metric"]): number(r["value"])
+             for r in read_table(repo / "results" / "cross" / "seed_sweep.csv")}  # fmt: skip
     met = 0
     for r in rows:
-        own = summary[(r["plant"], r["method"], "identification_samples")]
-        stairs = summary.get((r["plant"], r["method"], "stairs_mean_abs_error_pct"))  # none: no run anywhere
-        at_own = stairs and int(r["samples"]) == int(own["seed_median"])
-        if at_own and stairs["seeds_finite"] == stairs["seeds"]:
-            assert float(r["error_median"]) == pytest.approx(float(stairs["seed_median"]), rel=1e-3), r
+        seeds = cross["budget_seeds"][r["family"]]
+        own = [swept.get((r["plant"], r["method"], s, "identification_samples"), math.nan) for s in seeds]
+        errors = [swept.get((r["plant"], r["method"], s, FAMILY_SCORE[r["family"]]), math.nan) for s in seeds]
+        finite = all(math.isfinite(e) for e in errors)
+        if own == pytest.approx([float(r["samples"])] * len(seeds), rel=1e-3) and finite:  # 4 digits
+            assert float(r["error_median"]) == pytest.approx(statistics.median(errors), rel=1e-3), r
             met += 1
-    assert met >= 14  # the step methods at 100 on both plants, the sweep's at 748 on the wire, p2's at 5600
+    # the step methods at 100 on both plants, the sweep's at 748 on the wire, p2's at 5600 on the motor
+    # (14, SISO); p2's at 5600 on the arm and p4's at 245 760 on both plants (the trunk's p2 has no error)
+    assert met >= 17

@@ -3,7 +3,7 @@ title: cross (method-by-plant) config
 type: object
 additionalProperties: false
 required: [seeds, recipes, p2, staircase, task_staircase, relay_acceptance, task_space_draws, p4_on_arm, statistics,
-           budgets, tuning, variants]
+           budgets, budget_seeds, tuning, variants]
 properties:
   seeds:
     type: array
@@ -15,13 +15,25 @@ properties:
   budgets:
     type: object
     additionalProperties: false
-    required: [siso]
+    required: [siso, task_space]
     properties:
       siso:
         type: array
         minItems: 5
         uniqueItems: true
         items: {type: integer, minimum: 1}
+      task_space:
+        type: array
+        minItems: 5
+        uniqueItems: true
+        items: {type: integer, minimum: 120}  # p4's campaign at a budget keeps two sets of 60 samples at least
+  budget_seeds:
+    type: object
+    additionalProperties: false
+    required: [siso, task_space]
+    properties:
+      siso: {type: array, minItems: 1, uniqueItems: true, items: {type: integer, minimum: 0}}
+      task_space: {type: array, minItems: 1, uniqueItems: true, items: {type: integer, minimum: 0}}
   task_space_draws: {enum: [shared, own]}
   statistics:
     type: object
@@ -35,10 +47,11 @@ properties:
   recipes:
     type: object
     additionalProperties: false
-    required: [step_excitation, sweep_hold_samples]
+    required: [step_excitation, sweep_hold_samples, factorial_sets]
     properties:
       step_excitation: {enum: [step, multisine]}
       sweep_hold_samples: {type: integer, minimum: 1}
+      factorial_sets: {type: [integer, "null"], minimum: 2}
   p2:
     type: object
     additionalProperties: false

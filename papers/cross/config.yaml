@@ -11,6 +11,8 @@ recipes:
   sweep_hold_samples: 5   # p1's eq. (29) sweep on a plant with dynamics: samples each command is held before
                           # the output is read ("when the manipulator's deformation is stable, the data is
                           # collected", p1 Sec. IV-D); the motor settles in about 0.5 s (assumption, 1..10)
+  factorial_sets: null    # p4's factorial campaign: null, its 4^6 sets; a number, that many of them (a seeded draw
+                          # in the design's order: how the budget grid shortens it, papers/cross/factorial.py)
 
 p2:                       # p2's SISO form: what p2 states in its rig's units, scaled to a plant (assumptions)
   band_scaled: true       # eq. (1)'s band at p2's fractions of the sample rate (0.02-0.5 Hz at 20 Hz: 0.001-0.025
@@ -65,6 +67,11 @@ budgets:                  # the identification budget grid (papers.cross.budgets
   siso: [100, 274, 748, 2046, 5600]  # on the plant; five, log spaced, from the family's smallest paper's budget (p3's
                           # step, 100 samples) to its largest (p2's two multi-sine records of 2800); every method
                           # that identifies runs at each on both plants at the study's seeds (budget_curve.md)
+  task_space: [5600, 14413, 37098, 95484, 245760]  # likewise from p2's two records of 2800 to p4's 4^6 sets of 60
+                          # (p4's campaign at 93, 240, 618, 1591 and 4096 sets; p2's records half each)
+budget_seeds:             # the seeds each family's grid runs at (of the study's seeds, every plant's config seed
+  siso: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]  # among them); the task-space grid at three for its cost: p2's NARX fit
+  task_space: [2, 3, 4]   # and relay at 245 760 samples take 375-495 s a seed (at ten seeds about four CPU hours)
 
 variants:                 # one factor each, run through the cells it names at their config seeds (variants.md):
                           # every cell a claim compares under it, so each row sets like beside like

@@ -21,7 +21,6 @@ eq. (3) turns the hub's frame by beta: the arm's reach residual composes the sec
 
 from __future__ import annotations
 
-import itertools
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -29,6 +28,7 @@ import numpy as np
 from common.kinematics import cc_transform
 from common.simulate import run_closed_loop
 from common.workflow import rng_for
+from papers.cross import factorial
 from papers.cross.task_space import TaskPlant, staircase_reference
 from papers.p2_narx_fuzzy import experiments as p2
 from papers.p4_bcm_hybrid import campaign as p4_campaign
@@ -182,22 +182,22 @@ def levels(plant: TaskPlant, p4cfg: dict) -> np.ndarray:
     return plant.scaled(np.asarray(p4cfg["data"]["levels_bar"]) / p4cfg["plant"]["max_pressure_bar"])
 
 
-def factorial_data(plant: TaskPlant, p4cfg: dict) -> dict[str, np.ndarray]:
-    """p4's campaign (``campaign.factorial_data``) on the arm: the 4^6 full-factorial goals, applied one
-    after another and each held ``settle_samples``; then the lengths, the rigid bodies, the tip (rigid body
-    3's centroid, here in the arm's base frame: rigid body 1's); the held-out part as p4 draws it."""
+def factorial_data(plant: TaskPlant, p4cfg: dict, sets: int | None = None) -> dict[str, np.ndarray]:
+    """p4's campaign (``campaign.factorial_data``) on the arm: the 4^6 full-factorial goals (or the
+    ``sets`` of them a budget keeps, ``factorial.design``), applied one after another and each held
+    ``settle_samples``; then the lengths, the rigid bodies, the tip (rigid body 3's centroid, here in the
+    arm's base frame: rigid body 1's); the held-out part as p4 draws it."""
     arm = instrumented(plant, p4cfg)
     arm.reset(rng_for(p4cfg["seed"], "factorial"))
-    goals = np.array(list(itertools.product(levels(plant, p4cfg), repeat=6)), float)
+    goals = factorial.design(levels(plant, p4cfg), sets, p4cfg["seed"])
     lengths, bodies = [], []
     for g in goals:
         lengths.append(arm.hold(g, p4cfg["data"]["settle_samples"])[:6])
         bodies.append(arm.rigid_bodies() - arm.arm.base[:3, 3])
     bodies = np.array(bodies)
-    n_val = int(round(p4cfg["data"]["validation_fraction"] * len(goals)))
-    held = rng_for(p4cfg["seed"], "factorial_split").permutation(len(goals))[:n_val]
+    held = factorial.held_out(len(goals), p4cfg["data"]["validation_fraction"], p4cfg["seed"])
     return {"pressure": goals, "lengths": np.array(lengths), "bodies": bodies,
-            "tip": bodies[:, 2].mean(axis=1), "validation": np.isin(np.arange(len(goals)), held)}  # fmt: skip
+            "tip": bodies[:, 2].mean(axis=1), "validation": held}  # fmt: skip
 
 
 def network_data(data: dict, d: float) -> dict[str, tuple[np.ndarray, np.ndarray]]:
@@ -224,9 +224,10 @@ def sl_network(p4cfg: dict, train: tuple, val: tuple, name: str):
     return trained(best, f"{name}_final")[0], best
 
 
-def networks(plant: TaskPlant, p4cfg: dict) -> tuple[dict, dict[str, float]]:
-    """The five networks by p4's recipe on the arm's campaign, and the SL sizes chosen."""
-    data = factorial_data(plant, p4cfg)
+def networks(plant: TaskPlant, p4cfg: dict, sets: int | None = None) -> tuple[dict, dict[str, float]]:
+    """The five networks by p4's recipe on the arm's campaign (of ``sets`` goal sets at a budget), and the
+    SL sizes chosen."""
+    data = factorial_data(plant, p4cfg, sets)
     train, val = p4_campaign.factorial_split(data)
     d = plant.cfg["plant"]["tendon_radius_mm"]
     xy_train, xy_val = network_data(train, d), network_data(val, d)

@@ -13,6 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
+from papers.cross import factorial
 from papers.cross.task_space import TaskPlant
 from papers.p4_bcm_hybrid import campaign as p4_campaign
 from papers.p4_bcm_hybrid import path_plans as p4_path_plans
@@ -25,22 +26,36 @@ from papers.p4_bcm_hybrid.registry import LM_NETWORKS, NETWORKS
 OWN_RUN = ("circle_closed_0.33", 0.33)
 
 
-def networks(p4cfg: dict, models: str | Path | None = None) -> dict:
+def factorial_data(p4cfg: dict, sets: int | None = None) -> dict[str, np.ndarray]:
+    """p4's factorial campaign on its trunk (``campaign.factorial_data``), or at a budget the ``sets`` of its
+    pressure sets ``factorial.design`` keeps, run and held out as p4 runs and holds out its own."""
+    data = p4cfg["data"]
+    pressures = factorial.design(data["levels_bar"], sets, p4cfg["seed"])
+    if len(pressures) == len(data["levels_bar"]) ** 6:
+        return p4_campaign.factorial_data(p4cfg)
+    held = factorial.held_out(len(pressures), data["validation_fraction"], p4cfg["seed"])
+    return p4_campaign.steady_samples(p4cfg, pressures, "factorial") | {"validation": held}
+
+
+def networks(p4cfg: dict, models: str | Path | None = None, sets: int | None = None) -> dict:
     """The networks p4's paths run: read from ``models`` (p4's own trained ones, where the cell is at p4's
-    config seed), or trained at the config's seed by p4's recipe: the factorial campaign, Table 1's
-    separate-learning size sweep (the momentum MLPs of Table 1 pick no network and are not trained), the
-    final SL networks at the best sizes, the LM pressure and forward networks."""
+    config seed), or trained at the config's seed by p4's recipe: the factorial campaign (of ``sets``
+    pressure sets at a budget, ``factorial_data``), Table 1's separate-learning size sweep (the momentum
+    MLPs of Table 1 pick no network and are not trained), the final SL networks at the best sizes, the LM
+    pressure and forward networks."""
     if models is not None:
+        if sets is not None:
+            raise ValueError(f"p4's own networks learned its whole campaign, not a budget of {sets} sets")
         return p4_training.load_networks(models)
-    factorial = p4_campaign.factorial_data(p4cfg)
-    train, val = p4_campaign.factorial_split(factorial)
+    campaign = factorial_data(p4cfg, sets)
+    train, val = p4_campaign.factorial_split(campaign)
     trainings = [r for n in NETWORKS for r in p4_training.table1_trainings(p4cfg, train, val, n, "SL")]
     sizes = {
         name: row["hidden"]
         for (name, _), row in p4_training.best_sizes(p4_training.table1_order(trainings)).items()
     }
     nets = {n: p4_training.fit_sl_network(p4cfg, train, val, n, sizes[n]) for n in NETWORKS}
-    return nets | {w: p4_training.fit_lm_network(p4cfg, factorial, w) for w in LM_NETWORKS}
+    return nets | {w: p4_training.fit_lm_network(p4cfg, campaign, w) for w in LM_NETWORKS}
 
 
 def circle(plant: TaskPlant, nets: dict) -> tuple[dict[str, float], object]:

@@ -16,7 +16,7 @@ SEED_TABLES = ("seed_sweep", "seed_summary", "claims", "variants", "family_score
 
 #: the budget curve's table and its figure per family (``papers.cross.budgets``, rule ``cross_budget_tables``)
 BUDGET_TABLE = "budget_curve"
-BUDGET_FIGURES = {"siso": "figures/budget_curve_siso"}
+BUDGET_FIGURES = {"siso": "figures/budget_curve_siso", "task_space": "figures/budget_curve_task_space"}
 
 #: the titles of the sweep's tables that only the sweep writes (the others': ``papers.cross.registry.TABLES``)
 SEED_TABLE_TITLES = {

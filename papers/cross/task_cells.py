@@ -123,13 +123,14 @@ def p4_runs(plant: task_space.TaskPlant, p4cfg: dict, cross: dict, targets: np.n
     the arm (``p4_arm``)."""
     stairs, draws = cross["task_staircase"], cross["task_space_draws"]
     hold, pre = int(stairs["hold_samples"]), int(stairs["preposition_holds"])
+    sets = cross["recipes"]["factorial_sets"]  # None: p4's whole campaign; at a budget, that many sets
     if plant.paper == "p4_bcm_hybrid":
-        nets = p4_task.networks(plant.cfg, models)
+        nets = p4_task.networks(plant.cfg, models, sets)
         metrics, traj = p4_task.circle(plant, nets)
         tips, stairs_traj = p4_task.staircase(plant, nets, targets, hold, pre)
         measured = {}
     else:
-        nets, measured = p4_arm.networks(plant, p4cfg)
+        nets, measured = p4_arm.networks(plant, p4cfg, sets)
         n = samples_per_step(cross["p4_on_arm"]["near_update_hz"], plant.dt)
         streams = {task: task_stream(task, "p4_hybrid_pi", draws) for task in ("near", "staircase")}
         metrics, traj = p4_arm.near(plant, p4cfg, nets, n, streams["near"])

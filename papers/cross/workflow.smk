@@ -18,8 +18,12 @@ CROSS_CONFIG_SEEDS = {plant: CFG[paper]["seed"] for plant, paper in cross.PLANTS
 # what a cell reads of the study's config: all but the variants (adding one reruns only its own cells) and the
 # statistics over the cells (the sweep's tables read them)
 # and the budget grid (a budget cell's rule sets its recipe's length)
-CROSS_CELL_CFG = {k: v for k, v in CROSS_CFG.items() if k not in ("variants", "statistics", "budgets")}
+CROSS_CELL_CFG = {k: v for k, v in CROSS_CFG.items()
+                  if k not in ("variants", "statistics", "budgets", "budget_seeds")}
 CROSS_BUDGET_CELLS = cross_budgets.budget_cells(CROSS_CFG["budgets"])
+# a budget cell's (paper configs, study config): its recipe set to the budget (papers.cross.budgets.at_budget)
+CROSS_AT_BUDGET = lambda wc: cross_budgets.at_budget(wc.method, wc.plant, cell_configs(wc.method, wc.plant, CFG),
+                                                     CROSS_CELL_CFG, int(wc.budget))
 cross_sweep_hash = _functools.cache(lambda: cross_sweep.sweep_hash(CFG, CROSS_CFG))  # asked for when needed
 
 
@@ -123,10 +127,9 @@ rule cross_budget_cell:
         method="|".join(cross.METHODS),
         plant="|".join(cross.PLANTS),
     params:
-        paper_cfgs=lambda wc: cross_budgets.at_budget(wc.method, wc.plant, cell_configs(wc.method, wc.plant, CFG),
-                                                      CROSS_CELL_CFG, int(wc.budget)),
-        cross=CROSS_CELL_CFG,
-        seeds=CROSS_CFG["seeds"],
+        paper_cfgs=lambda wc: CROSS_AT_BUDGET(wc)[0],
+        cross=lambda wc: CROSS_AT_BUDGET(wc)[1],
+        seeds=lambda wc: CROSS_CFG["budget_seeds"][cross.family_of(wc.plant)],
     log:
         f"{CR}/logs/budget_{{budget}}_{{method}}@{{plant}}.log",
     benchmark:
@@ -151,7 +154,7 @@ rule cross_budget_tables:
     params:
         budget_cells=CROSS_BUDGET_CELLS,
         budgets=CROSS_CFG["budgets"],
-        seeds=CROSS_CFG["seeds"],
+        seeds=CROSS_CFG["budget_seeds"],
         statistics=CROSS_CFG["statistics"],
         inputs_hash=lambda wildcards: cross_sweep_hash(),
         refresh=cross_sweep.REFRESH_COMMAND,

@@ -40,8 +40,9 @@ def curve_figure(rows: list[dict], family: str, seeds: int, failed_runs: str, ou
         ax.set(xscale="log", yscale="log", xlabel="identification samples on the plant",
                ylabel="staircase error / do-nothing's (median, 95 % interval)", title=plant)  # fmt: skip
     axes[0][0].legend(loc="best", fontsize=7, ncol=2)
+    interval = "" if seeds >= 6 else "; no distribution-free 95 % interval from fewer than six seeds"
     fig.suptitle(f"Method-by-plant study, {family} family: error against identification budget "
-                 f"({seeds} seeds; a failed run scores as {failed_runs})")
+                 f"({seeds} seeds{interval}; a failed run scores as {failed_runs})")
     save_figure(fig, out)
 
 
@@ -51,14 +52,14 @@ def main(smk):
     cells = {name: study.read_cell(json.loads(Path(path).read_text()))
              for name, path in zip(smk.params.budget_cells, smk.input.cells, strict=True)}  # fmt: skip
     rest = study.read_cells(smk.input.rest)
-    rows = budgets.curve_rows(cells, rest, seeds, failed_runs)
+    rows = budgets.curve_rows(cells, rest, seeds, failed_runs)  # seeds: each family's (``budget_seeds``)
     stem = Path(smk.output.table).with_suffix("")
     write_table(rows, stem, title=SEED_TABLE_TITLES["budget_curve"])
     md = stem.with_suffix(".md")
     md.write_text(md.read_text() + "\n" + HASH_LINE.format(digest=smk.params.inputs_hash,
                                                           command=smk.params.refresh) + "\n")  # fmt: skip
     for family in smk.params.budgets:
-        curve_figure([r for r in rows if r["family"] == family], family, len(seeds), failed_runs,
+        curve_figure([r for r in rows if r["family"] == family], family, len(seeds[family]), failed_runs,
                      Path(smk.output[f"figure_{family}"]))  # fmt: skip
     log.info("budget curve: %d rows", len(rows))
 
