@@ -51,15 +51,16 @@ def readings_of(repo, paper: str, over_seeds: bool = False) -> list[str]:
     return [r["id"] for r in readings if r.get("over_seeds", False) or not over_seeds]
 
 
-def row_jobs(repo, paper: str, sensitivity: bool = True) -> set[str]:
+def row_jobs(repo, paper: str, sensitivity: bool = True, consistency: bool = True) -> set[str]:
     """The names of the jobs computing a paper's sweep rows: every row (seed rows, the readings over seeds
     at every seed, variants, readings, consistency samples) in chunks of its ``rows_per_job``, then the
-    Saltelli design's points in chunks of their own (without them where ``sensitivity`` is False)."""
+    Saltelli design's points in chunks of their own; where ``sensitivity`` is False without the latter,
+    where ``consistency`` is False also without the chunks that hold consistency samples alone."""
     from papers.robustness_registry import consistency_samples, sensitivity_samples, sweep_seeds
 
     seeds, over = sweep_seeds(paper), readings_of(repo, paper, over_seeds=True)
     rows = len(seeds) * (1 + len(over)) + len(variants_of(repo, paper)) + len(readings_of(repo, paper))
-    rows += len(consistency_samples(paper))
+    rows += len(consistency_samples(paper)) if consistency else 0
     per_job = SWEPT[paper]["rows_per_job"]
     chunks = -(-rows // per_job) + (-(-len(sensitivity_samples(paper)) // per_job) if sensitivity else 0)
     return {f"{paper}_rows_{k}" for k in range(chunks)}
@@ -133,9 +134,10 @@ def test_changing_p1s_horizon_reruns_exactly_what_reads_the_mpc(repo):
     direct = {(j["rule"], j["wildcards"]) for j in jobs if "params" in j["reason"].lower()}
     mpc_runs = {f"experiment={name}" for name, run in p1.RUNS.items() if "mpc" in run.sections}
     chunks = {(r, "") for r in row_jobs(repo, "p1_kmpc")}
-    # the Saltelli design's chunks are not committed nor rebuilt by the test: they rerun for their params
-    # where they exist, and are built where they do not (a clean clone)
-    saltelli = chunks - {(r, "") for r in row_jobs(repo, "p1_kmpc", sensitivity=False)}
+    # the chunks of consistency samples alone and the Saltelli design's are not rebuilt by the test (their
+    # tables are checked by the hash): they rerun for their params where they exist, and are built where
+    # they do not (a clean clone, which has only the chunk of the first consistency sample)
+    saltelli = chunks - {(r, "") for r in row_jobs(repo, "p1_kmpc", sensitivity=False, consistency=False)}
     # rules whose inputs did not change rerun for their params (every chunk of the sweep's rows: each reads
     # the mpc section); p1_ablation also reads the MPC, but Snakemake names only its first reason
     direct_cross = {(r, w) for r, w in direct if r.startswith("cross_")}
