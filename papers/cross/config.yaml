@@ -71,7 +71,7 @@ budgets:                  # the identification budget grid (papers.cross.budgets
                           # (p4's campaign at 93, 240, 618, 1591 and 4096 sets; p2's records half each)
 budget_seeds:             # the seeds each family's grid runs at (of the study's seeds, every plant's config seed
   siso: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]  # among them); the task-space grid at three for its cost: p2's NARX fit
-  task_space: [2, 3, 4]   # and relay at 245 760 samples take 375-495 s a seed (at ten seeds about four CPU hours)
+  task_space: [2, 3, 4]   # and relay at 245 760 samples take 290-540 s a seed (the grid at ten: 3.8 CPU hours)
 
 variants:                 # one factor each, run through the cells it names at their config seeds (variants.md):
                           # every cell a claim compares under it, so each row sets like beside like

@@ -12,6 +12,7 @@ import numpy as np
 
 from common.plotting import new_figure, save_figure
 from common.robustness import HASH_LINE
+from common.seeds import median_ranks
 from common.tables import write_table
 from common.workflow import rule_logger
 from papers.cross import budgets, study
@@ -40,7 +41,7 @@ def curve_figure(rows: list[dict], family: str, seeds: int, failed_runs: str, ou
         ax.set(xscale="log", yscale="log", xlabel="identification samples on the plant",
                ylabel="staircase error / do-nothing's (median, 95 % interval)", title=plant)  # fmt: skip
     axes[0][0].legend(loc="best", fontsize=7, ncol=2)
-    interval = "" if seeds >= 6 else "; no distribution-free 95 % interval from fewer than six seeds"
+    interval = "" if median_ranks(seeds) is not None else "; too few for a distribution-free 95 % interval"
     fig.suptitle(f"Method-by-plant study, {family} family: error against identification budget "
                  f"({seeds} seeds{interval}; a failed run scores as {failed_runs})")
     save_figure(fig, out)
