@@ -348,3 +348,50 @@ def test_table1s_sl_and_mlp_of_one_size_start_from_the_same_weights():
     sl, _ = train_separate_learning(X, T, 8, rng_for(1, stream), iterations=1, keep="last")
     mlp, _ = train_mlp_momentum(X, T, 8, rng_for(1, stream), learning_rate=0.0, momentum=0.0, epochs=1)
     np.testing.assert_array_equal(sl.W1, mlp.W1)
+
+
+def test_ring_clearance_is_a_loop_over_every_tip_at_every_point(rng):
+    """``ring_clearance`` leaves out the tips outside every point's height band before it compares them:
+    its values equal, bit for bit, a loop written here over every tip for each point, at points of several
+    heights (some with no tip near: minus infinity)."""
+    from papers.p4_bcm_hybrid.path_plans import ring_clearance
+
+    tips = np.column_stack([rng.uniform(-150, 150, (3000, 2)), rng.uniform(120, 200, 3000)])
+    points = np.column_stack([rng.uniform(-120, 120, 40), rng.uniform(-120, 120, 40),
+                              rng.choice([110.0, 140.0, 165.5, 199.0, 230.0], 40)])  # fmt: skip
+    band, sector = 5.0, 10.0
+    expected = []
+    for x, y, z in points:
+        near = []
+        for tx, ty, tz in tips:
+            off = (np.arctan2(ty, tx) - np.arctan2(y, x) + np.pi) % (2 * np.pi) - np.pi
+            if abs(tz - z) <= band and abs(off) <= np.deg2rad(sector):
+                near.append(np.hypot(tx, ty))
+        r = np.hypot(x, y)
+        expected.append(min(r - min(near), max(near) - r) if near else -np.inf)
+    got = ring_clearance(points, tips, band, sector)
+    assert np.isneginf(got).any() and np.isfinite(got).any()
+    np.testing.assert_array_equal(got, expected)
+
+
+def test_a_seed_rows_path_is_placed_once_and_each_run_gets_its_own_arrays(rng):
+    """``sweep.placed_path`` places a path once per row (its later runs read the kept one, equal to a fresh
+    placement), hands each run copies, and raises an unplaceable path's ``OutsideWorkspace`` every time."""
+    from papers.p4_bcm_hybrid import path_plans
+    from papers.p4_bcm_hybrid.sweep import placed_path
+
+    cfg = load_paper_config(Path(__file__).parents[1] / "papers" / "p4_bcm_hybrid")
+    r, a = 150.0 * np.sqrt(rng.uniform(0, 1, 4000)), rng.uniform(-np.pi, np.pi, 4000)
+    tips = np.column_stack([r * np.cos(a), r * np.sin(a), rng.uniform(150, 180, 4000)])  # a full disc
+    placed = {}
+    first = placed_path(placed, "lissajous", cfg, tips)
+    first["targets"][:] = 0.0  # a run's copy: changing it changes nothing kept
+    again, fresh = placed_path(placed, "lissajous", cfg, tips), path_plans.lissajous_path(cfg, tips)
+    assert set(again) == set(fresh)
+    for key in fresh:
+        np.testing.assert_array_equal(again[key], fresh[key])
+    on_axis = np.column_stack([np.zeros(50), np.zeros(50), np.linspace(150, 180, 50)])  # no ring to hold it
+    for _ in range(2):
+        with pytest.raises(path_plans.OutsideWorkspace):
+            placed_path(placed, "double", cfg, on_axis)
+    assert isinstance(placed["double"], path_plans.OutsideWorkspace)

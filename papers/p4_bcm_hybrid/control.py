@@ -82,8 +82,10 @@ class HybridIK:
     def reach_residuals(self, Q, tip) -> np.ndarray:
         """``reach_residual`` for a batch of postures Q (n, 6) -> (n, 4)."""
         arc1, arc2 = arcs_to_points(Q[:, :3]), arcs_to_points(Q[:, 3:])
-        length = arc1[:, 0] + arc2[:, 0] - self.total_length
-        return np.column_stack([compose_arcs(arc1, arc2) - tip, length])
+        out = np.empty((len(Q), 4))
+        out[:, :3] = compose_arcs(arc1, arc2) - tip
+        out[:, 3] = arc1[:, 0] + arc2[:, 0] - self.total_length
+        return out
 
     def nominal_pressures(
         self, tip, posture, pressure_net, common_mode, reference, p_max: float
@@ -106,9 +108,9 @@ class HybridIK:
     def lengths_of(self, postures) -> np.ndarray:
         """The six bellow lengths of postures (n, 6) by NN_2, NN_3 and eq. (2) inverted, total length L."""
         postures = np.atleast_2d(postures)
-        arc1 = nn_to_arc(self.nn2.predict(postures[:, :3]))
-        arc2 = nn_to_arc(self.nn3.predict(postures[:, 3:]))
-        lengths = np.hstack([bellow_lengths(arc1, self.d), bellow_lengths(arc2, self.d)])
+        lengths = np.empty((len(postures), 6))
+        lengths[:, :3] = bellow_lengths(nn_to_arc(self.nn2.predict(postures[:, :3])), self.d)
+        lengths[:, 3:] = bellow_lengths(nn_to_arc(self.nn3.predict(postures[:, 3:])), self.d)
         excess = (lengths[:, :3].sum(1) / 3 + lengths[:, 3:].sum(1) / 3 - self.total_length) / 2.0  # means
         return lengths - excess[:, None]
 
@@ -157,25 +159,27 @@ def least_variation_pressures(pressure_of, reach_of, x0, reference, p_max: float
     reference = np.asarray(reference, float)
     cache: dict[bytes, tuple[np.ndarray, ...]] = {}
 
-    def at(x):  # P(x), dP/dx, reach(x), dreach/dx: one batch per point for the objective and constraints
-        key = np.asarray(x, float).tobytes()
+    def at(x):  # P(x), dP/dx, reach(x), dreach/dx and the range's constraint and its Jacobian, from one
+        key = np.asarray(x, float).tobytes()  # batch per point for the objective and constraints
         if key not in cache:
             h = 1e-7 * np.maximum(1.0, np.abs(x))
-            X = np.vstack([x, x + np.diag(h)])
+            X = np.empty((len(x) + 1, len(x)))
+            X[0], X[1:] = x, x + np.diag(h)
             P, R = pressure_of(X), reach_of(X)
-            cache[key] = (P[0], ((P[1:] - P[0]) / h[:, None]).T, R[0], ((R[1:] - R[0]) / h[:, None]).T)
+            dP = ((P[1:] - P[0]) / h[:, None]).T
+            cache[key] = (P[0], dP, R[0], ((R[1:] - R[0]) / h[:, None]).T,
+                          np.concatenate([P[0], p_max - P[0]]), np.concatenate([dP, -dP]))  # fmt: skip
         return cache[key]
 
     def variation(x):
         return float(np.sum((at(x)[0] - reference) ** 2))
 
     def variation_gradient(x):
-        P, dP, _, _ = at(x)
+        P, dP = at(x)[:2]
         return 2.0 * dP.T @ (P - reference)
 
     reach = {"type": "eq", "fun": lambda x: at(x)[2], "jac": lambda x: at(x)[3]}
-    in_range = {"type": "ineq", "fun": lambda x: np.concatenate([at(x)[0], p_max - at(x)[0]]),
-                "jac": lambda x: np.vstack([at(x)[1], -at(x)[1]])}  # fmt: skip
+    in_range = {"type": "ineq", "fun": lambda x: at(x)[4], "jac": lambda x: at(x)[5]}
     from scipy.optimize import minimize  # here: most rules import this module without solving
 
     result = minimize(variation, x0, jac=variation_gradient, method="SLSQP", bounds=bounds,

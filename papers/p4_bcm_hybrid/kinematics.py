@@ -91,7 +91,8 @@ def arcs_to_points(points) -> np.ndarray:
     rho = np.hypot(x, y)
     bent = rho >= 1e-9
     arcs = np.empty((len(x), 3))
-    if bent.all():  # the values the general case below selects, without computing the straight ones
+    if np.count_nonzero(bent) == len(bent):  # every row bent: the values the general case below selects,
+        # without computing the straight ones
         arcs[:, 2] = 2.0 * rho / (rho**2 + z**2)
         arcs[:, 0] = 2.0 * np.arctan2(rho, z) / arcs[:, 2]
         arcs[:, 1] = np.arctan2(y, x)
@@ -103,31 +104,45 @@ def arcs_to_points(points) -> np.ndarray:
     return arcs
 
 
-def segment_frames(arcs) -> tuple[np.ndarray, np.ndarray]:
-    """Eq. (3) for a batch of arcs (n, 3): the rotations (n, 3, 3) and head positions (n, 3)."""
+def _frame_terms(arcs) -> tuple[np.ndarray, ...]:
+    """The terms eq. (3) is built of for a batch of arcs (n, 3): s, kappa, alpha = kappa s and the cosines
+    and sines of beta and alpha."""
     s, beta, kappa = np.asarray(arcs, float).T
     a = kappa * s
-    cb, sb, ca, sa = np.cos(beta), np.sin(beta), np.cos(a), np.sin(a)
+    return s, kappa, a, np.cos(beta), np.sin(beta), np.cos(a), np.sin(a)
+
+
+def _heads(terms) -> np.ndarray:
+    """Eq. (3)'s head positions (n, 3) from ``_frame_terms``."""
+    s, kappa, a, cb, sb, ca, sa = terms
     bent = kappa > 1e-9
     p = np.empty((len(s), 3))
-    if bent.all():  # the values the general case below selects, without computing the straight ones
+    if np.count_nonzero(bent) == len(bent):  # every row bent: the values the general case below selects,
+        # without computing the straight ones
         p[:, 0], p[:, 1], p[:, 2] = cb * (1 - ca) / kappa, sb * (1 - ca) / kappa, sa / kappa
     else:
         k = np.where(bent, kappa, 1.0)
         p[:, 0] = np.where(bent, cb * (1 - ca) / k, cb * s * a / 2)
         p[:, 1] = np.where(bent, sb * (1 - ca) / k, sb * s * a / 2)
         p[:, 2] = np.where(bent, sa / k, s)
-    R = np.empty((len(s), 3, 3))
+    return p
+
+
+def segment_frames(arcs) -> tuple[np.ndarray, np.ndarray]:
+    """Eq. (3) for a batch of arcs (n, 3): the rotations (n, 3, 3) and head positions (n, 3)."""
+    terms = _frame_terms(arcs)
+    _, _, _, cb, sb, ca, sa = terms
+    R = np.empty((len(cb), 3, 3))
     R[:, 0, 0], R[:, 0, 1], R[:, 0, 2] = ca * cb, -sb, sa * cb
     R[:, 1, 0], R[:, 1, 1], R[:, 1, 2] = ca * sb, cb, sa * sb
     R[:, 2, 0], R[:, 2, 1], R[:, 2, 2] = -sa, 0.0, ca
-    return R, p
+    return R, _heads(terms)
 
 
 def compose_arcs(arc1, arc2) -> np.ndarray:
     """Eqs. (4)-(7) for a batch: the tips (n, 3) of segments with arcs ``arc1`` and ``arc2`` (n, 3)."""
     R1, p1 = segment_frames(arc1)
-    _, p2 = segment_frames(arc2)
+    p2 = _heads(_frame_terms(arc2))  # segment 2's rotation is not needed for the tip
     return np.einsum("nij,nj->ni", R1, p2) + p1
 
 

@@ -47,6 +47,10 @@ def ring_clearance(points: np.ndarray, tips: np.ndarray, band_mm: float, sector_
     height and azimuth it lies, min(r - inner, outer - r) [mm]: negative outside the ring (beyond the reach
     or in the hole it leaves around the axis), minus infinity where no factorial tip lies near."""
     P, T = np.atleast_2d(np.asarray(points, float)), np.asarray(tips, float)
+    # only tips within the band of some point can be near one: the rest (most of the 4^6, for points at
+    # one height) are left out before the points x tips comparison, with a margin, so no near tip is lost
+    margin = band_mm + 1.0
+    T = T[(T[:, 2] >= P[:, 2].min() - margin) & (T[:, 2] <= P[:, 2].max() + margin)]
     r_tip = np.hypot(T[:, 0], T[:, 1])
     turn = np.arctan2(T[:, 1], T[:, 0])[None, :] - np.arctan2(P[:, 1], P[:, 0])[:, None]
     off = (turn + np.pi) % (2 * np.pi) - np.pi  # the tips' azimuth from each point's, in [-pi, pi)

@@ -1,8 +1,8 @@
 """p4's seed row (docs/ARCHITECTURE.md, "Seeds"): at one seed, the whole recipe of Table 1, Table 2 and the
 path runs of Sec. VI (the factorial campaign, the 96 trainings of Table 1 and the best sizes, the three SL
 networks, the two LM networks, the ten path runs), so that every check row and claim of published.yaml is
-judged at that seed exactly as on the result tables. About three minutes of one core: too long for every
-test run, so p4's seed and robustness sweep is committed with the hash of its inputs
+judged at that seed exactly as on the result tables. About a minute of one core (docs/SPEED.md): too long
+for every test run, so p4's seed and robustness sweep is committed with the hash of its inputs
 (``robustness_registry.sweep_hash``)."""
 
 from __future__ import annotations
@@ -30,6 +30,21 @@ def trained_networks(cfg: dict, factorial: dict) -> tuple[list[dict], dict]:
     return table1, nets | {w: training.fit_lm_network(cfg, factorial, w) for w in LM_NETWORKS}
 
 
+def placed_path(placed: dict, path_name: str, cfg: dict, tips) -> dict:
+    """The path ``path_name`` on the factorial ``tips`` (``path_plans.PATHS``), placed once per seed row and
+    kept in ``placed`` (its runs at every loop and rate share it: the placement searches the workspace's
+    heights), or its ``OutsideWorkspace`` raised again; each run gets its own copy of the arrays."""
+    if path_name not in placed:
+        try:
+            placed[path_name] = path_plans.PATHS[path_name](cfg, tips)
+        except path_plans.OutsideWorkspace as e:
+            placed[path_name] = e
+    path = placed[path_name]
+    if isinstance(path, path_plans.OutsideWorkspace):
+        raise path
+    return {k: v.copy() for k, v in path.items()}
+
+
 def seed_row(cfg: dict, seed: int) -> dict:
     """One seed: Table 1's best sizes and MSEs, Table 2's FK and IK errors, every path's errors and the
     reductions with slower updates, how many path runs could not be placed in the trunk's workspace and
@@ -41,10 +56,10 @@ def seed_row(cfg: dict, seed: int) -> dict:
     factorial = campaign.factorial_data(cfg)
     table1, nets = trained_networks(cfg, factorial)
     bound = reach_bound(make_plant(cfg["plant"]).p)
-    runs, unplaced, no_numbers, outcomes = {}, [], [], {}
+    runs, unplaced, no_numbers, outcomes, placed = {}, [], [], {}, {}
     for name, (path_name, loop, hz) in RUNS.items():
         try:  # a variant's trunk may not reach where the text's rule places the double circle
-            path = path_plans.PATHS[path_name](cfg, factorial["tip"])
+            path = placed_path(placed, path_name, cfg, factorial["tip"])
         except path_plans.OutsideWorkspace as e:  # no run: it counts as failed, with the reason
             unplaced.append(name)
             no_numbers.append(name)
