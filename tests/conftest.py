@@ -1,7 +1,14 @@
+import sys
 from pathlib import Path
 
-import numpy as np
-import pytest
+from common.workflow import pin_numerics
+
+if "numpy" in sys.modules:
+    raise RuntimeError("numpy was imported before tests/conftest.py could pin its kernels (pin_numerics)")
+pin_numerics()  # the kernels every workflow job runs, so a test's own call computes what a job computed
+
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 
