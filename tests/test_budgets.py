@@ -165,7 +165,7 @@ def test_the_committed_curve_covers_the_grid_and_meets_each_cell_at_its_own_budg
     median staircase error is the seed sweep's over those seeds (same seeds, same draws)."""
     import statistics
 
-    from common.tables import read_table
+    from common.tables import number, read_table
     from papers.cross.family_scores import FAMILY_SCORE
 
     rows = read_table(repo / "results" / "cross" / "budget_curve.csv")
@@ -173,12 +173,6 @@ def test_the_committed_curve_covers_the_grid_and_meets_each_cell_at_its_own_budg
     grid = {(p, m, b) for family, spec in FAMILIES.items() for b in cross["budgets"][family]
             for p in spec["plants"] for m in budgets.budget_methods(family)}  # fmt: skip
     assert got == grid
-    def number(text: str) -> float:
-        try:
-            return float(text)
-        except ValueError:  # a word: no value, unbounded
-            return math.nan
-
     swept = {(r["plant"], r["method"], int(r["seed"]), r["metric"]): number(r["value"])
              for r in read_table(repo / "results" / "cross" / "seed_sweep.csv")}  # fmt: skip
     met = 0
