@@ -12,9 +12,11 @@ and diffs them against the committed ones; the others are checked by their hash 
 
 from __future__ import annotations
 
+import copy
 import functools
 from collections.abc import Callable
 from importlib import import_module
+from pathlib import Path
 
 SWEPT = {
     "p1_kmpc": {
@@ -97,24 +99,43 @@ def readings_outputs(paper: str) -> list[str]:
             + [f"{r}/readings_over_seeds.{e}" for e in ("csv", "md")])  # fmt: skip
 
 
-def _published(paper: str) -> dict:
+def _published_file(paper: str) -> tuple[Path, int, int]:
+    """The paper's published.yaml (relative to the working directory), its modification time and size: the
+    key under which it and the designs drawn from it are kept for the process."""
+    path = Path("papers", paper, "published.yaml").resolve()
+    stat = path.stat()
+    return path, stat.st_mtime_ns, stat.st_size
+
+
+@functools.cache
+def _parsed_published(path: Path, mtime_ns: int, size: int) -> dict:
+    """``yaml.safe_load`` of ``path`` as it was at that modification time and size: a Snakefile's parse asks
+    for the papers' published.yaml some seventy times, and pure-Python YAML took about 5 s of each
+    snakemake call's 7 s reading it every time. Read-only: the public functions hand out copies."""
     import yaml
 
-    with open(f"papers/{paper}/published.yaml") as f:
+    with open(path) as f:
         return yaml.safe_load(f)
 
 
 def consistency_spec(paper: str) -> dict | None:
-    """The ``consistency:`` block of the paper's published.yaml, None where it declares none."""
-    return _published(paper).get("consistency")
+    """The ``consistency:`` block of the paper's published.yaml, None where it declares none (a copy: the
+    file is parsed once per version, ``_parsed_published``)."""
+    return copy.deepcopy(_parsed_published(*_published_file(paper)).get("consistency"))
 
 
 def consistency_samples(paper: str) -> list[dict]:
     """The paper's consistency samples (``common.consistency.design`` of its assumptions and block), none
     where it declares no block."""
+    return copy.deepcopy(_consistency_design(*_published_file(paper)))
+
+
+@functools.cache
+def _consistency_design(path: Path, mtime_ns: int, size: int) -> list[dict]:
+    """``consistency_samples`` of the published.yaml at ``path`` in that version, drawn once a process."""
     from common.consistency import design
 
-    published = _published(paper)
+    published = _parsed_published(path, mtime_ns, size)
     spec = published.get("consistency")
     if spec is None:
         return []
@@ -141,9 +162,15 @@ def sensitivity_samples(paper: str) -> list[dict]:
     """The points of the paper's Saltelli design (``common.sensitivity.design``: its assumptions and the
     seed, ``sobol_base_samples`` base points, the consistency block's design seed), none where its
     consistency block sets no ``sobol_base_samples``."""
+    return copy.deepcopy(_sensitivity_design(*_published_file(paper)))
+
+
+@functools.cache
+def _sensitivity_design(path: Path, mtime_ns: int, size: int) -> list[dict]:
+    """``sensitivity_samples`` of the published.yaml at ``path`` in that version, drawn once a process."""
     from common.sensitivity import design
 
-    published = _published(paper)
+    published = _parsed_published(path, mtime_ns, size)
     spec = published.get("consistency") or {}
     if "sobol_base_samples" not in spec:
         return []
