@@ -4,6 +4,8 @@
     python benchmarks/whole_run.py --repeat 3 --baseline REV     this checkout and git revision REV,
                                                                  alternately, median of 3 each
     python benchmarks/whole_run.py --startup-only                only the start-up table
+    python benchmarks/whole_run.py --dag-only --repeat 5 --baseline REV
+                                                                 only the DAG build, beside REV
 
 Each run deletes what the workflow generates, as ``bash run.sh test`` does (the committed sweeps that
 checkout's ``scripts/sweep_hash.py kept`` names stay), runs snakemake and records the wall time and each
@@ -12,6 +14,11 @@ git worktree (its own code on PYTHONPATH, the same venv), so both are measured i
 on the same machine and load. Then, for this checkout, each rule script's start-up: a fresh interpreter
 importing what the script imports at its top, which is what a job does before its first line of work
 (median of three; the heavy libraries it pulls in are named).
+
+``--dag-only`` times, per checkout and alternately, only ``snakemake -n --forceall --quiet`` of the targets
+(every job in the DAG, whatever results/ holds): the parse of the Snakefiles and the DAG's build, which
+every snakemake call (the workflow, each test that calls snakemake, each SLURM job) pays before its first
+job.
 """
 
 from __future__ import annotations
@@ -67,6 +74,16 @@ def run_once(root: Path, targets: list[str]) -> tuple[float, dict[str, float]]:
     return time.perf_counter() - t0, job_times(root)
 
 
+def dag_build(root: Path, targets: list[str]) -> float:
+    """Wall seconds of ``snakemake -n --forceall --quiet targets`` in ``root`` (its code on PYTHONPATH): every
+    job of the targets in the DAG, whatever results/ holds, so that two checkouts build the same DAG."""
+    env = {**os.environ, "PYTHONPATH": str(root)}
+    t0 = time.perf_counter()
+    cmd = [sys.executable, "-m", "snakemake", "-n", "--forceall", *(targets or ["all"]), "--quiet"]
+    subprocess.run(cmd, cwd=root, env=env, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    return time.perf_counter() - t0
+
+
 def report(label: str, runs: list[tuple[float, dict[str, float]]]) -> None:
     walls = [w for w, _ in runs]
     cpu = [sum(r.values()) for _, r in runs]
@@ -114,6 +131,7 @@ def main() -> None:
     ap.add_argument("--repeat", type=int, default=1)
     ap.add_argument("--baseline", help="a git revision to measure beside this checkout")
     ap.add_argument("--startup-only", action="store_true", help="only the start-up table")
+    ap.add_argument("--dag-only", action="store_true", help="only the DAG build (snakemake -n)")
     args = ap.parse_args()
     if args.startup_only:
         startup_table()
@@ -126,6 +144,16 @@ def main() -> None:
                        stdout=subprocess.DEVNULL)  # fmt: skip
         checkouts = {f"baseline {args.baseline}": tmp, **checkouts}
     try:
+        if args.dag_only:
+            builds: dict[str, list[float]] = {label: [] for label in checkouts}
+            for _ in range(args.repeat):
+                for label, root in checkouts.items():
+                    builds[label].append(dag_build(root, args.targets))
+            for label, seconds in builds.items():
+                each = ", ".join(f"{t:.2f}" for t in seconds)
+                print(f"{label}: DAG build {statistics.median(seconds):.2f} s, median of {len(seconds)} "
+                      f"({each})")
+            return
         runs: dict[str, list] = {label: [] for label in checkouts}
         for i in range(args.repeat):
             for label, root in checkouts.items():
