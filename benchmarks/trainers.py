@@ -8,7 +8,8 @@ neurons -> 6 lengths, P = 266 weights) on ``--samples`` training rows (p4's forw
 builds it in blocks, beside what forming it costs, a product J^T J of a (n K x P) matrix (the
 arithmetic a trainer that forms J does each epoch, J's construction not counted), and the solve of
 (J^T J + mu I) dw = -J^T e. Momentum MLP (p4's ``train_mlp_momentum``) at NN_1's Table 1 shape (3
-inputs -> 24 sigmoid neurons -> 6 outputs): one epoch's forward and backward pass. Each is set beside
+inputs -> 24 sigmoid neurons -> 6 outputs): one epoch's forward and backward pass, and apart its five
+products and its logistic, the two parts an epoch cannot do without. Each is set beside
 its floating-point operations (multiply-adds counted as two) and the rate they imply; the GEMM's rate is
 the machine's practical peak on one core.
 """
@@ -16,11 +17,11 @@ the machine's practical peak on one core.
 from __future__ import annotations
 
 import argparse
-import os
 import time
 
-os.environ.setdefault("OMP_NUM_THREADS", "1")
-os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+from common.workflow import pin_numerics
+
+pin_numerics()  # one thread and the kernels a workflow job runs, before numpy loads
 
 import numpy as np  # noqa: E402
 import torch  # noqa: E402
@@ -63,14 +64,34 @@ def lm_rows(n: int, repeat: int) -> list[tuple[str, float, float]]:
     ]  # fmt: skip
 
 
-def mlp_row(n: int, repeat: int) -> tuple[str, float, float]:
+def mlp_rows(n: int, repeat: int) -> list[tuple[str, float, float | None]]:
+    """One momentum epoch at NN_1's Table 1 shape, and its two parts: the five products alone (at the
+    epoch's shapes and layouts) and the logistic alone (``torch.sigmoid`` on the n x h pre-activations, no
+    floating-point operations counted: its cost is the exponential's)."""
     rng = np.random.default_rng(0)
     X, T = rng.uniform(0, 2, (n, 3)), rng.normal(size=(n, 6))
     epochs = 50
     elapsed = best_time(lambda: train_mlp_momentum(X, T, 24, np.random.default_rng(1), epochs=epochs), repeat)
     i, h, k = 4, 24, 6  # inputs with the bias, hidden, outputs
     flops = 2 * n * (2 * i * h + 3 * (h + 1) * k)  # forward, output gradient, backward, input gradient
-    return ("MLP: one momentum epoch (NN_1, 24 neurons)", elapsed / epochs, float(flops))
+    Xa, W1, W2 = rng.uniform(-1, 1, (n, i)), rng.normal(size=(i, h)), rng.normal(size=(h + 1, k))
+    Ha, err, back = rng.random((n, h + 1)), rng.normal(size=(n, k)), rng.normal(size=(n, h))
+    Z = np.empty((n, h))
+
+    def products():
+        np.matmul(Xa, W1, out=Z)
+        Ha @ W2
+        Ha.T @ err
+        np.matmul(err, W2[:-1].T, out=Z)
+        Xa.T @ back
+
+    Z_t, H_t = torch.from_numpy(rng.normal(0.0, 2.0, (n, h))), torch.empty(n, h, dtype=torch.float64)
+    return [
+        ("MLP: one momentum epoch (NN_1, 24 neurons)", elapsed / epochs, float(flops)),
+        ("MLP: the epoch's five products alone", best_time(products, repeat), float(flops)),
+        (f"MLP: the epoch's logistic alone ({n} x {h}, torch.sigmoid)",
+         best_time(lambda: torch.sigmoid(Z_t, out=H_t), repeat), None),
+    ]  # fmt: skip
 
 
 def main() -> None:
@@ -81,9 +102,12 @@ def main() -> None:
     torch.set_num_threads(1)
     print("| step | time | floating-point operations | rate |")
     print("| --- | --- | --- | --- |")
-    for name, seconds, flops in [*lm_rows(a.samples, a.repeat), mlp_row(a.samples, max(3, a.repeat // 5))]:
-        rate = flops / seconds / 1e9
-        print(f"| {name} | {seconds * 1e3:.2f} ms | {flops / 1e6:.0f} M | {rate:.1f} GFLOP/s |")
+    for name, seconds, flops in [*lm_rows(a.samples, a.repeat), *mlp_rows(a.samples, max(3, a.repeat // 5))]:
+        if flops is None:
+            print(f"| {name} | {seconds * 1e3:.2f} ms | | |")
+        else:
+            rate = flops / seconds / 1e9
+            print(f"| {name} | {seconds * 1e3:.2f} ms | {flops / 1e6:.0f} M | {rate:.1f} GFLOP/s |")
 
 
 if __name__ == "__main__":
