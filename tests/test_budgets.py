@@ -72,9 +72,9 @@ def test_the_paper_budgets_are_the_papers_own(paper_cfgs, cross):
 
 def test_a_budget_keeps_that_many_of_p4s_factorial_sets_in_the_designs_order(paper_cfgs, cross):
     """At p2's 5600 samples p4's campaign keeps 93 of its 4096 sets of 60 (5580 samples), a seeded draw in
-    the full design's order, and holds out p4's fraction of them; with every set kept it is p4's own
-    design, in p4's order, and its held-out sets are p4's (``campaign.factorial_data``'s draw)."""
-    from papers.cross import factorial
+    the full design's order, and holds out p4's fraction of them by p4's draw (``campaign.held_out``);
+    with every set kept it is p4's own design, in p4's order, with p4's fraction held out."""
+    from papers.cross import factorial, p4_task
     from papers.p4_bcm_hybrid import campaign
 
     cfgs, at = budgets.at_budget("p4_hybrid_pi", "p2_tendon_arm", paper_cfgs, cross, 5600)
@@ -87,12 +87,16 @@ def test_a_budget_keeps_that_many_of_p4s_factorial_sets_in_the_designs_order(pap
     rows = [int(np.flatnonzero((full == s).all(axis=1))[0]) for s in kept]
     assert len(kept) == 93 and rows == sorted(set(rows))  # distinct sets, in the full design's order
     assert not np.array_equal(kept, factorial.design(levels, 93, seed + 1))  # drawn from the seed
-    assert factorial.held_out(93, p4["data"]["validation_fraction"], seed).sum() == 14
+    fraction, quick = p4["data"]["validation_fraction"], {**p4, "data": {**p4["data"], "settle_samples": 1}}
+    assert campaign.held_out(93, fraction, seed).sum() == 14
+    at_budget = p4_task.factorial_data(quick, 93)
+    np.testing.assert_array_equal(at_budget["pressure"], kept)
+    np.testing.assert_array_equal(at_budget["validation"], campaign.held_out(93, fraction, seed))
     assert np.array_equal(factorial.design(levels, 4096, seed), full) and len(full) == 4096
-    own = campaign.factorial_data({**p4, "data": {**p4["data"], "settle_samples": 1}})
+    own = campaign.factorial_data(quick)
     np.testing.assert_array_equal(own["pressure"], full)
-    held = factorial.held_out(4096, p4["data"]["validation_fraction"], seed)
-    np.testing.assert_array_equal(own["validation"], held)
+    assert own["validation"].sum() == round(fraction * 4096) == 614
+    np.testing.assert_array_equal(p4_task.factorial_data(quick)["validation"], own["validation"])
 
 
 def test_a_budget_leaves_a_method_that_identifies_nothing_as_it_is(paper_cfgs, cross):

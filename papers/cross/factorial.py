@@ -4,7 +4,7 @@ as the study runs it on either task-space plant, at p4's own length or at an ide
 At a budget the campaign keeps that many of the 4096 sets, drawn without replacement from the plant's seed
 (stream ``factorial_budget``) and applied in the full design's order, so that a smaller budget's sets are
 a sub-sequence of the full campaign's and the held-out part is drawn as p4 draws it, from the sets kept
-(``validation_fraction`` of them, stream ``factorial_split``: ``campaign.factorial_data``'s draw). With
+(``campaign.held_out``: ``validation_fraction`` of them, stream ``factorial_split``). With
 every set kept (``sets`` None or 4096) the design is p4's own, in its order.
 """
 
@@ -27,14 +27,6 @@ def design(levels, sets: int | None, seed: int) -> np.ndarray:
         raise ValueError(f"a factorial campaign at a budget keeps two sets (one held out), not {sets}")
     kept = np.sort(rng_for(seed, "factorial_budget").permutation(len(full))[:sets])
     return full[kept]
-
-
-def held_out(n_sets: int, fraction: float, seed: int) -> np.ndarray:
-    """Which of the campaign's ``n_sets`` sets are held out for validation (``campaign.factorial_data``'s
-    draw: ``fraction`` of them, from the seed's ``factorial_split`` stream)."""
-    n_val = int(round(fraction * n_sets))
-    held = rng_for(seed, "factorial_split").permutation(n_sets)[:n_val]
-    return np.isin(np.arange(n_sets), held)
 
 
 def sets_at_budget(samples: int, settle_samples: int) -> int:

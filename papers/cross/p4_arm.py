@@ -195,7 +195,7 @@ def factorial_data(plant: TaskPlant, p4cfg: dict, sets: int | None = None) -> di
         lengths.append(arm.hold(g, p4cfg["data"]["settle_samples"])[:6])
         bodies.append(arm.rigid_bodies() - arm.arm.base[:3, 3])
     bodies = np.array(bodies)
-    held = factorial.held_out(len(goals), p4cfg["data"]["validation_fraction"], p4cfg["seed"])
+    held = p4_campaign.held_out(len(goals), p4cfg["data"]["validation_fraction"], p4cfg["seed"])
     return {"pressure": goals, "lengths": np.array(lengths), "bodies": bodies,
             "tip": bodies[:, 2].mean(axis=1), "validation": held}  # fmt: skip
 

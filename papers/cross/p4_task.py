@@ -29,12 +29,8 @@ OWN_RUN = ("circle_closed_0.33", 0.33)
 def factorial_data(p4cfg: dict, sets: int | None = None) -> dict[str, np.ndarray]:
     """p4's factorial campaign on its trunk (``campaign.factorial_data``), or at a budget the ``sets`` of its
     pressure sets ``factorial.design`` keeps, run and held out as p4 runs and holds out its own."""
-    data = p4cfg["data"]
-    pressures = factorial.design(data["levels_bar"], sets, p4cfg["seed"])
-    if len(pressures) == len(data["levels_bar"]) ** 6:
-        return p4_campaign.factorial_data(p4cfg)
-    held = factorial.held_out(len(pressures), data["validation_fraction"], p4cfg["seed"])
-    return p4_campaign.steady_samples(p4cfg, pressures, "factorial") | {"validation": held}
+    pressures = factorial.design(p4cfg["data"]["levels_bar"], sets, p4cfg["seed"])
+    return p4_campaign.factorial_data(p4cfg, pressures)
 
 
 def networks(p4cfg: dict, models: str | Path | None = None, sets: int | None = None) -> dict:

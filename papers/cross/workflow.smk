@@ -21,9 +21,10 @@ CROSS_CONFIG_SEEDS = {plant: CFG[paper]["seed"] for plant, paper in cross.PLANTS
 CROSS_CELL_CFG = {k: v for k, v in CROSS_CFG.items()
                   if k not in ("variants", "statistics", "budgets", "budget_seeds")}
 CROSS_BUDGET_CELLS = cross_budgets.budget_cells(CROSS_CFG["budgets"])
-# a budget cell's (paper configs, study config): its recipe set to the budget (papers.cross.budgets.at_budget)
-CROSS_AT_BUDGET = lambda wc: cross_budgets.at_budget(wc.method, wc.plant, cell_configs(wc.method, wc.plant, CFG),
-                                                     CROSS_CELL_CFG, int(wc.budget))
+# a budget cell's (paper configs, study config): its recipe set to the budget (papers.cross.budgets.at_budget),
+# computed once per cell for its two params
+CROSS_AT_BUDGET = _functools.cache(lambda method, plant, budget: cross_budgets.at_budget(
+    method, plant, cell_configs(method, plant, CFG), CROSS_CELL_CFG, int(budget)))
 cross_sweep_hash = _functools.cache(lambda: cross_sweep.sweep_hash(CFG, CROSS_CFG))  # asked for when needed
 
 
@@ -127,8 +128,8 @@ rule cross_budget_cell:
         method="|".join(cross.METHODS),
         plant="|".join(cross.PLANTS),
     params:
-        paper_cfgs=lambda wc: CROSS_AT_BUDGET(wc)[0],
-        cross=lambda wc: CROSS_AT_BUDGET(wc)[1],
+        paper_cfgs=lambda wc: CROSS_AT_BUDGET(wc.method, wc.plant, wc.budget)[0],
+        cross=lambda wc: CROSS_AT_BUDGET(wc.method, wc.plant, wc.budget)[1],
         seeds=lambda wc: CROSS_CFG["budget_seeds"][cross.family_of(wc.plant)],
     log:
         f"{CR}/logs/budget_{{budget}}_{{method}}@{{plant}}.log",

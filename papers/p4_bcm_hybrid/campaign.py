@@ -43,15 +43,23 @@ def steady_samples(cfg: dict, pressures: np.ndarray, name: str) -> dict[str, np.
             "tip": bodies[:, 2].mean(axis=1)}  # fmt: skip
 
 
-def factorial_data(cfg: dict) -> dict[str, np.ndarray]:
+def held_out(n_sets: int, fraction: float, seed: int) -> np.ndarray:
+    """Which of a factorial campaign's ``n_sets`` sets are held out for Table 1's validation (a mask):
+    ``fraction`` of them, drawn from the seed's ``factorial_split`` stream."""
+    n_val = int(round(fraction * n_sets))
+    held = rng_for(seed, "factorial_split").permutation(n_sets)[:n_val]
+    return np.isin(np.arange(n_sets), held)
+
+
+def factorial_data(cfg: dict, pressures: np.ndarray | None = None) -> dict[str, np.ndarray]:
     """Sec. V / Fig. 12: the 4^6 full-factorial pressure design (0, 0.6, 1.2, 1.8 bar), applied one after
-    another; ``validation`` marks the held-out part of the campaign (``validation_fraction``, drawn from
-    the seed), on which Table 1's validation MSE is measured."""
-    pressures = np.array(list(itertools.product(cfg["data"]["levels_bar"], repeat=6)), float)
+    another; ``validation`` marks the held-out part of the campaign (``held_out``: ``validation_fraction``
+    of it, drawn from the seed), on which Table 1's validation MSE is measured. ``pressures``: the sets to
+    apply in the design's place (a budget's part of it, ``papers.cross.factorial.design``)."""
+    if pressures is None:
+        pressures = np.array(list(itertools.product(cfg["data"]["levels_bar"], repeat=6)), float)
     data = steady_samples(cfg, pressures, "factorial")
-    n_val = int(round(cfg["data"]["validation_fraction"] * len(pressures)))
-    held = rng_for(cfg["seed"], "factorial_split").permutation(len(pressures))[:n_val]
-    data["validation"] = np.isin(np.arange(len(pressures)), held)
+    data["validation"] = held_out(len(pressures), cfg["data"]["validation_fraction"], cfg["seed"])
     return data
 
 
